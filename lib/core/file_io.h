@@ -1,0 +1,19 @@
+#pragma once
+// Whole-file reads and atomic writes. An output appears whole or not at all:
+// it is written to a temporary file in the target folder and renamed over the
+// target only once complete. "-" means stdin / stdout.
+
+#include <string>
+
+namespace tg {
+
+// Reads a whole file (or stdin for "-"). Refuses files larger than
+// max_bytes. Throws InputError naming the file.
+std::string read_file(const std::string& path, std::size_t max_bytes = std::size_t(1) << 32);
+
+// Writes `contents` to `path` atomically (temp file + fsync + rename). Throws
+// WorkError naming the file when the folder is not writable or the disk full;
+// nothing is left behind on failure.
+void write_file_atomically(const std::string& path, const std::string& contents);
+
+}  // namespace tg

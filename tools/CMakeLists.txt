@@ -1,0 +1,1 @@
+touchgrasp_add_children()
