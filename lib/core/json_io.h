@@ -56,9 +56,10 @@ class JsonView {
 // A parsed document that owns its JSON.
 class JsonDocument {
  public:
-  // Parses `path` ("-" = stdin); InputError on syntax errors (with line and
-  // column), on nesting deeper than 256 levels, on a `format` other than
-  // expected_format, or on a `version` newer than max_version.
+  // Parses `path` ("-" = stdin); InputError "<file>: line L column C: ..." on
+  // syntax errors, on nesting deeper than 256 levels, on a `format` other than
+  // expected_format, or on a `version` that is not a whole number in
+  // 1..max_version. The document's root must be an object.
   static JsonDocument read(const std::string& path, const std::string& expected_format, int max_version);
   static JsonDocument parse(const std::string& text, const std::string& source,
                             const std::string& expected_format, int max_version);
@@ -77,9 +78,11 @@ class JsonDocument {
 
 // Starts a document {"format": ..., "version": ...}.
 Json make_document(const std::string& format, int version);
-// Pretty-printed with two-space indent and a final newline; object keys keep
-// insertion order is NOT guaranteed by nlohmann::json (sorted), which is what
-// makes outputs byte-identical across runs.
+// Pretty-printed with two-space indent and a final newline. nlohmann::json
+// keeps object keys sorted (not in insertion order), and numbers are printed
+// in the shortest form that reads back exactly, so the same document always
+// gives the same bytes. Non-finite numbers become null; invalid UTF-8 in
+// strings is replaced by U+FFFD.
 std::string format_json(const Json& document);
 // format_json + write_file_atomically.
 void write_json(const std::string& path, const Json& document);

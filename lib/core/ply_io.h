@@ -1,9 +1,12 @@
 #pragma once
 // PLY reading and writing for oriented clouds and triangle meshes
-// (docs/formats.md). Readers accept ascii and binary_little_endian, refuse
-// everything else with an InputError naming the file and the line or element,
-// and never allocate more than the file could hold.
+// (docs/formats/cloud-ply.md, docs/formats/mesh.md). Readers accept ascii and
+// binary_little_endian, refuse everything else with an InputError
+// "<file>: <where>: <what>" (where: "header line N", "vertex 12 (line 20)",
+// "face 3 (byte offset 96)"), and never allocate more than the file could
+// hold: counts are checked against the file size before anything is reserved.
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,15 +18,20 @@ namespace tg {
 
 enum class PlyEncoding { ascii, binary_little_endian };
 
-// Reads an oriented cloud: vertex properties x y z (required), nx ny nz or
-// normal_x normal_y normal_z (optional), sensor, step (optional); others are
-// ignored. Any `face` element is ignored. path "-" reads stdin.
+// Reads an oriented cloud: vertex properties x y z (required, float or
+// double), nx ny nz or normal_x normal_y normal_z (optional, all three or
+// none), sensor (integer 0..5), step (integer 0..2^32-1) (optional); other
+// vertex properties and other elements (e.g. face) are read past and ignored.
+// A zero-vertex cloud is valid. path "-" reads stdin.
 OrientedCloud read_cloud_ply(const std::string& path);
 // Same, from bytes already in memory; `source` names them in messages.
 OrientedCloud parse_cloud_ply(const std::string& bytes, const std::string& source);
 
 // Writes x y z as float, nx ny nz when present, uchar sensor and uint step when
-// present. Atomic (see core/atomic_file.h); path "-" writes stdout.
+// present, after "comment touchgrasp <version>". Ascii floats are written in
+// the shortest form that reads back as the same float. Atomic (see
+// core/file_io.h); path "-" writes stdout. WorkError "<file>: cannot write
+// vertex N: ..." for a value a float cannot hold or a sensor beyond 5.
 void write_cloud_ply(const OrientedCloud& cloud, const std::string& path,
                      PlyEncoding encoding = PlyEncoding::binary_little_endian);
 std::string format_cloud_ply(const OrientedCloud& cloud, PlyEncoding encoding);
@@ -38,7 +46,15 @@ struct VertexColors {
   std::vector<std::array<unsigned char, 3>> rgb;  // one per vertex, or empty
 };
 
+// Reads a mesh: vertex x y z (float or double), face vertex_indices (or
+// vertex_index) as a list of any integer type; polygons are fanned into
+// triangles; other properties and elements are ignored. Unlike read_mesh
+// (core/mesh_io.h), a mesh without faces is accepted (e.g. the surface of a
+// cloud too sparse to triangulate).
 TriangleMesh parse_mesh_ply(const std::string& bytes, const std::string& source);
+TriangleMesh read_mesh_ply(const std::string& path);
+// vertex float x y z [uchar red green blue], face list uchar int
+// vertex_indices [float <name>...]. Atomic; "-" writes stdout.
 void write_mesh_ply(const TriangleMesh& mesh, const std::string& path,
                     PlyEncoding encoding = PlyEncoding::binary_little_endian,
                     const std::vector<FaceProperty>& face_properties = {},

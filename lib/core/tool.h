@@ -10,14 +10,22 @@
 //     std::string input, output;
 //     tool.add_input(input, "CLOUD", "oriented cloud (PLY)");
 //     tool.add_output(output);
-//     tool.app().add_option("--radius", options.radius, "...")->capture_default_str();
+//     tool.app().add_option("--radius", options.radius, "...");
 //     return tool.run(argc, argv, [&] { ...; return 0; });
 //   }
+//
+// Every option's default is captured when it is added (the variable's value
+// at that moment), shown by --help and recorded by resolved_options(), so set
+// the options struct to its defaults before adding options. A --params key
+// is applied like the command-line option of that name (validators included)
+// unless the option was given on the command line. A Tool is neither copied
+// nor moved (its CLI11 configuration refers to it).
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/json_io.h"
 
@@ -26,6 +34,8 @@ namespace tg {
 class Tool {
  public:
   Tool(std::string name, std::string description);
+  Tool(const Tool&) = delete;
+  Tool& operator=(const Tool&) = delete;
 
   CLI::App& app() { return app_; }
   const std::string& name() const { return name_; }
@@ -37,19 +47,25 @@ class Tool {
   // --seed (default 1).
   CLI::Option* add_seed(std::uint64_t& seed);
 
-  // Parses argv, then calls work(). Maps ParseError/--help/--version, InputError,
-  // WorkError and other exceptions onto exit status and one stderr line
-  // "<tool>: error: <message>".
+  // Parses argv, then calls work() and returns its result. --help and
+  // --version print to stdout and return 0. Failures print one stderr line
+  // "<tool>: error: <message>" and return 2 (CLI11 parse errors, InputError),
+  // 1 (WorkError) or 1 with "internal error: ..." (any other std::exception).
   int run(int argc, char** argv, const std::function<int()>& work);
 
   // Every option that has a long name and a value (given or default) as JSON
-  // (numbers as numbers, flags as booleans), to record in outputs how a
-  // result was made. Inputs, output and --params are left out.
+  // (numbers as numbers, flags as booleans, options with several values as
+  // arrays), keyed by the long name without dashes, to record in outputs how
+  // a result was made. Inputs, output, --params, --help and --version are
+  // left out. Call it inside work(), after parsing.
   Json resolved_options() const;
 
  private:
   std::string name_;
   CLI::App app_;
+  // Options that are not parameters of the work: left out of
+  // resolved_options() and refused as keys of a --params file.
+  std::vector<const CLI::Option*> not_parameters_;
 };
 
 // True when stderr is a terminal: long work shows progress only then.

@@ -38,6 +38,12 @@ struct FingerJoints {
   std::vector<double> closed_angles;  // radians, one per joint
 };
 
+// A named joint angle (radians), e.g. one entry of the initial configuration.
+struct JointAngle {
+  std::string joint;
+  double angle = 0.0;
+};
+
 // Parameters of the four geometric filters (Sec. IV-B.2), SI units.
 struct GraspFilterParameters {
   double phi_max = 0.35;   // parallelism: largest accepted angle between face normals (rad)
@@ -62,6 +68,9 @@ struct HandProfile {
   std::vector<SensorArea> sensors;
   std::vector<ControlPoint> control_points;
   std::vector<FingerJoints> fingers;
+  // The robot's initial configuration (Sec. IV-A: exploration starts there,
+  // a large reconfiguration returns there); joints not named start at 0.
+  std::vector<JointAngle> initial_configuration;
   GraspFilterParameters filters;
   GraspGeometryParameters geometry;
 

@@ -1,0 +1,396 @@
+#include "core/mesh_io.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <optional>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/ply_io.h"
+
+// Binary STL values are copied with memcpy: little-endian on a little-endian host.
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the binary STL code assumes a little-endian host");
+
+namespace tg {
+
+namespace {
+
+// ---------------------------------------------------------------- lines
+
+// Walks a text file line by line, splitting each line into words; '#'
+// starts a comment when `comments` is set. Lines count from 1.
+class LineReader {
+ public:
+  LineReader(const std::string& text, bool comments) : text_(text), comments_(comments) {}
+
+  // The next line with at least one word; false at the end of the text.
+  bool next(std::vector<std::string_view>& words) {
+    while (position_ < text_.size()) {
+      std::size_t end = text_.find('\n', position_);
+      if (end == std::string::npos) end = text_.size();
+      std::string_view line(text_.data() + position_, end - position_);
+      position_ = end + 1;
+      ++line_;
+      if (comments_) {
+        const std::size_t hash = line.find('#');
+        if (hash != std::string_view::npos) line = line.substr(0, hash);
+      }
+      split(line, words);
+      if (!words.empty()) return true;
+    }
+    return false;
+  }
+
+  int line() const { return line_; }
+  std::size_t remaining_bytes() const { return position_ < text_.size() ? text_.size() - position_ : 0; }
+
+ private:
+  static void split(std::string_view line, std::vector<std::string_view>& words) {
+    words.clear();
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      const std::size_t start = i;
+      while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      if (i > start) words.push_back(line.substr(start, i - start));
+    }
+  }
+
+  const std::string& text_;
+  bool comments_;
+  std::size_t position_ = 0;
+  int line_ = 0;
+};
+
+std::optional<double> parse_double(std::string_view word) {
+  if (!word.empty() && word[0] == '+') word.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (error != std::errc() || end != word.data() + word.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<long long> parse_integer(std::string_view word) {
+  if (!word.empty() && word[0] == '+') word.remove_prefix(1);
+  long long value = 0;
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (error != std::errc() || end != word.data() + word.size()) return std::nullopt;
+  return value;
+}
+
+void require_triangles(const TriangleMesh& mesh, const std::string& source) {
+  if (mesh.triangles.empty()) throw InputError(source + ": empty mesh (no faces)");
+}
+
+// ---------------------------------------------------------------- OFF
+
+// "OFF", "COFF", "NOFF", "CNOFF", "STOFF", ...: the optional prefixes say
+// that vertex lines carry extra values (colour, normal, texture), which are
+// ignored. "4OFF" and "nOFF" (other dimensions) are not 3D meshes.
+bool is_off_keyword(std::string_view word) {
+  if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") return false;
+  const std::string_view prefix = word.substr(0, word.size() - 3);
+  return prefix.find_first_not_of("STCN") == std::string_view::npos;
+}
+
+TriangleMesh parse_off(const std::string& text, const std::string& source) {
+  LineReader lines(text, true);
+  std::vector<std::string_view> words;
+  const auto fail = [&](const std::string& what) {
+    throw InputError(source + ": line " + std::to_string(lines.line()) + ": " + what);
+  };
+  if (!lines.next(words) || !is_off_keyword(words[0])) {
+    throw InputError(source + ": line " + std::to_string(std::max(lines.line(), 1)) +
+                     ": expected the keyword OFF (not an OFF file)");
+  }
+  // Counts on the keyword line ("OFF 8 6 0") or on the next line.
+  std::vector<std::string_view> counts(words.begin() + 1, words.end());
+  if (counts.size() == 1 && counts[0] == "BINARY") fail("binary OFF is not supported (expected ascii OFF)");
+  if (counts.empty()) {
+    if (!lines.next(words)) fail("unexpected end of file (expected the counts line \"vertices faces edges\")");
+    counts = words;
+  }
+  if (counts.size() < 2 || counts.size() > 3) fail("expected the counts \"vertices faces [edges]\"");
+  const auto vertex_count = parse_integer(counts[0]);
+  const auto face_count = parse_integer(counts[1]);
+  if (!vertex_count || *vertex_count < 0 || !face_count || *face_count < 0 ||
+      (counts.size() == 3 && (!parse_integer(counts[2]) || *parse_integer(counts[2]) < 0))) {
+    fail("expected non-negative whole numbers \"vertices faces [edges]\"");
+  }
+  // Every vertex and face takes a line of at least two bytes: refuse counts
+  // the rest of the file cannot hold, and reserve no more than the shortest
+  // valid vertex line ("0 0 0\n", 6 bytes) allows.
+  const std::uint64_t remaining = lines.remaining_bytes() + 1;
+  const auto vertices = static_cast<std::uint64_t>(*vertex_count);
+  const auto faces = static_cast<std::uint64_t>(*face_count);
+  if (vertices > remaining / 2 || faces > remaining / 2 || (vertices + faces) * 2 > remaining) {
+    fail("the counts " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+         " faces cannot fit in the remaining " + std::to_string(remaining - 1) + " bytes (truncated file or wrong counts)");
+  }
+  if (*vertex_count > INT_MAX) fail("too many vertices");
+
+  TriangleMesh mesh;
+  mesh.vertices.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(vertices, remaining / 6)));
+  for (long long i = 0; i < *vertex_count; ++i) {
+    if (!lines.next(words)) {
+      fail("unexpected end of file at vertex " + std::to_string(i) + " (the counts announce " +
+           std::to_string(*vertex_count) + " vertices)");
+    }
+    if (words.size() < 3) fail("vertex " + std::to_string(i) + ": expected x y z");
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) {
+      const auto value = parse_double(words[k]);
+      if (!value) fail("vertex " + std::to_string(i) + ": \"" + std::string(words[k]) + "\" is not a number");
+      v[k] = *value;
+    }
+    if (!v.allFinite()) fail("vertex " + std::to_string(i) + ": non-finite coordinate");
+    mesh.vertices.push_back(v);
+  }
+  for (long long f = 0; f < *face_count; ++f) {
+    if (!lines.next(words)) {
+      fail("unexpected end of file at face " + std::to_string(f) + " (the counts announce " +
+           std::to_string(*face_count) + " faces)");
+    }
+    const auto corners = parse_integer(words[0]);
+    if (!corners || *corners < 3) {
+      fail("face " + std::to_string(f) + ": expected a corner count of at least 3, found \"" + std::string(words[0]) +
+           "\"");
+    }
+    if (static_cast<long long>(words.size()) - 1 < *corners) {
+      fail("face " + std::to_string(f) + ": expected " + std::to_string(*corners) + " vertex indices, found " +
+           std::to_string(words.size() - 1));
+    }
+    // Values after the indices (a face colour) are ignored.
+    std::vector<int> indices;
+    for (long long k = 0; k < *corners; ++k) {
+      const auto index = parse_integer(words[1 + k]);
+      if (!index) fail("face " + std::to_string(f) + ": \"" + std::string(words[1 + k]) + "\" is not a vertex index");
+      if (*index < 0 || *index >= *vertex_count) {
+        fail("face " + std::to_string(f) + ": vertex index " + std::to_string(*index) + " out of range (the mesh has " +
+             std::to_string(*vertex_count) + " vertices)");
+      }
+      indices.push_back(static_cast<int>(*index));
+    }
+    for (std::size_t k = 1; k + 1 < indices.size(); ++k) mesh.triangles.push_back({indices[0], indices[k], indices[k + 1]});
+  }
+  if (lines.next(words)) {
+    fail("content after the last face (the counts announce " + std::to_string(*vertex_count) + " vertices and " +
+         std::to_string(*face_count) + " faces)");
+  }
+  return mesh;
+}
+
+// ---------------------------------------------------------------- STL
+
+// Merges vertices with exactly equal coordinates (STL stores every triangle
+// corner separately); -0 and +0 are equal. Indices follow first appearance.
+class VertexMerger {
+ public:
+  explicit VertexMerger(TriangleMesh& mesh) : mesh_(mesh) {}
+  int index_of(const Eigen::Vector3d& v) {
+    const std::array<double, 3> key{v.x() + 0.0, v.y() + 0.0, v.z() + 0.0};
+    const auto [it, inserted] = indices_.emplace(key, static_cast<int>(mesh_.vertices.size()));
+    if (inserted) mesh_.vertices.push_back(v);
+    return it->second;
+  }
+
+ private:
+  TriangleMesh& mesh_;
+  std::map<std::array<double, 3>, int> indices_;
+};
+
+constexpr std::size_t kStlHeaderBytes = 84;
+constexpr std::size_t kStlTriangleBytes = 50;
+
+std::uint32_t stl_triangle_count(const std::string& bytes) {
+  std::uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  return count;
+}
+
+bool is_binary_stl_size(const std::string& bytes) {
+  return bytes.size() >= kStlHeaderBytes &&
+         bytes.size() == kStlHeaderBytes + kStlTriangleBytes * std::uint64_t(stl_triangle_count(bytes));
+}
+
+TriangleMesh parse_binary_stl(const std::string& bytes, const std::string& source) {
+  if (bytes.size() < kStlHeaderBytes) {
+    throw InputError(source + ": byte offset 0: " + std::to_string(bytes.size()) +
+                     " bytes are too short for a binary STL (80-byte header and a triangle count)");
+  }
+  const std::uint32_t count = stl_triangle_count(bytes);
+  const std::uint64_t expected = kStlHeaderBytes + kStlTriangleBytes * std::uint64_t(count);
+  if (bytes.size() != expected) {
+    throw InputError(source + ": byte offset 80: the header announces " + std::to_string(count) +
+                     " triangles, which need " + std::to_string(expected) + " bytes, but the file has " +
+                     std::to_string(bytes.size()) + " (truncated, or not a binary STL)");
+  }
+  TriangleMesh mesh;
+  mesh.triangles.reserve(count);
+  VertexMerger merger(mesh);
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const std::size_t record = kStlHeaderBytes + kStlTriangleBytes * std::size_t(t);
+    float values[12];  // the facet normal (ignored: we use the winding), then three corners
+    std::memcpy(values, bytes.data() + record, sizeof values);
+    std::array<int, 3> triangle{};
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d corner(values[3 + 3 * c], values[4 + 3 * c], values[5 + 3 * c]);
+      if (!corner.allFinite()) {
+        throw InputError(source + ": triangle " + std::to_string(t) + " (byte offset " + std::to_string(record) +
+                         "): non-finite coordinate");
+      }
+      triangle[c] = merger.index_of(corner);
+    }
+    mesh.triangles.push_back(triangle);
+  }
+  return mesh;
+}
+
+// solid <name> / facet normal nx ny nz / outer loop / vertex x y z (3 or
+// more) / endloop / endfacet / ... / endsolid <name>; several solids in one
+// file are merged. Keywords are case-insensitive.
+TriangleMesh parse_ascii_stl(const std::string& text, const std::string& source) {
+  LineReader lines(text, false);
+  std::vector<std::string_view> words;
+  const auto fail = [&](const std::string& what) {
+    throw InputError(source + ": line " + std::to_string(lines.line()) + ": " + what);
+  };
+  const auto is = [](std::string_view word, const char* keyword) {
+    const std::size_t n = std::strlen(keyword);
+    if (word.size() != n) return false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::tolower(static_cast<unsigned char>(word[i])) != keyword[i]) return false;
+    }
+    return true;
+  };
+  const auto expect_line = [&](const char* first, const char* second, const char* what) {
+    if (!lines.next(words)) fail(std::string("unexpected end of file (expected \"") + what + "\")");
+    if (!is(words[0], first) || (second && (words.size() < 2 || !is(words[1], second)))) {
+      fail(std::string("expected \"") + what + "\", found \"" + std::string(words[0]) + "\"");
+    }
+  };
+
+  TriangleMesh mesh;
+  VertexMerger merger(mesh);
+  std::vector<int> corners;
+  bool any_solid = false;
+  while (lines.next(words)) {
+    if (!is(words[0], "solid")) fail("expected \"solid\", found \"" + std::string(words[0]) + "\"");
+    any_solid = true;
+    for (;;) {
+      if (!lines.next(words)) fail("unexpected end of file (expected \"facet normal\" or \"endsolid\")");
+      if (is(words[0], "endsolid")) break;
+      if (!is(words[0], "facet") || words.size() != 5 || !is(words[1], "normal")) {
+        fail("expected \"facet normal nx ny nz\" or \"endsolid\", found \"" + std::string(words[0]) + "\"");
+      }
+      // The facet normal is not used (the winding defines the orientation),
+      // but it must be numbers; exporters write nan for degenerate facets.
+      for (int k = 2; k < 5; ++k) {
+        if (!parse_double(words[k])) fail("\"" + std::string(words[k]) + "\" is not a number");
+      }
+      const int facet_line = lines.line();
+      expect_line("outer", "loop", "outer loop");
+      corners.clear();
+      for (;;) {
+        if (!lines.next(words)) fail("unexpected end of file (expected \"vertex x y z\" or \"endloop\")");
+        if (is(words[0], "endloop")) break;
+        if (!is(words[0], "vertex") || words.size() != 4) fail("expected \"vertex x y z\" or \"endloop\"");
+        Eigen::Vector3d v;
+        for (int k = 0; k < 3; ++k) {
+          const auto value = parse_double(words[1 + k]);
+          if (!value) fail("\"" + std::string(words[1 + k]) + "\" is not a number");
+          v[k] = *value;
+        }
+        if (!v.allFinite()) fail("non-finite coordinate");
+        corners.push_back(merger.index_of(v));
+      }
+      if (corners.size() < 3) {
+        throw InputError(source + ": line " + std::to_string(facet_line) + ": facet with " +
+                         std::to_string(corners.size()) + " vertices (at least 3 needed)");
+      }
+      expect_line("endfacet", nullptr, "endfacet");
+      for (std::size_t k = 1; k + 1 < corners.size(); ++k) mesh.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+    }
+  }
+  if (!any_solid) throw InputError(source + ": line 1: expected \"solid\" (empty ascii STL)");
+  return mesh;
+}
+
+// ---------------------------------------------------------------- dispatch
+
+enum class MeshFormat { ply, off, ascii_stl, binary_stl, unknown };
+
+std::string lower_extension(const std::string& source) {
+  const std::size_t dot = source.find_last_of('.');
+  const std::size_t slash = source.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string extension = source.substr(dot + 1);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+MeshFormat detect_format(const std::string& bytes, const std::string& source) {
+  if (bytes.compare(0, 4, "ply\n") == 0 || bytes.compare(0, 5, "ply\r\n") == 0) return MeshFormat::ply;
+  // Binary STL headers may begin with "solid" too: the exact size decides.
+  if (is_binary_stl_size(bytes)) return MeshFormat::binary_stl;
+  std::size_t first = 0;
+  for (;;) {
+    while (first < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[first]))) ++first;
+    if (first < bytes.size() && bytes[first] == '#') {
+      first = bytes.find('\n', first);
+      if (first == std::string::npos) first = bytes.size();
+      continue;
+    }
+    break;
+  }
+  std::size_t end = first;
+  while (end < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[end]))) ++end;
+  const std::string_view word(bytes.data() + first, end - first);
+  if (is_off_keyword(word)) return MeshFormat::off;
+  if (word.size() == 5) {
+    std::string lower(word);
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower == "solid") return MeshFormat::ascii_stl;
+  }
+  const std::string extension = lower_extension(source);
+  if (extension == "ply") return MeshFormat::ply;
+  if (extension == "off") return MeshFormat::off;
+  if (extension == "stl") return MeshFormat::binary_stl;  // its parser explains the size mismatch
+  return MeshFormat::unknown;
+}
+
+}  // namespace
+
+TriangleMesh parse_mesh(const std::string& bytes, const std::string& source) {
+  TriangleMesh mesh;
+  switch (detect_format(bytes, source)) {
+    case MeshFormat::ply:
+      mesh = parse_mesh_ply(bytes, source);
+      break;
+    case MeshFormat::off:
+      mesh = parse_off(bytes, source);
+      break;
+    case MeshFormat::ascii_stl:
+      mesh = parse_ascii_stl(bytes, source);
+      break;
+    case MeshFormat::binary_stl:
+      mesh = parse_binary_stl(bytes, source);
+      break;
+    case MeshFormat::unknown:
+      throw InputError(source + ": unknown mesh format (expected OFF, PLY or STL, by content or extension)");
+  }
+  require_triangles(mesh, source);
+  return mesh;
+}
+
+TriangleMesh read_mesh(const std::string& path) {
+  return parse_mesh(read_file(path), path == "-" ? std::string("<stdin>") : path);
+}
+
+}  // namespace tg

@@ -1,0 +1,336 @@
+// Region growing of planar faces (faces/faces.h). PCL provides the kd-tree;
+// the growing is ours because PCL's RegionGrowing compares a candidate only
+// with its neighbour, which lets a region wrap around a cylinder.
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.h"
+#include "faces/faces.h"
+#include "geometry/pca.h"
+#include "geometry/polygon.h"
+
+namespace tg {
+namespace {
+
+// Neighbour lists of all points in one array (compressed rows).
+struct Neighbourhoods {
+  std::vector<std::size_t> begin;  // size n + 1
+  std::vector<int> indices;
+  std::size_t count(std::size_t i) const { return begin[i + 1] - begin[i]; }
+  const int* of(std::size_t i) const { return indices.data() + begin[i]; }
+};
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<Eigen::Vector3d>& positions) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->resize(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    (*cloud)[i] = pcl::PointXYZ(static_cast<float>(positions[i].x()), static_cast<float>(positions[i].y()),
+                                static_cast<float>(positions[i].z()));
+  }
+  return cloud;
+}
+
+// For every point: its k nearest points, itself included, by increasing
+// distance (PCL's KdTreeFLANN sorts them), or all points within radius when
+// radius > 0.
+Neighbourhoods search_neighbours(const pcl::KdTreeFLANN<pcl::PointXYZ>& tree,
+                                 const pcl::PointCloud<pcl::PointXYZ>& cloud, int k, double radius) {
+  Neighbourhoods result;
+  result.begin.reserve(cloud.size() + 1);
+  result.begin.push_back(0);
+  result.indices.reserve(cloud.size() * static_cast<std::size_t>(k));
+  pcl::Indices found;
+  std::vector<float> distances;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (radius > 0.0) {
+      tree.radiusSearch(cloud[i], radius, found, distances);
+    } else {
+      tree.nearestKSearch(cloud[i], k, found, distances);
+    }
+    for (const auto j : found) result.indices.push_back(static_cast<int>(j));
+    result.begin.push_back(result.indices.size());
+  }
+  return result;
+}
+
+// The first `limit` entries of every list (all when limit is 0), without the
+// point itself: the neighbours region growing looks at.
+Neighbourhoods without_self(const Neighbourhoods& lists, std::size_t limit) {
+  Neighbourhoods result;
+  const std::size_t n = lists.begin.size() - 1;
+  result.begin.reserve(n + 1);
+  result.begin.push_back(0);
+  result.indices.reserve(lists.indices.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t count = limit > 0 ? std::min(limit, lists.count(i)) : lists.count(i);
+    const int* list = lists.of(i);
+    for (std::size_t k = 0; k < count; ++k) {
+      if (static_cast<std::size_t>(list[k]) != i) result.indices.push_back(list[k]);
+    }
+    result.begin.push_back(result.indices.size());
+  }
+  return result;
+}
+
+// Plane fit of the first k entries of each list (the point included),
+// oriented away from the centroid of all points.
+std::vector<Eigen::Vector3d> normals_from_lists(const std::vector<Eigen::Vector3d>& positions,
+                                                const Neighbourhoods& lists, std::size_t k) {
+  const PrincipalAxes axes = principal_axes(positions);
+  std::vector<Eigen::Vector3d> normals(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    Eigen::Vector3d outward = positions[i] - axes.centroid;
+    if (!(outward.norm() > 0.0)) outward = Eigen::Vector3d::UnitZ();
+    const std::size_t count = std::min(k, lists.count(i));
+    const int* list = lists.of(i);
+    if (count < 3) {
+      normals[i] = outward.normalized();
+      continue;
+    }
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t j = 0; j < count; ++j) mean += positions[static_cast<std::size_t>(list[j])];
+    mean /= static_cast<double>(count);
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (std::size_t j = 0; j < count; ++j) {
+      const Eigen::Vector3d d = positions[static_cast<std::size_t>(list[j])] - mean;
+      covariance.noalias() += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(covariance);
+    Eigen::Vector3d n = solver.eigenvectors().col(0);
+    if (!n.allFinite() || !(n.norm() > 0.0)) n = outward;
+    n.normalize();
+    if (n.dot(outward) < 0.0) n = -n;
+    normals[i] = n;
+  }
+  return normals;
+}
+
+double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+}
+
+// The fitted normal of a member set (faces.h, "Per face").
+struct FaceFit {
+  Eigen::Vector3d centroid;
+  Eigen::Vector3d normal;
+  const char* method;
+  double rms_residual;
+};
+
+FaceFit fit_face(const std::vector<Eigen::Vector3d>& positions, const std::vector<Eigen::Vector3d>& normals,
+                 const std::vector<int>& members, const FaceExtractionOptions& options) {
+  Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero();
+  for (int m : members) normal_sum += normals[static_cast<std::size_t>(m)];
+  const Eigen::Vector3d mean_normal = normal_sum.normalized();
+  const PlaneFit plane = fit_plane(positions, members, mean_normal, options.max_plane_distance);
+  FaceFit fit{plane.centroid, plane.normal, "plane_fit", 0.0};
+  if (plane.degenerate || angle_between(plane.normal, mean_normal) > options.angle_threshold) {
+    fit.normal = mean_normal;
+    fit.method = "mean_normal";
+  }
+  double squared = 0.0;
+  for (int m : members) {
+    const double d = (positions[static_cast<std::size_t>(m)] - fit.centroid).dot(fit.normal);
+    squared += d * d;
+  }
+  fit.rms_residual = std::sqrt(squared / static_cast<double>(members.size()));
+  return fit;
+}
+
+}  // namespace
+
+void FaceExtractionOptions::check() const {
+  if (neighbours < 2) throw InputError("option neighbours: must be at least 2 (the point itself and one more)");
+  if (!(radius >= 0.0) || !std::isfinite(radius)) throw InputError("option radius: must be >= 0 (m)");
+  if (!(angle_threshold > 0.0 && angle_threshold < 3.14159265358979)) {
+    throw InputError("option angle-threshold: must be an angle in (0, pi) radians");
+  }
+  if (min_points < 1) throw InputError("option min-points: must be at least 1");
+  if (!(max_plane_distance > 0.0) || !std::isfinite(max_plane_distance)) {
+    throw InputError("option max-plane-distance: must be > 0 (m)");
+  }
+  if (normal_neighbours < 3) throw InputError("option normal-neighbours: must be at least 3");
+}
+
+Json FaceExtractionOptions::to_json() const {
+  return Json{{"neighbours", neighbours},
+              {"radius", radius},
+              {"angle_threshold", angle_threshold},
+              {"min_points", min_points},
+              {"max_plane_distance", max_plane_distance},
+              {"estimate_normals", estimate_normals},
+              {"normal_neighbours", normal_neighbours}};
+}
+
+std::vector<Eigen::Vector3d> estimate_normals(const std::vector<Eigen::Vector3d>& positions, int k) {
+  if (positions.empty()) return {};
+  const auto cloud = to_pcl(positions);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud);
+  return normals_from_lists(positions, search_neighbours(tree, *cloud, k, 0.0), static_cast<std::size_t>(k));
+}
+
+FaceSet extract_faces(const OrientedCloud& cloud, const FaceExtractionOptions& options) {
+  options.check();
+  if (!cloud.consistent()) throw InputError("the cloud's properties do not have one entry per point");
+  if (!cloud.has_normals() && !options.estimate_normals && !cloud.empty()) {
+    throw InputError("the cloud has no normals (use --estimate-normals to estimate them from the geometry)");
+  }
+  FaceSet result;
+  result.point_count = cloud.size();
+  result.normals = options.estimate_normals ? "estimated" : "given";
+  result.options = options.to_json();
+
+  // Only points with a finite position (and a usable normal, when given)
+  // take part; `original` maps back to the cloud's indices.
+  std::vector<int> original;
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3d> normals;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.positions[i].allFinite()) continue;
+    if (!options.estimate_normals) {
+      const Eigen::Vector3d& n = cloud.normals[i];
+      if (!n.allFinite() || !(n.norm() > 1e-12)) continue;
+      normals.push_back(n.normalized());
+    }
+    original.push_back(static_cast<int>(i));
+    positions.push_back(cloud.positions[i]);
+  }
+  const PrincipalAxes axes = principal_axes(positions);
+  result.cloud_centroid = axes.centroid;
+  result.principal_component = axes.first();
+  result.principal_variances = axes.variances;
+  result.unassigned_count = cloud.size();
+  const std::size_t n = positions.size();
+  if (n == 0) return result;
+
+  const auto pcl_cloud = to_pcl(positions);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(pcl_cloud);
+  // One k-nearest search serves both the normal estimation and the growing
+  // (the shorter lists are prefixes of the longer).
+  const bool shared_search = options.estimate_normals && options.radius == 0.0;
+  const auto normal_k = static_cast<std::size_t>(options.normal_neighbours);
+  const auto growth_k = static_cast<std::size_t>(options.neighbours);
+  const Neighbourhoods found =
+      search_neighbours(tree, *pcl_cloud, shared_search ? std::max(options.neighbours, options.normal_neighbours)
+                                                        : options.neighbours,
+                        options.radius);
+  if (options.estimate_normals) {
+    normals = shared_search ? normals_from_lists(positions, found, normal_k)
+                            : normals_from_lists(positions, search_neighbours(tree, *pcl_cloud, options.normal_neighbours, 0.0),
+                                                 normal_k);
+  }
+  const Neighbourhoods neighbourhoods = without_self(found, options.radius > 0.0 ? 0 : growth_k);
+
+  // Seeds: increasing normal spread over the neighbourhood, ties by index.
+  std::vector<double> spread(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t count = neighbourhoods.count(i);
+    if (count == 0) continue;
+    double sum = 0.0;
+    const int* neighbours = neighbourhoods.of(i);
+    for (std::size_t k = 0; k < count; ++k) sum += 1.0 - normals[i].dot(normals[static_cast<std::size_t>(neighbours[k])]);
+    spread[i] = sum / static_cast<double>(count);
+  }
+  std::vector<int> seeds(n);
+  std::iota(seeds.begin(), seeds.end(), 0);
+  std::stable_sort(seeds.begin(), seeds.end(), [&](int a, int b) { return spread[static_cast<std::size_t>(a)] < spread[static_cast<std::size_t>(b)]; });
+
+  const double cos_threshold = std::cos(options.angle_threshold);
+  constexpr int kUnassigned = -1;
+  constexpr int kGrowing = -2;
+  std::vector<int> owner(n, kUnassigned);  // face id, or one of the two marks
+  std::vector<char> tried(n, 0);
+  std::vector<int> members;
+  std::vector<int> queue;
+  int next_id = 0;
+
+  for (const int seed : seeds) {
+    const auto s = static_cast<std::size_t>(seed);
+    if (owner[s] != kUnassigned || tried[s]) continue;
+    tried[s] = 1;
+    members.assign(1, seed);
+    owner[s] = kGrowing;
+    Eigen::Vector3d normal_sum = normals[s];
+    Eigen::Vector3d position_sum = positions[s];
+    queue.assign(1, seed);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const auto p = static_cast<std::size_t>(queue[head]);
+      const int* neighbours = neighbourhoods.of(p);
+      for (std::size_t k = 0, count = neighbourhoods.count(p); k < count; ++k) {
+        const auto q = static_cast<std::size_t>(neighbours[k]);
+        if (owner[q] != kUnassigned) continue;
+        if (normals[q].dot(normals[p]) < cos_threshold) continue;
+        const Eigen::Vector3d region_normal = normal_sum.normalized();
+        if (normals[q].dot(region_normal) < cos_threshold) continue;
+        const Eigen::Vector3d centroid = position_sum / static_cast<double>(members.size());
+        if (std::abs((positions[q] - centroid).dot(region_normal)) > options.max_plane_distance) continue;
+        owner[q] = kGrowing;
+        members.push_back(static_cast<int>(q));
+        normal_sum += normals[q];
+        position_sum += positions[q];
+        queue.push_back(static_cast<int>(q));
+      }
+    }
+
+    // Refinement against the fitted plane, until no member is released.
+    FaceFit fit = fit_face(positions, normals, members, options);
+    for (;;) {
+      const std::size_t before = members.size();
+      members.erase(std::remove_if(members.begin(), members.end(),
+                                   [&](int m) {
+                                     const auto i = static_cast<std::size_t>(m);
+                                     const bool keep = normals[i].dot(fit.normal) >= cos_threshold &&
+                                                       std::abs((positions[i] - fit.centroid).dot(fit.normal)) <=
+                                                           options.max_plane_distance;
+                                     if (!keep) owner[i] = kUnassigned;
+                                     return !keep;
+                                   }),
+                    members.end());
+      if (members.size() == before || members.empty()) break;
+      fit = fit_face(positions, normals, members, options);
+    }
+    if (members.size() < static_cast<std::size_t>(options.min_points)) {
+      for (int m : members) owner[static_cast<std::size_t>(m)] = kUnassigned;
+      continue;
+    }
+
+    Face face;
+    face.id = next_id++;
+    for (int m : members) owner[static_cast<std::size_t>(m)] = face.id;
+    face.centroid = fit.centroid;
+    face.normal = fit.normal;
+    face.normal_method = fit.method;
+    face.rms_residual = fit.rms_residual;
+    const PlaneFrame frame = make_plane_frame(fit.centroid, fit.normal);
+    std::vector<Eigen::Vector2d> projected;
+    projected.reserve(members.size());
+    for (int m : members) {
+      const auto i = static_cast<std::size_t>(m);
+      projected.push_back(frame.to_plane(positions[i]));
+      face.max_normal_deviation = std::max(face.max_normal_deviation, angle_between(normals[i], fit.normal));
+    }
+    const Polygon2 hull = convex_hull(std::move(projected));
+    face.area = polygon_area(hull);
+    for (const Eigen::Vector2d& q : hull) face.boundary.push_back(frame.to_world(q));
+    std::sort(members.begin(), members.end());
+    face.members.reserve(members.size());
+    for (int m : members) face.members.push_back(original[static_cast<std::size_t>(m)]);
+    result.unassigned_count -= members.size();
+    result.faces.push_back(std::move(face));
+  }
+  std::stable_sort(result.faces.begin(), result.faces.end(), [](const Face& a, const Face& b) {
+    return a.area > b.area || (a.area == b.area && a.id < b.id);
+  });
+  return result;
+}
+
+}  // namespace tg

@@ -1,0 +1,53 @@
+#pragma once
+// Planar polygon helpers used by face extraction (boundary and area of a
+// face) and by the mutual-visibility filter (intersection of two projected
+// faces). Polygons are vertex lists in counter-clockwise order, without the
+// closing repetition of the first vertex.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace tg {
+
+using Polygon2 = std::vector<Eigen::Vector2d>;
+
+// An orthonormal frame of a plane: p_3d = origin + x * u + y * v, with
+// u x v = normal. The same normal always gives the same u and v.
+struct PlaneFrame {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d u = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d v = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+
+  // Orthogonal projection into the plane, in plane coordinates.
+  Eigen::Vector2d to_plane(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d d = p - origin;
+    return {d.dot(u), d.dot(v)};
+  }
+  Eigen::Vector3d to_world(const Eigen::Vector2d& q) const { return origin + q.x() * u + q.y() * v; }
+};
+
+// Frame of the plane through `origin` with unit normal `normal` (normalised
+// here; TG_DEMAND that it is not zero).
+PlaneFrame make_plane_frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& normal);
+
+// Convex hull (Andrew's monotone chain), counter-clockwise, collinear points
+// on the hull left out. Fewer than 3 distinct or all collinear points give a
+// hull of 1 or 2 vertices (area 0); no points give an empty polygon.
+Polygon2 convex_hull(std::vector<Eigen::Vector2d> points);
+
+// Signed area (shoelace): positive for counter-clockwise vertices.
+double signed_area(const Polygon2& polygon);
+double polygon_area(const Polygon2& polygon);
+
+// Intersection of two convex counter-clockwise polygons (Sutherland-Hodgman
+// clipping of `subject` by every edge of `clip`). Empty when they do not
+// overlap or when either has fewer than 3 vertices.
+Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip);
+
+// True when p lies inside or on the boundary of a convex counter-clockwise
+// polygon (within `tolerance` metres of an edge line). A polygon of fewer
+// than 3 vertices contains nothing.
+bool convex_contains(const Polygon2& polygon, const Eigen::Vector2d& p, double tolerance = 1e-12);
+
+}  // namespace tg

@@ -1,0 +1,3 @@
+touchgrasp_module(grasp
+  SOURCES grasp.cpp grasps_io.cpp
+  DEPENDS touchgrasp_faces touchgrasp_hand touchgrasp_geometry touchgrasp_core)

@@ -1,0 +1,3 @@
+touchgrasp_module(surface
+  SOURCES sampling.cpp mesh_distance.cpp mesh_topology.cpp deviation.cpp simplify.cpp
+  DEPENDS touchgrasp_core CGAL::CGAL)

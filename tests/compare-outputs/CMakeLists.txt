@@ -1,0 +1,31 @@
+include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
+
+touchgrasp_unit_test(compare-outputs_test SOURCES compare_test.cpp DEPENDS touchgrasp_compare_outputs)
+
+# The command line: exit 0 same, 1 different (stderr names what), 2 bad input.
+set(cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+function(compare_case name exit_code stderr_regex)
+  touchgrasp_exit_test(NAME compare-outputs.${name} EXIT_CODE ${exit_code} STDERR_MATCHES "${stderr_regex}"
+    COMMAND compare-outputs ${ARGN})
+endfunction()
+compare_case(cloud-same 0 "" ${cases}/cloud.ply ${cases}/cloud.ply)
+compare_case(cloud-shuffled 0 "" ${cases}/cloud.ply ${cases}/cloud_shuffled.ply)
+compare_case(cloud-shuffled-ordered 1 "point 0" ${cases}/cloud.ply ${cases}/cloud_shuffled.ply --ordered)
+compare_case(cloud-within-tolerance 0 "" ${cases}/cloud.ply ${cases}/cloud_within.ply)
+compare_case(cloud-within-tolerance-tightened 1 "point 0" ${cases}/cloud.ply ${cases}/cloud_within.ply
+  --tolerance-position 1e-7)
+compare_case(cloud-moved-point 1 "point 2: position" ${cases}/cloud.ply ${cases}/cloud_moved.ply)
+compare_case(cloud-turned-normal 1 "point 2: normal" ${cases}/cloud.ply ${cases}/cloud_turned.ply)
+compare_case(cloud-turned-normal-loosened 0 "" ${cases}/cloud.ply ${cases}/cloud_turned.ply --tolerance-normal 0.2)
+compare_case(cloud-missing-point 1 "point count: 4 vs 3" ${cases}/cloud.ply ${cases}/cloud_short.ply)
+compare_case(mesh-same 0 "" ${cases}/tetra.ply ${cases}/tetra.ply)
+compare_case(mesh-missing-face 1 "face count: 4 vs 3" ${cases}/tetra.ply ${cases}/tetra_missing_face.ply)
+compare_case(json-same 0 "" ${cases}/scores.json ${cases}/scores.json)
+compare_case(json-changed-score 1 "/grasps/0/score: 4.0512" ${cases}/scores.json ${cases}/scores_changed.json)
+compare_case(json-within-tolerance 0 "" ${cases}/scores.json ${cases}/scores_within.json)
+compare_case(json-missing-key 1 "/grasps/1/label: missing key" ${cases}/scores.json ${cases}/scores_missing_key.json)
+compare_case(json-timings-differ 1 "/timings/total_s" ${cases}/scores.json ${cases}/scores_timings.json)
+compare_case(json-timings-ignored 0 "" ${cases}/scores.json ${cases}/scores_timings.json --ignore /timings)
+compare_case(kind-mismatch 1 "kind: PLY cloud vs JSON" ${cases}/cloud.ply ${cases}/scores.json)
+compare_case(missing-actual 2 "no_such_file.ply" ${cases}/cloud.ply ${cases}/no_such_file.ply)
+compare_case(bad-tolerance 2 "tolerance-position" ${cases}/cloud.ply ${cases}/cloud.ply --tolerance-position -1)

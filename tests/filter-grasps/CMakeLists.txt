@@ -1,0 +1,29 @@
+touchgrasp_unit_test(filter_grasps_objects_test SOURCES test_objects.cpp
+  DEPENDS touchgrasp_grasp touchgrasp_faces touchgrasp_hand touchgrasp_surface touchgrasp_core)
+
+# Golden files of the tool on the golden faces of tests/extract-faces (clouds
+# sampled from data/objects); without --hand the FRH-4 profile is used.
+include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
+set(faces ${PROJECT_SOURCE_DIR}/tests/extract-faces/golden)
+set(hand ${PROJECT_SOURCE_DIR}/data/hands/frh4.json)
+set(compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9 --ignore /source_faces --ignore /hand_profile)
+foreach(case box box-noisy cylinder receiver)
+  touchgrasp_golden_test(NAME filter-grasps.${case}
+    COMMAND filter-grasps ${faces}/${case}.faces.json --hand ${hand} -o grasps.json
+    OUTPUT grasps.json GOLDEN golden/${case}.grasps.json COMPARE_ARGS ${compare})
+endforeach()
+# No valid pair (the box for a hand of 3 cm span) and no face at all:
+# valid, empty results, exit 0; the second without --hand (FRH-4 default).
+touchgrasp_golden_test(NAME filter-grasps.box-narrow-hand
+  COMMAND filter-grasps ${faces}/box.faces.json --hand ${CMAKE_CURRENT_SOURCE_DIR}/data/narrow-hand.json -o grasps.json
+  OUTPUT grasps.json GOLDEN golden/box-narrow-hand.grasps.json COMPARE_ARGS ${compare})
+touchgrasp_golden_test(NAME filter-grasps.empty-default-hand
+  COMMAND filter-grasps ${faces}/empty.faces.json -o grasps.json
+  OUTPUT grasps.json GOLDEN golden/empty.grasps.json COMPARE_ARGS ${compare})
+touchgrasp_determinism_test(NAME filter-grasps.deterministic
+  COMMAND filter-grasps ${faces}/receiver.faces.json -o grasps.json OUTPUT grasps.json)
+touchgrasp_exit_test(NAME filter-grasps.not-a-faces-document EXIT_CODE 2 NO_FILES_CREATED
+  COMMAND filter-grasps ${hand} -o grasps.json STDERR_MATCHES "frh4.json")
+touchgrasp_exit_test(NAME filter-grasps.missing-hand EXIT_CODE 2 NO_FILES_CREATED
+  COMMAND filter-grasps ${faces}/box.faces.json --hand ${CMAKE_CURRENT_SOURCE_DIR}/no-such-hand.json -o grasps.json
+  STDERR_MATCHES "no-such-hand.json")

@@ -1,0 +1,86 @@
+// Grasp affordances of clouds sampled from the bundled objects.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/mesh_io.h"
+#include "core/random.h"
+#include "faces/faces.h"
+#include "grasp/grasp.h"
+#include "hand/hand_profile.h"
+#include "surface/sampling.h"
+
+namespace tg {
+namespace {
+
+GraspSet grasps_of(const std::string& name, std::size_t count, std::uint64_t seed, double position_noise,
+                   double normal_noise_deg) {
+  const TriangleMesh mesh = read_mesh(std::string(TOUCHGRASP_SOURCE_DIR) + "/data/objects/" + name);
+  SurfaceSamplingOptions sampling;
+  sampling.count = count;
+  sampling.position_noise = position_noise;
+  sampling.normal_noise_deg = normal_noise_deg;
+  Random random(seed);
+  const OrientedCloud cloud = sample_surface(mesh, sampling, random, name).cloud;
+  const HandProfile hand = read_hand_profile(std::string(TOUCHGRASP_SOURCE_DIR) + "/data/hands/frh4.json");
+  return plan_grasps(extract_faces(cloud, FaceExtractionOptions{}), hand.filters, hand.geometry);
+}
+
+// Of the box's three opposing pairs (5, 7 and 15 cm apart) the FRH-4's
+// 10 cm span admits the first two.
+void expect_box_pairs(const GraspSet& grasps) {
+  ASSERT_EQ(grasps.face_count, 6u);
+  ASSERT_EQ(grasps.affordances.size(), 15u);
+  int opposing = 0;
+  for (const Affordance& a : grasps.affordances) {
+    if (a.filters.parallelism == 0.0) continue;  // adjacent faces are perpendicular
+    ++opposing;
+    EXPECT_GT(a.filters.face_size, 0.0);
+    EXPECT_GT(a.filters.mutual_visibility, 0.0);
+    const double d = a.filters.distance;
+    if (d < 0.10) {
+      EXPECT_TRUE(a.filters.valid) << "pair at " << d;
+      EXPECT_TRUE(a.grasp.has_value());
+      EXPECT_TRUE(std::abs(d - 0.05) < 0.002 || std::abs(d - 0.07) < 0.002) << d;
+    } else {
+      EXPECT_NEAR(d, 0.15, 0.002);
+      EXPECT_EQ(a.filters.face_distance, 0.0);
+      EXPECT_FALSE(a.filters.valid);
+    }
+  }
+  EXPECT_EQ(opposing, 3);
+  EXPECT_EQ(grasps.valid_count(), 2u);
+  EXPECT_TRUE(grasps.affordances[0].filters.valid);
+  EXPECT_TRUE(grasps.affordances[1].filters.valid);
+}
+
+TEST(ObjectGrasps, BoxPairsAsTheHandSpanDecides) { expect_box_pairs(grasps_of("box.off", 4000, 1, 0.0, 0.0)); }
+
+TEST(ObjectGrasps, NoisyBoxPairsAsTheHandSpanDecides) {
+  expect_box_pairs(grasps_of("box.off", 4000, 2, 0.001, 5.0));
+}
+
+TEST(ObjectGrasps, ReceiverHasSeveralValidAffordances) {
+  EXPECT_GE(grasps_of("receiver.off", 5000, 4, 0.0, 0.0).valid_count(), 3u);
+  EXPECT_GE(grasps_of("receiver.off", 5000, 6, 0.001, 5.0).valid_count(), 3u);
+}
+
+TEST(ObjectGrasps, SphereHasAtMostAFew) {
+  EXPECT_LE(grasps_of("sphere.off", 3000, 5, 0.0, 0.0).valid_count(), 3u);
+  EXPECT_LE(grasps_of("sphere.off", 3000, 7, 0.001, 5.0).valid_count(), 3u);
+}
+
+TEST(ObjectGrasps, GraspsLieBetweenTheirFacesAndApproachFromAboveOrLevel) {
+  const GraspSet grasps = grasps_of("receiver.off", 5000, 4, 0.0, 0.0);
+  for (const Affordance& a : grasps.affordances) {
+    if (!a.grasp) continue;
+    const Grasp& g = *a.grasp;
+    EXPECT_GE(g.tcp_target.z(), g.centre.z());
+    EXPECT_NEAR(g.approach.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(g.approach.dot(g.plane_normal), 0.0, 1e-9);
+    EXPECT_NEAR((g.tcp_target - g.centre).norm(), 0.09, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace tg

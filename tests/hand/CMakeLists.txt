@@ -1,0 +1,3 @@
+touchgrasp_unit_test(hand_test
+  SOURCES hand_profile_test.cpp
+  DEPENDS touchgrasp_hand)

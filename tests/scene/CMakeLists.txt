@@ -1,0 +1,3 @@
+touchgrasp_unit_test(scene_test
+  SOURCES scene_test.cpp
+  DEPENDS touchgrasp_scene)

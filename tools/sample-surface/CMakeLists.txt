@@ -1,0 +1,1 @@
+touchgrasp_tool(sample-surface SOURCES main.cpp DEPENDS touchgrasp_surface)

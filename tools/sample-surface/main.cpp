@@ -1,0 +1,44 @@
+// sample-surface MESH -o CLOUD.ply -n N [--seed S] [--position-noise SIGMA] [--normal-noise DEG] [--ascii]
+// Area-weighted random points on a mesh with its true outward normals, as an
+// oriented PLY cloud: a stand-in for an exploration's contacts with known
+// ground truth (lib/surface/sampling.h says exactly how noise is applied).
+
+#include "core/mesh_io.h"
+#include "core/ply_io.h"
+#include "core/random.h"
+#include "core/tool.h"
+#include "surface/sampling.h"
+
+int main(int argc, char** argv) {
+  tg::Tool tool("sample-surface",
+                "Area-weighted random points on a mesh (OFF/PLY/STL) with the true outward face normals, "
+                "written as an oriented PLY cloud.");
+  std::string mesh_path;
+  std::string cloud_path;
+  std::uint64_t seed = 1;
+  bool ascii = false;
+  tg::SurfaceSamplingOptions options;
+  tool.add_input(mesh_path, "MESH", "triangle mesh (OFF, PLY or STL)");
+  tool.add_output(cloud_path, "oriented cloud (PLY; '-' for stdout)");
+  tool.add_seed(seed);
+  CLI::App& app = tool.app();
+  app.add_option("-n,--count", options.count, "number of points")->capture_default_str();
+  app.add_option("--position-noise", options.position_noise,
+                 "standard deviation (m) of a Gaussian offset of each point along its true normal")
+      ->capture_default_str();
+  app.add_option("--normal-noise", options.normal_noise_deg,
+                 "standard deviation (degrees) of the normal tilt: rotated by |N(0, sigma^2)| about a random "
+                 "tangent axis")
+      ->capture_default_str();
+  app.add_flag("--ascii", ascii, "write ascii PLY instead of binary_little_endian");
+
+  return tool.run(argc, argv, [&] {
+    options.check();
+    const tg::TriangleMesh mesh = tg::read_mesh(mesh_path);
+    tg::Random random(seed);
+    const tg::SurfaceSamples samples = tg::sample_surface(mesh, options, random, mesh_path);
+    tg::write_cloud_ply(samples.cloud, cloud_path,
+                        ascii ? tg::PlyEncoding::ascii : tg::PlyEncoding::binary_little_endian);
+    return 0;
+  });
+}

@@ -1,0 +1,1 @@
+touchgrasp_tool(simplify-mesh SOURCES main.cpp DEPENDS touchgrasp_surface)

@@ -1,0 +1,1 @@
+touchgrasp_tool(triangulate SOURCES main.cpp DEPENDS touchgrasp_geometry touchgrasp_core)
