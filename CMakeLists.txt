@@ -18,6 +18,15 @@ option(TOUCHGRASP_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(TOUCHGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's ASan instrumentation gives false -Wmaybe-uninitialized inside <regex>.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
+if(TOUCHGRASP_FUZZ)
+  # Coverage feedback and sanitizers in every library the fuzz targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Third-party libraries, each through its own CMake config (Debian 12 packages,

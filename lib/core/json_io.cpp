@@ -67,6 +67,13 @@ Json parse_json_text(const std::string& text, const std::string& source) {
     // e.byte is the 1-based position of the last byte read.
     const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     throw InputError(source + ": " + line_column(text, offset) + ": invalid JSON: " + what);
+  } catch (const Json::exception& e) {
+    // Everything else nlohmann throws while parsing is still bad input, e.g.
+    // out_of_range.406 for a number beyond a double ("1e999").
+    std::string what = e.what();
+    const std::size_t bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    throw InputError(source + ": invalid JSON: " + what);
   }
 }
 

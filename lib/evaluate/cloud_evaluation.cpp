@@ -1,0 +1,254 @@
+#include "evaluate/cloud_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/random.h"
+#include "surface/mesh_distance.h"
+#include "surface/sampling.h"
+
+namespace tg {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kMinCoverageSamples = 1000;
+constexpr std::size_t kMaxCoverageSamples = 2000000;
+constexpr std::uint32_t kNeverCovered = std::numeric_limits<std::uint32_t>::max();
+
+void require_positive(double value, const char* name) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw InputError(std::string("option --") + name + ": must be a finite number > 0, got " + std::to_string(value));
+  }
+}
+
+// The contacts in uniform cells of edge R, each cell's points contiguous,
+// for "the earliest contact within R of this sample".
+class ContactCells {
+ public:
+  ContactCells(const std::vector<Eigen::Vector3d>& points, double cell_size)
+      : points_(points), inverse_cell_(1.0 / cell_size) {
+    for (std::size_t i = 0; i < points.size(); ++i) cells_[key(cell_of(points[i]))].push_back(i);
+  }
+
+  // Calls visit(i) for every contact within radius of p.
+  template <typename Visit>
+  void for_each_within(const Eigen::Vector3d& p, double radius, Visit&& visit) const {
+    const Eigen::Vector3i low = cell_of(p - Eigen::Vector3d::Constant(radius));
+    const Eigen::Vector3i high = cell_of(p + Eigen::Vector3d::Constant(radius));
+    const double r2 = radius * radius;
+    for (int x = low.x(); x <= high.x(); ++x) {
+      for (int y = low.y(); y <= high.y(); ++y) {
+        for (int z = low.z(); z <= high.z(); ++z) {
+          const auto found = cells_.find(key(Eigen::Vector3i(x, y, z)));
+          if (found == cells_.end()) continue;
+          for (const std::size_t i : found->second) {
+            if ((points_[i] - p).squaredNorm() <= r2) visit(i);
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  Eigen::Vector3i cell_of(const Eigen::Vector3d& p) const {
+    return (p * inverse_cell_).array().floor().cast<int>().matrix();
+  }
+  static std::uint64_t key(const Eigen::Vector3i& c) {
+    const auto pack = [](int v) { return static_cast<std::uint64_t>(v + (1 << 20)) & ((std::uint64_t(1) << 21) - 1); };
+    return pack(c.x()) | (pack(c.y()) << 21) | (pack(c.z()) << 42);
+  }
+
+  const std::vector<Eigen::Vector3d>& points_;
+  double inverse_cell_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
+
+// Nearest-rank statistics of a list of values.
+DistanceStatistics statistics_of(std::vector<double> values) {
+  DistanceStatistics s;
+  s.count = values.size();
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  s.mean = sum / static_cast<double>(values.size());
+  const auto rank = [&values](double q) {
+    const double r = std::ceil(q * static_cast<double>(values.size()));
+    const std::size_t index = static_cast<std::size_t>(std::max(1.0, r)) - 1;
+    return values[std::min(index, values.size() - 1)];
+  };
+  s.median = rank(0.5);
+  s.p90 = rank(0.9);
+  s.max = values.back();
+  return s;
+}
+
+Json statistics_to_json(const DistanceStatistics& s) {
+  Json j;
+  j["count"] = s.count;
+  if (s.count == 0) {
+    j["mean"] = nullptr;
+    j["median"] = nullptr;
+    j["p90"] = nullptr;
+    j["max"] = nullptr;
+  } else {
+    j["mean"] = s.mean;
+    j["median"] = s.median;
+    j["p90"] = s.p90;
+    j["max"] = s.max;
+  }
+  return j;
+}
+
+}  // namespace
+
+void CloudEvaluationOptions::check() const {
+  require_positive(coverage_radius, "radius");
+  require_positive(coverage_sample_spacing, "sample-spacing");
+  require_positive(accuracy_threshold, "accuracy-threshold");
+  if (curve_interval == 0) throw InputError("option --curve-interval: must be >= 1, got 0");
+}
+
+Json CloudEvaluationOptions::to_json() const {
+  Json j;
+  j["coverage_radius"] = coverage_radius;
+  j["coverage_sample_spacing"] = coverage_sample_spacing;
+  j["sample_seed"] = sample_seed;
+  j["accuracy_threshold"] = accuracy_threshold;
+  j["curve_interval"] = curve_interval;
+  return j;
+}
+
+TriangleMesh posed_object_mesh(const TriangleMesh& mesh_M, const SceneObject& object) {
+  TriangleMesh mesh_W = mesh_M;
+  const Eigen::Matrix3d R_WM = object.orientation.normalized().toRotationMatrix();
+  for (Eigen::Vector3d& v : mesh_W.vertices) v = R_WM * (object.scale * v) + object.position;
+  return mesh_W;
+}
+
+CloudEvaluation evaluate_cloud(const OrientedCloud& cloud, const TriangleMesh& mesh_W,
+                               const CloudEvaluationOptions& options) {
+  options.check();
+  TG_DEMAND(cloud.consistent());
+  CloudEvaluation result;
+  result.contacts = cloud.size();
+  result.mesh_area = surface_area(mesh_W);
+  if (!(result.mesh_area > 0.0)) throw InputError("mesh: has no surface area");
+
+  if (cloud.has_sensors()) {
+    result.contacts_per_sensor.assign(kSensorCount, 0);
+    for (const std::uint8_t s : cloud.sensors) {
+      if (s < kSensorCount) ++result.contacts_per_sensor[s];
+    }
+  }
+
+  // Accuracy and normal error through the closest mesh point of each contact.
+  const MeshDistance distance(mesh_W);
+  std::vector<double> distances;
+  std::vector<double> angles_deg;
+  distances.reserve(cloud.size());
+  std::size_t within = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const ClosestPoint c = distance.closest(cloud.positions[i]);
+    distances.push_back(c.distance);
+    if (c.distance <= options.accuracy_threshold) ++within;
+    if (cloud.has_normals()) {
+      const Eigen::Vector3d n = cloud.normals[i].normalized();
+      const double cosine = std::clamp(n.dot(c.normal), -1.0, 1.0);
+      angles_deg.push_back(std::acos(cosine) * 180.0 / kPi);
+    }
+  }
+  result.distance = statistics_of(distances);
+  result.within_threshold = cloud.empty() ? 0.0 : static_cast<double>(within) / static_cast<double>(cloud.size());
+  if (cloud.has_normals()) result.normal_error_deg = statistics_of(angles_deg);
+
+  // Coverage on area-weighted samples, each with the earliest step at which
+  // a contact within R of it was made.
+  const double wanted = result.mesh_area / (options.coverage_sample_spacing * options.coverage_sample_spacing);
+  SurfaceSamplingOptions sampling;
+  sampling.count = static_cast<std::size_t>(
+      std::clamp(std::round(wanted), static_cast<double>(kMinCoverageSamples), static_cast<double>(kMaxCoverageSamples)));
+  Random random(options.sample_seed);
+  const SurfaceSamples samples = sample_surface(mesh_W, sampling, random, "mesh");
+  result.coverage_samples = samples.cloud.size();
+
+  const ContactCells cells(cloud.positions, options.coverage_radius);
+  std::vector<std::uint32_t> earliest(samples.cloud.size(), kNeverCovered);
+  std::size_t covered = 0;
+  for (std::size_t s = 0; s < samples.cloud.size(); ++s) {
+    std::uint32_t first = kNeverCovered;
+    bool any = false;
+    cells.for_each_within(samples.cloud.positions[s], options.coverage_radius, [&](std::size_t i) {
+      any = true;
+      const std::uint32_t step = cloud.has_steps() ? cloud.steps[i] : 0;
+      first = std::min(first, step);
+    });
+    if (any) {
+      ++covered;
+      earliest[s] = first;
+    }
+  }
+  result.coverage = static_cast<double>(covered) / static_cast<double>(std::max<std::size_t>(1, samples.cloud.size()));
+
+  if (cloud.has_steps()) {
+    std::uint32_t last_step = 0;
+    for (const std::uint32_t step : cloud.steps) last_step = std::max(last_step, step);
+    const std::uint32_t interval = options.curve_interval;
+    const std::uint64_t end = (static_cast<std::uint64_t>(last_step) + interval - 1) / interval * interval;
+    std::vector<std::uint32_t> sorted = earliest;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::uint64_t step = 0; step <= end; step += interval) {
+      const auto upto = std::upper_bound(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(step));
+      const double share = static_cast<double>(upto - sorted.begin()) / static_cast<double>(sorted.size());
+      result.coverage_curve.emplace_back(static_cast<std::uint32_t>(step), share);
+    }
+  }
+  return result;
+}
+
+Json cloud_report_to_json(const CloudEvaluation& evaluation, const CloudEvaluationOptions& options,
+                          const std::string& cloud_path, const std::string& mesh_path,
+                          const std::optional<std::string>& scene_path) {
+  Json report = make_document("cloud-report", 1);
+  report["cloud"] = cloud_path;
+  report["mesh"] = mesh_path;
+  report["scene"] = scene_path ? Json(*scene_path) : Json(nullptr);
+  report["options"] = options.to_json();
+  report["contacts"] = evaluation.contacts;
+  if (!evaluation.contacts_per_sensor.empty()) {
+    Json per_sensor = Json::object();
+    for (int s = 0; s < kSensorCount; ++s) {
+      per_sensor[sensor_name(static_cast<Sensor>(s))] = evaluation.contacts_per_sensor[static_cast<std::size_t>(s)];
+    }
+    report["contacts_per_sensor"] = per_sensor;
+  } else {
+    report["contacts_per_sensor"] = nullptr;
+  }
+  report["mesh_area"] = evaluation.mesh_area;
+
+  Json coverage;
+  coverage["radius"] = options.coverage_radius;
+  coverage["value"] = evaluation.coverage;
+  coverage["samples"] = evaluation.coverage_samples;
+  coverage["method"] = "area_weighted_random_samples";
+  report["coverage"] = coverage;
+
+  Json accuracy = statistics_to_json(evaluation.distance);
+  accuracy["threshold"] = options.accuracy_threshold;
+  accuracy["within_threshold"] = evaluation.contacts == 0 ? Json(nullptr) : Json(evaluation.within_threshold);
+  report["accuracy"] = accuracy;
+
+  report["normal_error_deg"] =
+      evaluation.normal_error_deg ? statistics_to_json(*evaluation.normal_error_deg) : Json(nullptr);
+
+  Json curve = Json::array();
+  for (const auto& [step, share] : evaluation.coverage_curve) curve.push_back(Json::array({step, share}));
+  report["coverage_curve"] = curve;
+  return report;
+}
+
+}  // namespace tg

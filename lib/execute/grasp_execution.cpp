@@ -1,0 +1,605 @@
+#include "execute/grasp_execution.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "execute/hand_model.h"
+#include "explore/potential_field.h"
+
+namespace tg {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+const Sensor kOpposing[] = {Sensor::index, Sensor::middle, Sensor::ring, Sensor::pinkie};
+
+// Fingertip targets of the grasp; ring and pinkie only when the grasp uses them.
+std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets_of(const Grasp& grasp) {
+  std::vector<std::pair<Sensor, Eigen::Vector3d>> targets{
+      {Sensor::thumb, grasp.thumb}, {Sensor::index, grasp.index}, {Sensor::middle, grasp.middle}};
+  if (grasp.ring) targets.emplace_back(Sensor::ring, *grasp.ring);
+  if (grasp.pinkie) targets.emplace_back(Sensor::pinkie, *grasp.pinkie);
+  return targets;
+}
+
+// A sensor touched the object during the last control step.
+bool touching(const Simulation& sim, Sensor sensor) {
+  if (sim.in_contact(sensor)) return true;
+  for (const TactileContact& c : sim.contacts())
+    if (c.sensor == sensor) return true;
+  return false;
+}
+
+// How far a finger is closed: the mean over its joints of (q - open) / (closed - open), in [0, 1].
+double closure_of(const RobotModel& robot, const Eigen::VectorXd& q, Sensor finger) {
+  const RobotFinger& f = robot.finger(finger);
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t j = 0; j < f.dofs.size(); ++j) {
+    const double span = f.closed_angles[j] - f.open_angles[j];
+    if (std::abs(span) < 1e-9) continue;
+    sum += (q[f.dofs[j]] - f.open_angles[j]) / span;
+    ++n;
+  }
+  return n == 0 ? 0.0 : std::clamp(sum / n, 0.0, 1.0);
+}
+
+std::string sensor_list(const std::vector<Sensor>& sensors) {
+  std::string s;
+  for (Sensor sensor : sensors) s += (s.empty() ? "" : ", ") + std::string(sensor_name(sensor));
+  return s.empty() ? "none" : s;
+}
+
+// The attractive source of one RCP: a one-source field whose source is
+// moved (deleted and re-added) when the target moves.
+class AttractiveSource {
+ public:
+  explicit AttractiveSource(const PotentialFieldOptions& options) : field_(options) {}
+  Eigen::Vector3d force(const Eigen::Vector3d& target_W, const Eigen::Vector3d& p_W) {
+    if (id_ < 0 || !(field_.source(id_).p_W == target_W)) {
+      if (id_ >= 0) field_.remove(id_);
+      id_ = field_.add(SourceOrigin::estimate, target_W);
+    }
+    return field_.force(p_W, FieldQuery{});
+  }
+
+ private:
+  PotentialField field_;
+  int id_ = -1;
+};
+
+// Everything one simulated attempt needs, stepped one control step at a time.
+class Controller {
+ public:
+  Controller(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud, const Grasp& grasp,
+             const ExecutionOptions& options, Attempt& attempt)
+      : robot_(robot),
+        grasp_(grasp),
+        options_(options),
+        attempt_(attempt),
+        sim_(scene, robot, simulation_options(options)),
+        field_options_(field_options(options)),
+        repulsive_(field_options_) {
+    for (int r = 0; r < kRcpCount; ++r) attractive_.emplace_back(field_options_);
+    targets_ = finger_targets_of(grasp);
+    for (const auto& [finger, target] : targets_) attempt_.fingers_used.push_back(finger);
+    // Shared repulsive sources at the contacts, except in the target faces'
+    // planes (the paper deletes those so the fingers may reach the faces).
+    const Eigen::Vector3d n = grasp.plane_normal.normalized();
+    const Eigen::Vector3d finger_face = 0.5 * (grasp.index + grasp.middle);
+    for (const Eigen::Vector3d& p : cloud.positions) {
+      if (std::abs((p - grasp.thumb).dot(n)) < options.target_plane_tolerance) continue;
+      if (std::abs((p - finger_face).dot(n)) < options.target_plane_tolerance) continue;
+      repulsive_.add(SourceOrigin::contact, p);
+    }
+  }
+
+  // Runs the phases; fills attempt.success / reason.
+  void run(const std::vector<Eigen::Isometry3d>& path, const Eigen::Isometry3d& X_WH_goal) {
+    if (!approach(path, X_WH_goal)) return;
+    preshape(X_WH_goal);
+    if (!close()) return;
+    hold_and_lift();
+  }
+
+ private:
+  static SimulationOptions simulation_options(const ExecutionOptions& execution) {
+    SimulationOptions options;
+    options.object_mode = ObjectMode::fixture;
+    options.fingertip_max_force = execution.squeeze_force;
+    return options;
+  }
+  static PotentialFieldOptions field_options(const ExecutionOptions& options) {
+    PotentialFieldOptions f;
+    f.attractive_gain = options.control_gain;
+    f.attractive_softening = options.control_softening;
+    f.repulsive_cell_size = std::max(options.tcp_repulsive_range, options.fingertip_repulsive_range);
+    return f;
+  }
+
+  double dt() const { return sim_.control_period(); }
+  long steps_for(double seconds) const { return std::max(1L, static_cast<long>(std::ceil(seconds / dt() - 1e-9))); }
+
+  Eigen::Vector3d velocity(Rcp rcp, const Eigen::Vector3d& target_W, double range, double max_speed) {
+    const Eigen::Vector3d p = sim_.rcp_position_W(rcp);
+    Eigen::Vector3d force = attractive_[static_cast<int>(rcp)].force(target_W, p);
+    if (range > 0.0) force += repulsive_.force(p, FieldQuery{options_.repulsive_gain, range, false});
+    return bounded_velocity(force, max_speed, options_.saturation_force);
+  }
+
+  void open_unused(ControlCommand& command, bool all) {
+    for (int f = 0; f < kFingerCount; ++f) {
+      const Sensor finger = static_cast<Sensor>(f);
+      const bool used = std::find(attempt_.fingers_used.begin(), attempt_.fingers_used.end(), finger) !=
+                        attempt_.fingers_used.end();
+      if (all || !used) command.finger_joint_targets[f] = finger_targets(robot_, finger, 0.0);
+    }
+  }
+
+  void step(const ControlCommand& command) {
+    sim_.step_control(command);
+    if (options_.record_trajectory) {
+      const Eigen::Isometry3d X_WO = sim_.object_pose_W();
+      attempt_.trajectory.push_back(TrajectorySample{sim_.control_step_index(), sim_.time(), X_WO.translation(),
+                                                     Eigen::Quaterniond(X_WO.linear()),
+                                                     sim_.rcp_position_W(Rcp::tcp)});
+    }
+  }
+
+  void begin_phase(const std::string& name) { attempt_.phases.push_back(PhaseSpan{name, sim_.control_step_index() + 1, 0}); }
+  void end_phase() { attempt_.phases.back().last_step = sim_.control_step_index(); }
+
+  void fail(const std::string& reason, const std::string& detail) {
+    end_phase();
+    attempt_.success = false;
+    attempt_.reason = reason;
+    attempt_.detail = detail;
+  }
+
+  // The TCP follows an attractive source that moves along the path, fingers
+  // held open, the palm turned as the path says.
+  bool approach(const std::vector<Eigen::Isometry3d>& path, const Eigen::Isometry3d& X_WH_goal) {
+    begin_phase("approach");
+    const double w = options_.planner.rotation_weight;
+    const std::vector<Eigen::Isometry3d> poses = interpolate_path(path, 0.002, w);
+    std::size_t k = 0;
+    const long limit = steps_for(options_.approach_timeout);
+    for (long i = 0; i < limit; ++i) {
+      const Eigen::Vector3d p = sim_.rcp_position_W(Rcp::tcp);
+      double budget = options_.path_speed * dt();
+      while (k + 1 < poses.size() && (poses[k + 1].translation() - p).norm() < options_.path_lead) {
+        const double d = pose_distance(poses[k], poses[k + 1], w);
+        if (d > budget) break;
+        budget -= d;
+        ++k;
+      }
+      ControlCommand command;
+      command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] =
+          velocity(Rcp::tcp, poses[k].translation(), options_.tcp_repulsive_range, options_.tcp_max_speed);
+      command.palm_orientation_W = Eigen::Quaterniond(poses[k].linear());
+      open_unused(command, true);
+      step(command);
+      if (options_.abort_on_approach_collision && !sim_.robot_object_contacts().empty()) {
+        const RobotObjectContact& c = sim_.robot_object_contacts().front();
+        std::ostringstream detail;
+        detail << "link " << robot_.links()[c.link].name << " touched the object at control step "
+               << sim_.control_step_index() << ", " << k << " of " << poses.size() << " path states followed";
+        fail("collision_on_approach", detail.str());
+        return false;
+      }
+      if (k + 1 == poses.size() &&
+          (sim_.rcp_position_W(Rcp::tcp) - X_WH_goal.translation()).norm() < options_.near_distance) {
+        end_phase();
+        return true;
+      }
+    }
+    std::ostringstream detail;
+    detail << "TCP " << (sim_.rcp_position_W(Rcp::tcp) - X_WH_goal.translation()).norm()
+           << " m from its goal after " << options_.approach_timeout << " s";
+    fail("approach_timeout", detail.str());
+    return false;
+  }
+
+  // The palm normal towards the grasp centre, seen from the hand's pinch point.
+  Eigen::Quaterniond palm_towards_centre() const {
+    const Eigen::Vector3d p = sim_.rcp_position_W(Rcp::tcp) + attempt_.goal_W.linear() * attempt_.pinch_offset_H;
+    const Eigen::Vector3d fingers = 0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb;
+    return Eigen::Quaterniond(tcp_rotation(robot_.palm_normal_in_tcp(), (grasp_.centre - p).normalized(), fingers));
+  }
+
+  // Near the goal: the fingertip RCPs in use move to their targets, the
+  // unused fingers stay open, the palm normal points at the grasp centre.
+  void preshape(const Eigen::Isometry3d& X_WH_goal) {
+    begin_phase("preshape");
+    tcp_hold_ = X_WH_goal.translation() - options_.grasp_depth * grasp_.approach.normalized() +
+                options_.palm_shift * X_WH_goal.linear().col(1);
+    const long limit = steps_for(options_.preshape_time);
+    for (long i = 0; i < limit; ++i) {
+      ControlCommand command;
+      command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] =
+          velocity(Rcp::tcp, tcp_hold_, options_.tcp_repulsive_range, options_.tcp_max_speed);
+      command.palm_orientation_W = palm_towards_centre();
+      bool all_there = true;
+      for (const auto& [finger, target] : targets_) {
+        const Rcp rcp = fingertip_rcp(finger);
+        command.rcp_velocity_W[static_cast<int>(rcp)] =
+            velocity(rcp, target, options_.fingertip_repulsive_range, options_.fingertip_max_speed);
+        const bool there = (sim_.rcp_position_W(rcp) - target).norm() < options_.finger_reach_distance;
+        all_there = all_there && (there || touching(sim_, finger));
+      }
+      open_unused(command, false);
+      step(command);
+      if (all_there) break;
+    }
+    palm_hold_ = palm_towards_centre();
+    end_phase();
+  }
+
+  // Direct joint control: each used finger closes from where it is until its
+  // sensor touches, then is driven fully closed (squeezing with its joints'
+  // effort bound); a finger that closes fully without touching has missed.
+  bool close() {
+    begin_phase("close");
+    const Eigen::VectorXd q = sim_.joint_angles();
+    std::vector<double> closure;
+    std::vector<bool> touched(targets_.size(), false);
+    for (const auto& [finger, target] : targets_) closure.push_back(closure_of(robot_, q, finger));
+    const long limit = steps_for(1.0 / options_.close_speed + 1.0);
+    for (long i = 0; i < limit; ++i) {
+      ControlCommand command;
+      command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] =
+          velocity(Rcp::tcp, tcp_hold_, options_.tcp_repulsive_range, options_.tcp_max_speed);
+      command.palm_orientation_W = palm_hold_;
+      bool done = true;
+      for (std::size_t t = 0; t < targets_.size(); ++t) {
+        const Sensor finger = targets_[t].first;
+        touched[t] = touched[t] || touching(sim_, finger);
+        if (!touched[t]) closure[t] = std::min(1.0, closure[t] + options_.close_speed * dt());
+        if (finger == Sensor::thumb)
+          command.rcp_velocity_W[static_cast<int>(Rcp::thumb)] = thumb_squeeze(tcp_hold_);
+        else
+          command.finger_joint_targets[static_cast<int>(finger)] =
+              finger_targets(robot_, finger, touched[t] ? 1.0 : closure[t]);
+        done = done && (touched[t] || closure[t] >= 1.0);
+      }
+      open_unused(command, false);
+      step(command);
+      if (done) break;
+    }
+    attempt_.fingers_in_contact_closed.clear();
+    for (std::size_t t = 0; t < targets_.size(); ++t)
+      if (touching(sim_, targets_[t].first)) attempt_.fingers_in_contact_closed.push_back(targets_[t].first);
+    if (!thumb_and_opposing(attempt_.fingers_in_contact_closed)) {
+      fail("contact_missing", "after closing, in contact: " + sensor_list(attempt_.fingers_in_contact_closed) +
+                                  " (needed: the thumb and at least one opposing finger)");
+      return false;
+    }
+    end_phase();
+    return true;
+  }
+
+  static bool thumb_and_opposing(const std::vector<Sensor>& in_contact) {
+    const auto has = [&](Sensor s) { return std::find(in_contact.begin(), in_contact.end(), s) != in_contact.end(); };
+    return has(Sensor::thumb) && std::any_of(std::begin(kOpposing), std::end(kOpposing), has);
+  }
+
+  // The thumb RCP's velocity while squeezing: towards a point past its
+  // target along the pinch direction, moved with the TCP's target (so it
+  // follows the lift).
+  Eigen::Vector3d thumb_squeeze(const Eigen::Vector3d& tcp_target) const {
+    const Eigen::Vector3d towards_fingers = (0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb).normalized();
+    const Eigen::Vector3d aim = grasp_.thumb + options_.squeeze_overshoot * towards_fingers + (tcp_target - tcp_hold_);
+    const Eigen::Vector3d to_aim = aim - sim_.rcp_position_W(Rcp::thumb);
+    const double distance = to_aim.norm();
+    return distance < 1e-9 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(options_.squeeze_speed / distance * to_aim);
+  }
+
+  ControlCommand holding_command(const Eigen::Vector3d& tcp_target) {
+    ControlCommand command;
+    command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] =
+        velocity(Rcp::tcp, tcp_target, 0.0, options_.tcp_max_speed);
+    command.palm_orientation_W = palm_hold_;
+    for (const auto& [finger, target] : targets_) {
+      if (finger == Sensor::thumb)
+        command.rcp_velocity_W[static_cast<int>(Rcp::thumb)] = thumb_squeeze(tcp_target);
+      else
+        command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, 1.0);
+    }
+    open_unused(command, false);
+    return command;
+  }
+
+  // Hold, release the virtual fixture, lift, hold lifted, judge.
+  void hold_and_lift() {
+    begin_phase("hold");
+    for (long i = 0, n = steps_for(options_.hold_before_release); i < n; ++i) step(holding_command(tcp_hold_));
+    end_phase();
+    const Eigen::VectorXd q = sim_.joint_angles();
+    for (const auto& [finger, target] : targets_) attempt_.closure_at_release.push_back(closure_of(robot_, q, finger));
+    attempt_.contacts_at_release = static_cast<int>(sim_.robot_object_contacts().size());
+    sim_.release_fixture();
+    const double object_z0 = sim_.object_pose_W().translation().z();
+    const Eigen::Vector3d tcp0 = sim_.rcp_position_W(Rcp::tcp);
+    begin_phase("lift");
+    attempt_.lift_commanded = options_.lift_height;
+    double lifted = 0.0;
+    while (lifted < options_.lift_height) {
+      lifted = std::min(options_.lift_height, lifted + options_.lift_speed * dt());
+      step(holding_command(tcp0 + Eigen::Vector3d(0.0, 0.0, lifted)));
+    }
+    end_phase();
+    begin_phase("hold_lifted");
+    const Eigen::Vector3d top = tcp0 + Eigen::Vector3d(0.0, 0.0, options_.lift_height);
+    const long hold_steps = steps_for(options_.hold_time);
+    for (long i = 0; i < hold_steps; ++i) step(holding_command(top));
+    end_phase();
+    attempt_.hold_time = hold_steps * dt();
+    attempt_.object_rise = sim_.object_pose_W().translation().z() - object_z0;
+    attempt_.tcp_rise = sim_.rcp_position_W(Rcp::tcp).z() - tcp0.z();
+    attempt_.fingers_in_contact.clear();
+    for (const auto& [finger, target] : targets_)
+      if (touching(sim_, finger)) attempt_.fingers_in_contact.push_back(finger);
+    const bool risen = attempt_.object_rise >= options_.lift_ratio * options_.lift_height;
+    const bool held = thumb_and_opposing(attempt_.fingers_in_contact);
+    std::ostringstream detail;
+    detail << "object rose " << attempt_.object_rise << " m of a " << options_.lift_height << " m lift; in contact: "
+           << sensor_list(attempt_.fingers_in_contact);
+    attempt_.detail = detail.str();
+    attempt_.success = risen && held;
+    attempt_.reason = attempt_.success ? "none" : "slipped";
+  }
+
+ public:
+  void finish() {
+    attempt_.control_steps = sim_.control_step_index();
+    attempt_.simulated_time = sim_.time();
+  }
+
+ private:
+  const RobotModel& robot_;
+  const Grasp& grasp_;
+  const ExecutionOptions& options_;
+  Attempt& attempt_;
+  Simulation sim_;
+  PotentialFieldOptions field_options_;
+  PotentialField repulsive_;
+  std::vector<AttractiveSource> attractive_;
+  std::vector<std::pair<Sensor, Eigen::Vector3d>> targets_;
+  Eigen::Quaterniond palm_hold_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d tcp_hold_ = Eigen::Vector3d::Zero();
+};
+
+std::string plan_reason(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::start_invalid: return "start_in_collision";
+    case PlanStatus::goal_invalid: return "goal_in_collision";
+    default: return "no_path";
+  }
+}
+
+}  // namespace
+
+void ExecutionOptions::check() const {
+  const std::string where = "execution options";
+  require_input(affordance >= -1, where, "affordance must be a rank >= 0 (or -1 for the best valid one)");
+  require_input(max_attempts >= 1, where, "max_attempts must be >= 1");
+  ik.check();
+  require_input(pinch_closure >= 0.0 && pinch_closure <= 1.0, where, "pinch_closure must be in [0, 1]");
+  require_input(path_reachability_step > 0.0, where, "path_reachability_step must be > 0 m");
+  collision.check();
+  planner.check();
+  const auto positive = [&](double v, const char* name) {
+    require_input(std::isfinite(v) && v > 0.0, where, std::string(name) + " must be > 0");
+  };
+  const auto non_negative = [&](double v, const char* name) {
+    require_input(std::isfinite(v) && v >= 0.0, where, std::string(name) + " must be >= 0");
+  };
+  positive(control_gain, "control_gain");
+  positive(control_softening, "control_softening");
+  positive(saturation_force, "saturation_force");
+  positive(path_speed, "path_speed");
+  positive(path_lead, "path_lead");
+  positive(tcp_max_speed, "tcp_max_speed");
+  positive(fingertip_max_speed, "fingertip_max_speed");
+  non_negative(repulsive_gain, "repulsive_gain");
+  non_negative(tcp_repulsive_range, "tcp_repulsive_range");
+  non_negative(fingertip_repulsive_range, "fingertip_repulsive_range");
+  require_input(tcp_repulsive_range > 0.0 || fingertip_repulsive_range > 0.0, where,
+                "tcp_repulsive_range and fingertip_repulsive_range cannot both be 0 (use repulsive_gain 0)");
+  non_negative(target_plane_tolerance, "target_plane_tolerance");
+  positive(near_distance, "near_distance");
+  positive(finger_reach_distance, "finger_reach_distance");
+  non_negative(preshape_time, "preshape_time");
+  positive(close_speed, "close_speed");
+  positive(squeeze_force, "squeeze_force");
+  positive(squeeze_speed, "squeeze_speed");
+  non_negative(squeeze_overshoot, "squeeze_overshoot");
+  non_negative(grasp_depth, "grasp_depth");
+  require_input(std::isfinite(palm_shift), where, "palm_shift must be finite");
+  non_negative(hold_before_release, "hold_before_release");
+  positive(approach_timeout, "approach_timeout");
+  non_negative(lift_height, "lift_height");
+  positive(lift_speed, "lift_speed");
+  non_negative(hold_time, "hold_time");
+  require_input(std::isfinite(lift_ratio) && lift_ratio > 0.0 && lift_ratio <= 1.0, where,
+                "lift_ratio must be in (0, 1]");
+}
+
+Json ExecutionOptions::to_json() const {
+  Json json;
+  json["affordance"] = affordance;
+  json["fallback"] = fallback;
+  json["max_attempts"] = max_attempts;
+  json["ik"] = {{"position_tolerance", ik.position_tolerance}, {"angle_tolerance", ik.angle_tolerance},
+                {"max_iterations", ik.max_iterations},         {"restarts", ik.restarts},
+                {"damping", ik.damping},                       {"orientation_weight", ik.orientation_weight},
+                {"seed", ik.seed}};
+  json["align_pinch"] = align_pinch;
+  json["pinch_closure"] = pinch_closure;
+  json["check_path_reachability"] = check_path_reachability;
+  json["path_reachability_step"] = path_reachability_step;
+  json["collision"] = collision.to_json();
+  json["planner"] = planner.to_json();
+  json["control_gain"] = control_gain;
+  json["control_softening"] = control_softening;
+  json["saturation_force"] = saturation_force;
+  json["path_speed"] = path_speed;
+  json["path_lead"] = path_lead;
+  json["tcp_max_speed"] = tcp_max_speed;
+  json["fingertip_max_speed"] = fingertip_max_speed;
+  json["repulsive_gain"] = repulsive_gain;
+  json["tcp_repulsive_range"] = tcp_repulsive_range;
+  json["fingertip_repulsive_range"] = fingertip_repulsive_range;
+  json["target_plane_tolerance"] = target_plane_tolerance;
+  json["near_distance"] = near_distance;
+  json["finger_reach_distance"] = finger_reach_distance;
+  json["preshape_time"] = preshape_time;
+  json["close_speed"] = close_speed;
+  json["squeeze_force"] = squeeze_force;
+  json["squeeze_speed"] = squeeze_speed;
+  json["squeeze_overshoot"] = squeeze_overshoot;
+  json["grasp_depth"] = grasp_depth;
+  json["palm_shift"] = palm_shift;
+  json["hold_before_release"] = hold_before_release;
+  json["approach_timeout"] = approach_timeout;
+  json["abort_on_approach_collision"] = abort_on_approach_collision;
+  json["lift_height"] = lift_height;
+  json["lift_speed"] = lift_speed;
+  json["hold_time"] = hold_time;
+  json["lift_ratio"] = lift_ratio;
+  json["record_trajectory"] = record_trajectory;
+  return json;
+}
+
+Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
+                           const Grasp& grasp, const ExecutionOptions& options) {
+  options.check();
+  Attempt attempt;
+  const Eigen::Isometry3d X_WB = base_pose(scene.robot.base_position, scene.robot.base_yaw);
+  const Eigen::VectorXd q0 = robot.with_fingers(robot.initial_configuration(), 0.0);
+  if (options.align_pinch) attempt.pinch_offset_H = pinch_offset_in_tcp(robot, q0, options.pinch_closure);
+  const Eigen::Isometry3d X_WH_goal = grasp_tcp_pose(grasp, robot.palm_normal_in_tcp(), attempt.pinch_offset_H);
+  attempt.goal_W = X_WH_goal;
+
+  // Reachability of the goal by the arm.
+  auto clock = Clock::now();
+  TcpTarget target;
+  target.p_W = X_WH_goal.translation();
+  target.palm_normal_W = X_WH_goal.linear() * robot.palm_normal_in_tcp().normalized();
+  target.finger_direction_W = X_WH_goal.linear().col(0);
+  const IkResult goal_ik = solve_tcp_ik(robot, X_WB, target, q0, options.ik);
+  attempt.goal_reach = ReachCheck{goal_ik.reached, goal_ik.position_error, goal_ik.angle_error};
+  attempt.ik_time = seconds_since(clock);
+  if (!goal_ik.reached) {
+    std::ostringstream detail;
+    detail << "no IK solution for the TCP goal within the joint limits (best: " << goal_ik.position_error << " m, "
+           << goal_ik.angle_error << " rad off)";
+    attempt.reason = "unreachable";
+    attempt.detail = detail.str();
+    return attempt;
+  }
+
+  // The approach against the cloud, hand open.
+  clock = Clock::now();
+  const CloudCollisionChecker checker(cloud, hand_collision_model(robot, q0), options.collision);
+  const Eigen::Isometry3d X_WH_start = tcp_pose(robot, link_poses(robot, X_WB, q0));
+  attempt.plan = plan_approach(checker, X_WH_start, X_WH_goal, options.planner);
+  attempt.planned = true;
+  attempt.planning_time = seconds_since(clock);
+  if (attempt.plan.status != PlanStatus::solved) {
+    attempt.reason = plan_reason(attempt.plan.status);
+    attempt.detail = std::string("planner: ") + plan_status_name(attempt.plan.status) + " (" +
+                     attempt.plan.statistics.ompl_status + ")";
+    return attempt;
+  }
+
+  // The arm along the path, warm-started waypoint by waypoint.
+  if (options.check_path_reachability) {
+    clock = Clock::now();
+    const auto waypoints = interpolate_path(attempt.plan.path, options.path_reachability_step, 1e-9);
+    Eigen::VectorXd q = q0;
+    for (std::size_t i = 0; i < waypoints.size(); ++i) {
+      TcpTarget t;
+      t.p_W = waypoints[i].translation();
+      t.palm_normal_W = waypoints[i].linear() * robot.palm_normal_in_tcp().normalized();
+      t.finger_direction_W = waypoints[i].linear().col(0);
+      const IkResult ik = solve_tcp_ik(robot, X_WB, t, q, options.ik);
+      ++attempt.path_reach_checked;
+      if (!ik.reached) {
+        attempt.path_reach_failed = static_cast<int>(i);
+        break;
+      }
+      q = ik.q;
+    }
+    attempt.ik_time += seconds_since(clock);
+    if (attempt.path_reach_failed >= 0) {
+      attempt.reason = "unreachable";
+      attempt.detail = "no IK solution at path waypoint " + std::to_string(attempt.path_reach_failed) + " of " +
+                       std::to_string(waypoints.size());
+      return attempt;
+    }
+  }
+
+  clock = Clock::now();
+  Controller controller(scene, robot, cloud, grasp, options, attempt);
+  controller.run(attempt.plan.path, X_WH_goal);
+  controller.finish();
+  attempt.simulation_time = seconds_since(clock);
+  return attempt;
+}
+
+ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
+                              const GraspSet& grasps, const ExecutionOptions& options) {
+  options.check();
+  const auto start = Clock::now();
+  ExecutionResult result;
+  result.cloud_points = cloud.size();
+  result.valid_affordances = grasps.valid_count();
+  std::vector<int> ranks;
+  if (options.affordance >= 0) {
+    require_input(options.affordance < static_cast<int>(grasps.affordances.size()), grasps.source_faces,
+                  "affordance " + std::to_string(options.affordance) + " does not exist (the grasps file has " +
+                      std::to_string(grasps.affordances.size()) + ")");
+    require_input(grasps.affordances[options.affordance].grasp.has_value(), "grasps",
+                  "affordance " + std::to_string(options.affordance) + " is not valid (score " +
+                      std::to_string(grasps.affordances[options.affordance].filters.score) + ")");
+    ranks.push_back(options.affordance);
+  }
+  for (std::size_t i = 0; i < grasps.affordances.size(); ++i)
+    if (grasps.affordances[i].grasp && static_cast<int>(i) != options.affordance) ranks.push_back(static_cast<int>(i));
+  if (options.affordance >= 0) std::stable_sort(ranks.begin() + 1, ranks.end());
+  if (ranks.empty()) {
+    result.reason = "no_valid_grasp";
+    result.detail = "the grasps file has no valid affordance";
+    result.total_time = seconds_since(start);
+    return result;
+  }
+  const std::size_t attempts = options.fallback ? std::min<std::size_t>(ranks.size(), options.max_attempts) : 1;
+  for (std::size_t a = 0; a < attempts; ++a) {
+    const Affordance& affordance = grasps.affordances[ranks[a]];
+    Attempt attempt = execute_affordance(scene, robot, cloud, *affordance.grasp, options);
+    attempt.rank = ranks[a];
+    attempt.face_1 = affordance.face_1;
+    attempt.face_2 = affordance.face_2;
+    attempt.score = affordance.filters.score;
+    result.attempts.push_back(std::move(attempt));
+    if (result.attempts.back().success) break;
+  }
+  // The reported attempt: the successful one, or else the first (best-ranked).
+  result.chosen = result.attempts.back().success ? static_cast<int>(result.attempts.size()) - 1 : 0;
+  const Attempt& chosen = result.attempts[result.chosen];
+  result.success = chosen.success;
+  result.reason = chosen.reason;
+  result.detail = chosen.detail;
+  result.total_time = seconds_since(start);
+  return result;
+}
+
+}  // namespace tg

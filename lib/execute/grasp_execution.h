@@ -1,0 +1,208 @@
+#pragma once
+// Grasp execution on the simulation (Sec. IV-B.3, docs/execution.md): pick
+// the best valid affordance (or a named one), check that the arm reaches its
+// TCP pose (numerical IK), plan the hand's approach with OMPL against the
+// contact cloud, follow the path with the potential field, close the
+// fingers until their sensors touch, release the virtual fixture, lift, hold,
+// and judge the outcome from the object's recorded motion and the contacts.
+//
+// Reasons (the `reason` of a result, "none" on success):
+//   no_valid_grasp         the grasps file has no valid affordance (a valid
+//                          result, not an error)
+//   unreachable            no IK solution for the TCP pose within the joint
+//                          limits, at the goal or along the path
+//   goal_in_collision      the TCP pose puts the open hand into the cloud
+//                          (or inside it, by the cloud's normals)
+//   start_in_collision     the hand's start pose already touches the cloud
+//   no_path                OMPL found no exact path within the time bound
+//   collision_on_approach  the hand or arm touched the object while
+//                          following the path (the cloud missed a part)
+//   approach_timeout       the TCP did not reach the goal in time
+//   contact_missing        the thumb and at least one opposing finger did not
+//                          both touch after closing
+//   slipped                after the lift and hold the object had not risen
+//                          with the hand (< lift_ratio of the lift) or the
+//                          thumb and every opposing finger had lost contact
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cloud.h"
+#include "core/json_io.h"
+#include "grasp/grasp.h"
+#include "plan/approach_planner.h"
+#include "plan/collision_checker.h"
+#include "robot/kinematics.h"
+#include "robot/robot_model.h"
+#include "scene/scene.h"
+#include "sim/simulation.h"
+
+namespace tg {
+
+struct ExecutionOptions {
+  // --- choice of the affordance ---
+  // Rank (0 = best) of the affordance to execute in the grasps file; -1 for
+  // the best valid one. A named affordance must be valid.
+  int affordance = -1;
+  // When an attempt fails, try the next valid affordances in rank order.
+  bool fallback = false;
+  // Most attempts with fallback (the first included).
+  int max_attempts = 5;
+
+  // --- reachability (numerical IK, robot/kinematics.h) ---
+  IkOptions ik;
+  // Also solve the IK along the planned path, warm-started from the previous
+  // waypoint, every path_reachability_step of TCP travel.
+  bool check_path_reachability = true;
+  double path_reachability_step = 0.03;  // m
+
+  // --- the TCP goal ---
+  // Shift the TCP goal in the palm plane so that the hand's pinch point
+  // (pinch_offset_in_tcp at pinch_closure) lies on the grasp's approach line
+  // instead of the TCP (execute/hand_model.h explains why); false keeps the
+  // paper's TCP target exactly.
+  bool align_pinch = true;
+  double pinch_closure = 0.5;
+
+  // --- planning ---
+  CollisionCheckOptions collision;
+  PlannerOptions planner;
+
+  // --- controller (potential field, Sec. IV-B.3) ---
+  double control_gain = 1.0;             // k_a of every attractive source
+  double control_softening = 0.02;       // m, eps of the attractive potential
+  double saturation_force = 600.0;       // below this |F| the commanded speed falls linearly
+  double path_speed = 0.08;              // m/s, speed of the attractive source along the path
+  double path_lead = 0.03;               // m, largest lead of the source over the TCP
+  double tcp_max_speed = 0.12;           // m/s
+  double fingertip_max_speed = 0.05;     // m/s
+  double repulsive_gain = 1e-5;          // eta of the repulsive sources (the cloud's points)
+  double tcp_repulsive_range = 0.02;     // m, rho_0 for the TCP
+  double fingertip_repulsive_range = 0.01;  // m, rho_0 for the fingertips
+  double target_plane_tolerance = 0.01;  // m: repulsive sources this close to a target face plane are deleted
+  double near_distance = 0.01;           // m: TCP this close to its goal starts the fingers' approach
+  double finger_reach_distance = 0.015;  // m: a fingertip this close to its target is there
+  double preshape_time = 2.0;            // s: most time the fingertips get to reach their targets
+  double close_speed = 0.6;              // closure per second (0 open .. 1 closed) while closing
+  // The squeeze (docs/execution.md §4): from `close` on, the thumb is not
+  // joint-driven but its RCP's virtual actuator drives it at squeeze_speed
+  // towards a point squeeze_overshoot past its target, towards the fingers'
+  // face, so that it presses with its force bound squeeze_force (the
+  // simulation's fingertip_max_force for this attempt) against the fingers,
+  // which close with their joints. Joint torque alone gives the FRH-4 thumb
+  // only 1-2 N in the pinch posture, far less than index and middle push.
+  double squeeze_force = 14.0;           // N, fingertip RCP force bound in the execution simulation
+  double squeeze_speed = 0.05;           // m/s, commanded thumb RCP speed while squeezing
+  double squeeze_overshoot = 0.02;       // m past the thumb target along the pinch direction
+  // After the approach, the TCP moves from the planned goal by grasp_depth
+  // along -approach (deeper, towards the grasp centre) and by palm_shift
+  // along the TCP y axis, so that the contacts meet the faces near the
+  // object's centre of mass; the planner's goal (checked against the cloud
+  // with the safety margin) is the unshifted one.
+  double grasp_depth = 0.02;             // m
+  double palm_shift = -0.015;            // m, along the TCP frame's y axis
+  double hold_before_release = 0.5;      // s of holding, fingers closed, before the fixture goes
+  double approach_timeout = 30.0;        // s for the approach along the path
+  bool abort_on_approach_collision = true;
+
+  // --- lift and judgement ---
+  double lift_height = 0.10;             // m; 0 = no lift
+  double lift_speed = 0.05;              // m/s
+  double hold_time = 2.0;                // s of holding after the lift
+  double lift_ratio = 0.8;               // success: object rise >= lift_ratio * lift_height
+
+  // --- output ---
+  bool record_trajectory = true;         // object and TCP pose at every control step
+
+  void check() const;  // InputError naming the bad option
+  Json to_json() const;
+};
+
+// The reachability check of one TCP pose.
+struct ReachCheck {
+  bool reached = false;
+  double position_error = 0.0;  // m
+  double angle_error = 0.0;     // rad
+};
+
+// One row of the recorded trajectory.
+struct TrajectorySample {
+  long step = 0;                 // control step
+  double time = 0.0;             // s, simulated
+  Eigen::Vector3d object_p_W;    // object mesh frame origin
+  Eigen::Quaterniond object_q_W;
+  Eigen::Vector3d tcp_p_W;
+};
+
+struct PhaseSpan {
+  std::string name;              // approach, preshape, close, hold, lift, hold_lifted
+  long first_step = 0;
+  long last_step = 0;
+};
+
+struct Attempt {
+  int rank = -1;                              // affordance rank in the grasps file
+  int face_1 = 0, face_2 = 0;
+  double score = 0.0;
+  bool success = false;
+  std::string reason = "none";
+  std::string detail;                         // one line, human readable
+  Eigen::Isometry3d goal_W = Eigen::Isometry3d::Identity();   // TCP goal pose
+  Eigen::Vector3d pinch_offset_H = Eigen::Vector3d::Zero();   // applied goal shift (hand frame)
+  ReachCheck goal_reach;
+  int path_reach_checked = 0;                 // waypoints checked by IK
+  int path_reach_failed = -1;                 // first failing waypoint, -1 when none
+  bool planned = false;
+  PlanResult plan;
+  std::vector<Sensor> fingers_used;           // thumb and the opposing fingers with a target
+  std::vector<Sensor> fingers_in_contact_closed;  // after closing
+  std::vector<Sensor> fingers_in_contact;     // at the end
+  std::vector<double> closure_at_release;     // per used finger (fingers_used order), 0 open .. 1 closed
+  int contacts_at_release = 0;                // robot-object contact points in the control step before the release
+  double object_rise = 0.0;                   // m, after the lift and hold
+  double tcp_rise = 0.0;                      // m
+  double lift_commanded = 0.0;                // m
+  double hold_time = 0.0;                     // s held after the lift
+  std::vector<PhaseSpan> phases;
+  std::vector<TrajectorySample> trajectory;
+  long control_steps = 0;
+  double simulated_time = 0.0;                // s
+  // Wall clock (s).
+  double ik_time = 0.0, planning_time = 0.0, simulation_time = 0.0;
+};
+
+struct ExecutionResult {
+  bool success = false;
+  std::string reason = "none";
+  std::string detail;
+  int chosen = -1;                            // index into attempts of the reported attempt, -1 when none
+  std::vector<Attempt> attempts;
+  std::size_t cloud_points = 0;
+  std::size_t valid_affordances = 0;
+  double total_time = 0.0;                    // s, wall clock
+};
+
+// Inputs:
+//   scene    the scene (object, robot base, physics)
+//   robot    the robot model of scene.robot
+//   cloud    the contact cloud: the only knowledge of the object the planner gets
+//   grasps   the affordances, sorted by score (filter-grasps)
+// The true object mesh enters only the simulation (scene.object.mesh).
+ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
+                              const GraspSet& grasps, const ExecutionOptions& options);
+
+// One attempt on one affordance (the building block of execute_grasp, for tests).
+Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
+                           const Grasp& grasp, const ExecutionOptions& options);
+
+// The `result` document, version 1 (docs/formats/result.md). Wall-clock
+// timings are written only when with_timings is true, so that a run can be
+// compared byte for byte with another. `inputs` and `tool_options` are
+// written as given.
+Json result_to_json(const ExecutionResult& result, const ExecutionOptions& options, const Json& inputs,
+                    const Json& tool_options, bool with_timings);
+
+}  // namespace tg

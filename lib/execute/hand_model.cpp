@@ -1,0 +1,97 @@
+#include "execute/hand_model.h"
+
+#include <vector>
+
+#include "core/error.h"
+#include "robot/kinematics.h"
+
+namespace tg {
+namespace {
+
+// An orthonormal basis (first, second, first x second) from two directions.
+Eigen::Matrix3d basis(const Eigen::Vector3d& first, const Eigen::Vector3d& second_hint) {
+  const Eigen::Vector3d a = first.normalized();
+  Eigen::Vector3d b = second_hint - second_hint.dot(a) * a;
+  if (b.norm() < 1e-9) b = a.unitOrthogonal();
+  b.normalize();
+  Eigen::Matrix3d m;
+  m.col(0) = a;
+  m.col(1) = b;
+  m.col(2) = a.cross(b);
+  return m;
+}
+
+}  // namespace
+
+Eigen::Matrix3d tcp_rotation(const Eigen::Vector3d& palm_normal_in_tcp, const Eigen::Vector3d& normal_W,
+                             const Eigen::Vector3d& finger_W) {
+  const Eigen::Matrix3d in_tcp = basis(palm_normal_in_tcp, Eigen::Vector3d::UnitX());
+  const Eigen::Matrix3d in_world = basis(normal_W, finger_W);
+  return in_world * in_tcp.transpose();
+}
+
+Eigen::Vector3d pinch_offset_in_tcp(const RobotModel& robot, const Eigen::VectorXd& q, double closure) {
+  const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot, Eigen::Isometry3d::Identity(), robot.with_fingers(q, closure));
+  const Eigen::Isometry3d X_HW = tcp_pose(robot, X_WL).inverse();
+  const Eigen::Vector3d thumb = X_HW * rcp_position(robot, X_WL, Rcp::thumb);
+  const Eigen::Vector3d fingers =
+      X_HW * (0.5 * (rcp_position(robot, X_WL, Rcp::index) + rcp_position(robot, X_WL, Rcp::middle)));
+  const Eigen::Vector3d centre = 0.5 * (thumb + fingers);
+  const Eigen::Vector3d n = robot.palm_normal_in_tcp().normalized();
+  return centre - centre.dot(n) * n;
+}
+
+Eigen::Isometry3d grasp_tcp_pose(const Grasp& grasp, const Eigen::Vector3d& palm_normal_in_tcp,
+                                 const Eigen::Vector3d& pinch_offset_H) {
+  const Eigen::Vector3d normal_W = -grasp.approach.normalized();
+  const Eigen::Vector3d fingers_W = 0.5 * (grasp.index + grasp.middle) - grasp.thumb;
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+  X_WH.linear() = tcp_rotation(palm_normal_in_tcp, normal_W, fingers_W);
+  const Eigen::Vector3d n_H = palm_normal_in_tcp.normalized();
+  const Eigen::Vector3d in_plane_H = pinch_offset_H - pinch_offset_H.dot(n_H) * n_H;
+  X_WH.translation() = grasp.tcp_target - X_WH.linear() * in_plane_H;
+  return X_WH;
+}
+
+HandCollisionModel hand_collision_model(const RobotModel& robot, const Eigen::VectorXd& q) {
+  const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot, Eigen::Isometry3d::Identity(), q);
+  const Eigen::Isometry3d X_HW = tcp_pose(robot, X_WL).inverse();
+  const auto& links = robot.links();
+  const auto& joints = robot.joints();
+  // Up from the TCP link through fixed joints: the hand's rigid root.
+  int root = robot.tcp_link();
+  while (links[root].parent_joint >= 0 && joints[links[root].parent_joint].type == JointType::fixed)
+    root = joints[links[root].parent_joint].parent_link;
+  std::vector<int> pending{root};
+  HandCollisionModel hand;
+  while (!pending.empty()) {
+    const int l = pending.back();
+    pending.pop_back();
+    const Eigen::Isometry3d X_HL = X_HW * X_WL[l];
+    for (const RobotShape& shape : links[l].shapes) {
+      const Eigen::Isometry3d X_HS = X_HL * shape.X_LS;
+      switch (shape.kind) {
+        case RobotShape::Kind::box:
+          hand.shapes.push_back(make_box(X_HS, 0.5 * shape.box_size, links[l].name));
+          break;
+        case RobotShape::Kind::sphere:
+          hand.shapes.push_back(make_sphere(X_HS.translation(), shape.radius, links[l].name));
+          break;
+        case RobotShape::Kind::capsule: {
+          const double half = std::max(0.0, 0.5 * shape.length - shape.radius);
+          const Eigen::Vector3d axis = X_HS.linear().col(2);
+          hand.shapes.push_back(make_capsule(X_HS.translation() - half * axis, X_HS.translation() + half * axis,
+                                             shape.radius, links[l].name));
+          break;
+        }
+      }
+    }
+    // Children in reverse so that links are visited in the model's order.
+    for (auto it = links[l].child_joints.rbegin(); it != links[l].child_joints.rend(); ++it)
+      pending.push_back(joints[*it].child_link);
+  }
+  TG_DEMAND(!hand.shapes.empty());
+  return hand;
+}
+
+}  // namespace tg

@@ -1,0 +1,107 @@
+#include <Eigen/Geometry>
+
+#include "execute/grasp_execution.h"
+
+namespace tg {
+namespace {
+
+Json quaternion_json(const Eigen::Quaterniond& q) { return Json::array({q.x(), q.y(), q.z(), q.w()}); }
+
+Json pose_json(const Eigen::Isometry3d& X) {
+  return Json{{"position", to_json(Eigen::Vector3d(X.translation()))},
+              {"quaternion", quaternion_json(Eigen::Quaterniond(X.linear()).normalized())}};
+}
+
+Json sensors_json(const std::vector<Sensor>& sensors) {
+  Json list = Json::array();
+  for (Sensor s : sensors) list.push_back(sensor_name(s));
+  return list;
+}
+
+Json attempt_json(const Attempt& a, bool with_timings) {
+  Json json;
+  json["affordance"] = {{"rank", a.rank}, {"face_1", a.face_1}, {"face_2", a.face_2}, {"score", a.score}};
+  json["success"] = a.success;
+  json["reason"] = a.reason;
+  json["detail"] = a.detail;
+  json["goal"] = pose_json(a.goal_W);
+  json["pinch_offset"] = to_json(a.pinch_offset_H);
+  json["reachability"] = {{"goal_reached", a.goal_reach.reached},
+                          {"goal_position_error", a.goal_reach.position_error},
+                          {"goal_angle_error", a.goal_reach.angle_error},
+                          {"path_waypoints_checked", a.path_reach_checked},
+                          {"path_first_unreached", a.path_reach_failed}};
+  if (a.planned) {
+    Json path = Json::array();
+    for (const auto& X : a.plan.path) path.push_back(pose_json(X));
+    json["plan"] = {{"status", plan_status_name(a.plan.status)},
+                    {"statistics", a.plan.statistics.to_json(with_timings)},
+                    {"path", path}};
+  } else {
+    json["plan"] = nullptr;
+  }
+  json["fingers_used"] = sensors_json(a.fingers_used);
+  json["fingers_in_contact_after_closing"] = sensors_json(a.fingers_in_contact_closed);
+  json["fingers_in_contact"] = sensors_json(a.fingers_in_contact);
+  json["closure_at_release"] = a.closure_at_release;
+  json["contacts_at_release"] = a.contacts_at_release;
+  json["lift_height"] = a.lift_commanded;
+  json["object_rise"] = a.object_rise;
+  json["tcp_rise"] = a.tcp_rise;
+  json["hold_time"] = a.hold_time;
+  json["control_steps"] = a.control_steps;
+  json["simulated_time"] = a.simulated_time;
+  Json phases = Json::array();
+  for (const PhaseSpan& p : a.phases)
+    phases.push_back({{"name", p.name}, {"first_step", p.first_step}, {"last_step", p.last_step}});
+  json["phases"] = phases;
+  Json rows = Json::array();
+  for (const TrajectorySample& s : a.trajectory) {
+    const Eigen::Quaterniond q = s.object_q_W.normalized();
+    rows.push_back({s.step, s.time, s.object_p_W.x(), s.object_p_W.y(), s.object_p_W.z(), q.x(), q.y(), q.z(), q.w(),
+                    s.tcp_p_W.x(), s.tcp_p_W.y(), s.tcp_p_W.z()});
+  }
+  json["trajectory"] = {{"columns", {"step", "time", "object_x", "object_y", "object_z", "object_qx", "object_qy",
+                                     "object_qz", "object_qw", "tcp_x", "tcp_y", "tcp_z"}},
+                        {"rows", rows}};
+  if (with_timings)
+    json["timings"] = {{"ik", a.ik_time}, {"planning", a.planning_time}, {"simulation", a.simulation_time}};
+  return json;
+}
+
+}  // namespace
+
+Json result_to_json(const ExecutionResult& result, const ExecutionOptions& options, const Json& inputs,
+                    const Json& tool_options, bool with_timings) {
+  Json json = make_document("result", 1);
+  json["success"] = result.success;
+  json["reason"] = result.reason;
+  json["detail"] = result.detail;
+  json["inputs"] = inputs;
+  json["cloud_points"] = result.cloud_points;
+  json["valid_affordances"] = result.valid_affordances;
+  Json attempts = Json::array();
+  for (const Attempt& a : result.attempts) attempts.push_back(attempt_json(a, with_timings));
+  json["attempts"] = attempts;
+  json["chosen_attempt"] = result.chosen;
+  if (result.chosen >= 0) {
+    const Attempt& a = result.attempts[result.chosen];
+    json["affordance"] = attempts[result.chosen]["affordance"];
+    json["fingers_in_contact"] = sensors_json(a.fingers_in_contact);
+    json["lift_height"] = a.lift_commanded;
+    json["object_rise"] = a.object_rise;
+    json["hold_time"] = a.hold_time;
+  } else {
+    json["affordance"] = nullptr;
+    json["fingers_in_contact"] = Json::array();
+    json["lift_height"] = 0.0;
+    json["object_rise"] = 0.0;
+    json["hold_time"] = 0.0;
+  }
+  json["options"] = options.to_json();
+  json["tool_options"] = tool_options;
+  if (with_timings) json["timings"] = {{"total", result.total_time}};
+  return json;
+}
+
+}  // namespace tg

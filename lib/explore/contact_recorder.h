@@ -1,0 +1,80 @@
+#pragma once
+// Contact recording (paper Sec. III and IV-A): the sensors report only where
+// they touch; the recorder turns that into the oriented point set.
+//
+// - The caller hands in at most one sensed contact per sensor per control
+//   step (a pad resting on the surface is sensed every physics step; the
+//   explorer keeps the last one of the control step).
+// - A sensed contact closer than min_spacing to a contact already in the
+//   cloud is not added as a point (the cloud would otherwise fill with
+//   duplicates of a resting pad), but its pad orientation still counts for
+//   the normals around it.
+// - The normal of a cloud point is the average of the sensor orientations
+//   of every sensed contact within normal_radius of it (a spherical
+//   neighbourhood), turned to point out of the object: the sensor's outward
+//   normal faces the object, so the surface normal is its opposite. The
+//   orientation of a sensed contact is the pad normal or the normal of the
+//   touched part of the sensor (explore/sensor_normal.h), as the explorer
+//   is told.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/cloud.h"
+#include "explore/spatial_hash_grid.h"
+
+namespace tg {
+
+struct ContactRecorderOptions {
+  // A sensed contact nearer than this to a point of the cloud adds no point (m).
+  double min_spacing = 0.002;
+  // Radius of the spherical neighbourhood whose pad orientations are
+  // averaged into a point's normal (m).
+  double normal_radius = 0.01;
+
+  // Throws InputError naming the bad field.
+  void check() const;
+};
+
+struct SensedContact {
+  Sensor sensor = Sensor::thumb;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();           // contact location, world (m)
+  // Outward normal of the sensor where it touched (or its pad normal), world, unit.
+  Eigen::Vector3d orientation_W = Eigen::Vector3d::UnitZ();
+};
+
+class ContactRecorder {
+ public:
+  explicit ContactRecorder(const ContactRecorderOptions& options);
+
+  const ContactRecorderOptions& options() const { return options_; }
+
+  // Takes one sensed contact of control step `step`. Returns the index of the
+  // new cloud point, or -1 when it lay within min_spacing of the cloud.
+  int record(const SensedContact& contact, std::uint32_t step);
+
+  // Points of the cloud so far.
+  std::size_t size() const { return positions_.size(); }
+  const std::vector<Eigen::Vector3d>& positions() const { return positions_; }
+  // Sensed contacts handed in (points plus those skipped for spacing).
+  std::size_t sensed_count() const { return observations_.size(); }
+  // Cloud points within radius of p_W other than `except` (an index or -1).
+  std::size_t points_within(const Eigen::Vector3d& p_W, double radius, int except = -1) const;
+
+  // The oriented cloud: positions, normals (see above), sensors, steps.
+  OrientedCloud cloud() const;
+  // The normal of a point at p_W from the pad orientations around it.
+  Eigen::Vector3d normal_at(const Eigen::Vector3d& p_W) const;
+
+ private:
+  ContactRecorderOptions options_;
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<std::uint8_t> sensors_;
+  std::vector<std::uint32_t> steps_;
+  SpatialHashGrid point_index_;
+  std::vector<SensedContact> observations_;
+  SpatialHashGrid observation_index_;
+};
+
+}  // namespace tg

@@ -1,0 +1,105 @@
+#pragma once
+// The source bookkeeping of the exploration (paper Sec. IV-A): which sources
+// the field holds and when they come and go. Independent of the simulation,
+// so every rule is tested on its own; the explorer calls it once per control
+// step.
+//   - The initial field: attractive sources on a regular grid over the rough
+//     bounding box (the only thing known of the object).
+//   - A repulsive source at each contact added to the cloud.
+//   - An attractive source is deleted when an RCP whose sensor is not in
+//     contact comes within reach_radius of it (its surroundings were reached
+//     and hold no object), and, with delete_on_contact, when a contact is
+//     recorded within reach_radius of it (its surroundings are explored).
+//   - Isolated contacts (no other contact within isolation_radius) are
+//     surrounded by eight attractive charges at the corners of a cube of
+//     half-edge isolated_charge_offset (2009 improvement, switchable).
+//   - Every gap_interval control steps the cloud is triangulated with the
+//     library's triangulate_cloud (the same as the `triangulate` tool) and
+//     an attractive source goes to the centre of each of the gap_count
+//     largest triangles of at least gap_min_area (2009 improvement,
+//     switchable).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/cloud.h"
+#include "core/json_io.h"
+#include "explore/estimate.h"
+#include "explore/potential_field.h"
+#include "geometry/triangulation.h"
+
+namespace tg {
+
+struct SourcePlacementOptions {
+  // Attractive sources per axis of the regular grid over the estimate's box
+  // (the grid includes the box's faces; n^3 sources).
+  int estimate_grid = 5;
+  // The grid spans this multiple of the estimate's edge (1 = the box itself).
+  double estimate_grid_scale = 1.0;
+  // An RCP (not in contact) this close to an attractive source deletes it (m).
+  double reach_radius = 0.01;
+  // A contact recorded this close to an attractive source deletes it.
+  bool delete_on_contact = true;
+  // Eight cubically arranged charges around each isolated contact.
+  bool isolated_charges = true;
+  // A contact with no other contact within this distance is isolated (m).
+  double isolation_radius = 0.01;
+  // Half-edge of the cube whose corners get the eight charges (m).
+  double isolated_charge_offset = 0.01;
+  // Attractive sources at the centres of the largest triangles, every gap_interval steps.
+  bool gap_sources = true;
+  // K: control steps between triangulations.
+  int gap_interval = 100;
+  // How many of the largest triangles get a source (the paper's ten).
+  int gap_count = 10;
+  // Triangles smaller than this get none: the cloud is dense there (m^2).
+  double gap_min_area = 1e-4;
+  // Fewer contacts than this are not triangulated yet.
+  int gap_min_contacts = 10;
+
+  // Throws InputError naming the bad field.
+  void check() const;
+  Json to_json() const;
+};
+
+// What one gap update did (for the log).
+struct GapUpdate {
+  std::uint32_t step = 0;
+  std::size_t contacts = 0;           // points triangulated
+  std::size_t triangles = 0;          // of the triangulation
+  std::size_t sources_added = 0;
+  double largest_area = 0.0;          // m^2, 0 without triangles
+  std::string method;                 // TriangulationInfo::method
+};
+
+class ExplorationField {
+ public:
+  ExplorationField(const PotentialFieldOptions& field_options, const SourcePlacementOptions& placement,
+                   const TriangulationOptions& triangulation);
+
+  const PotentialField& field() const { return field_; }
+  const SourcePlacementOptions& placement() const { return placement_; }
+
+  // Fills the initial field: the estimate grid's attractive sources. Removes
+  // any attractive sources there were; repulsive ones stay.
+  void seed_estimate(const ObjectEstimate& estimate);
+  // A new contact at p_W was added to the cloud; `others_nearby` is the
+  // number of other cloud contacts within isolation_radius of it. Adds its
+  // repulsive source, deletes attractive sources it explored, and surrounds
+  // it with charges when isolated.
+  void on_contact(const Eigen::Vector3d& p_W, std::size_t others_nearby);
+  // An RCP at p_W; in_contact: its sensor touches. Deletes the attractive
+  // sources it reached without contact; returns how many.
+  std::size_t on_rcp(const Eigen::Vector3d& p_W, bool in_contact);
+  // Every gap_interval steps (the caller checks the step): triangulates the
+  // cloud and places the gap sources.
+  GapUpdate update_gaps(const OrientedCloud& cloud, std::uint32_t step);
+
+ private:
+  SourcePlacementOptions placement_;
+  TriangulationOptions triangulation_;
+  PotentialField field_;
+};
+
+}  // namespace tg

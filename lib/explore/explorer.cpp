@@ -1,0 +1,419 @@
+#include "explore/explorer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "core/error.h"
+#include "explore/sensor_normal.h"
+
+namespace tg {
+
+namespace {
+
+void require(bool condition, const char* name, const std::string& what) {
+  if (!condition) throw InputError(std::string("option --") + name + ": " + what);
+}
+bool positive(double v) { return v > 0.0 && std::isfinite(v); }
+bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
+
+// The sensor of an RCP: a fingertip's own, the palm for the TCP.
+Sensor sensor_of(Rcp rcp) { return rcp == Rcp::tcp ? Sensor::palm : static_cast<Sensor>(rcp); }
+
+Json per_origin(const std::array<std::size_t, kSourceOriginCount>& counts) {
+  Json j = Json::object();
+  for (int o = 0; o < kSourceOriginCount; ++o) j[source_origin_name(static_cast<SourceOrigin>(o))] = counts[o];
+  return j;
+}
+
+Json per_sensor(const std::array<std::size_t, kSensorCount>& counts) {
+  Json j = Json::object();
+  for (int s = 0; s < kSensorCount; ++s) j[sensor_name(static_cast<Sensor>(s))] = counts[s];
+  return j;
+}
+
+}  // namespace
+
+const char* normal_source_name(NormalSource source) {
+  return source == NormalSource::surface ? "surface" : "pad";
+}
+
+std::optional<NormalSource> normal_source_from_name(const std::string& name) {
+  if (name == "surface") return NormalSource::surface;
+  if (name == "pad") return NormalSource::pad;
+  return std::nullopt;
+}
+
+SimulationOptions ExplorerOptions::exploration_simulation_options() {
+  SimulationOptions options;
+  options.max_contacts_per_geom_pair = 8;
+  return options;
+}
+
+void ExplorerOptions::check() const {
+  require(steps >= 0 && steps <= 10000000, "steps", "must be in [0, 10000000]");
+  require(positive(fingertip_max_speed), "fingertip-max-speed", "must be > 0 (m/s)");
+  require(positive(tcp_max_speed), "tcp-max-speed", "must be > 0 (m/s)");
+  require(positive(saturation_force), "saturation-force", "must be > 0");
+  require(non_negative(fingertip_repulsive_gain), "fingertip-repulsive-gain", "must be >= 0");
+  require(positive(fingertip_repulsive_range), "fingertip-repulsive-range", "must be > 0 (m)");
+  require(non_negative(tcp_repulsive_gain), "tcp-repulsive-gain", "must be >= 0");
+  require(positive(tcp_repulsive_range), "tcp-repulsive-range", "must be > 0 (m)");
+  require(non_negative(tcp_attractive_weight), "tcp-attractive-weight", "must be >= 0");
+  require(non_negative(tcp_fingertip_weight), "tcp-fingertip-weight", "must be >= 0");
+  require(non_negative(contact_lift_speed), "contact-lift-speed", "must be >= 0 (m/s)");
+  require(speed_window >= 1 && speed_window <= 10000, "speed-window", "must be in [1, 10000]");
+  require(log_interval >= 1, "log-interval", "must be >= 1");
+  require(unreachable_budget >= 1, "unreachable-budget", "must be >= 1");
+  field.check();
+  placement.check();
+  contacts.check();
+  reconfiguration.check();
+  triangulation.check();
+  simulation.check();
+}
+
+Json ExplorerOptions::to_json() const {
+  Json j;
+  j["steps"] = steps;
+  j["fingertip_max_speed"] = fingertip_max_speed;
+  j["tcp_max_speed"] = tcp_max_speed;
+  j["saturation_force"] = saturation_force;
+  j["fingertip_repulsive_gain"] = fingertip_repulsive_gain;
+  j["fingertip_repulsive_range"] = fingertip_repulsive_range;
+  j["tcp_repulsive_gain"] = tcp_repulsive_gain;
+  j["tcp_repulsive_range"] = tcp_repulsive_range;
+  j["tcp_attractive_weight"] = tcp_attractive_weight;
+  j["tcp_fingertip_weight"] = tcp_fingertip_weight;
+  j["tcp_tangential_to_fingertips"] = tcp_tangential_to_fingertips;
+  j["contact_lift_speed"] = contact_lift_speed;
+  j["palm_faces_estimate"] = palm_faces_estimate;
+  j["normal_source"] = normal_source_name(normal_source);
+  j["speed_window"] = speed_window;
+  j["log_interval"] = log_interval;
+  j["unreachable_budget"] = unreachable_budget;
+  j["field"] = Json{{"attractive_gain", field.attractive_gain},
+                    {"attractive_softening", field.attractive_softening},
+                    {"repulsive_min_distance", field.repulsive_min_distance},
+                    {"repulsive_cell_size", field.repulsive_cell_size},
+                    {"attractive_cell_size", field.attractive_cell_size}};
+  j["placement"] = placement.to_json();
+  j["contacts"] = Json{{"min_spacing", contacts.min_spacing}, {"normal_radius", contacts.normal_radius}};
+  j["reconfiguration"] = Json{{"tcp_speed_min", reconfiguration.tcp_speed_min},
+                              {"rcp_speed_min", reconfiguration.rcp_speed_min},
+                              {"stall_steps", reconfiguration.stall_steps},
+                              {"inversion_steps", reconfiguration.inversion_steps},
+                              {"escape_distance", reconfiguration.escape_distance},
+                              {"small_before_large", reconfiguration.small_before_large},
+                              {"large_steps", reconfiguration.large_steps},
+                              {"settle_steps", reconfiguration.settle_steps}};
+  j["triangulation"] = triangulation.to_json();
+  j["simulation"] = simulation.to_json();
+  return j;
+}
+
+namespace {
+
+// The explorer's state over one run.
+class Explorer {
+ public:
+  Explorer(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh_M,
+           const ObjectEstimate& estimate, const ExplorerOptions& options)
+      : options_(options),
+        estimate_(estimate),
+        sim_(scene, robot, object_mesh_M, options.simulation),
+        field_(options.field, options.placement, options.triangulation),
+        recorder_(options.contacts),
+        observer_(options.reconfiguration) {
+    field_.seed_estimate(estimate);
+  }
+
+  ExplorationResult run(const ExplorationProgress& progress) {
+    ExplorationResult result;
+    result.estimate = estimate_;
+    const auto start = std::chrono::steady_clock::now();
+    int steps_without_progress = 0;
+    for (int step = 1; step <= options_.steps; ++step) {
+      const std::size_t deleted_before = deleted_attractive();
+      control_step(static_cast<std::uint32_t>(step), result);
+      result.steps_done = static_cast<std::uint32_t>(step);
+      result.max_live_attractive =
+          std::max(result.max_live_attractive, field_.field().live_count(SourceKind::attractive));
+      result.max_live_repulsive = std::max(result.max_live_repulsive, field_.field().live_count(SourceKind::repulsive));
+
+      const bool made_progress = recorder_.size() > 0 || deleted_attractive() > deleted_before;
+      steps_without_progress = made_progress ? 0 : steps_without_progress + 1;
+      const bool last = step == options_.steps;
+      const bool out_of_reach = recorder_.size() == 0 && steps_without_progress >= options_.unreachable_budget;
+      if (step % options_.log_interval == 0 || last || out_of_reach) result.intervals.push_back(counts(step));
+      if (progress) progress(counts(step), sim_);
+      if (out_of_reach) {
+        result.status = "unreachable";
+        result.message = "object out of reach: no contact and no attractive source reached for " +
+                         std::to_string(options_.unreachable_budget) + " control steps (stopped at step " +
+                         std::to_string(step) + " of " + std::to_string(options_.steps) + ")";
+        break;
+      }
+    }
+    if (options_.steps == 0) result.intervals.push_back(counts(0));
+    result.cloud = recorder_.cloud();
+    result.reconfigurations = observer_.events();
+    result.simulated_time = sim_.time();
+    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+
+ private:
+  std::size_t deleted_attractive() const {
+    const PotentialField& f = field_.field();
+    return f.deleted_count(SourceOrigin::estimate) + f.deleted_count(SourceOrigin::gap) +
+           f.deleted_count(SourceOrigin::isolated);
+  }
+
+  ExplorationCounts counts(int step) const {
+    ExplorationCounts c;
+    c.step = static_cast<std::uint32_t>(step);
+    c.contacts = recorder_.size();
+    c.sensed = recorder_.sensed_count();
+    c.contacts_per_sensor = contacts_per_sensor_;
+    const PotentialField& f = field_.field();
+    for (int o = 0; o < kSourceOriginCount; ++o) {
+      const auto origin = static_cast<SourceOrigin>(o);
+      c.live[o] = f.live_count(origin);
+      c.added[o] = f.added_count(origin);
+      c.deleted[o] = f.deleted_count(origin);
+    }
+    c.small_reconfigurations = observer_.count(ReconfigurationKind::small);
+    c.large_reconfigurations = observer_.count(ReconfigurationKind::large);
+    return c;
+  }
+
+  void control_step(std::uint32_t step, ExplorationResult& result) {
+    // 1. The observer on the speeds measured over the last speed_window
+    // control steps: net displacement over that time, not the instantaneous
+    // velocity, in which the light finger links chatter at many times their
+    // commanded speed and a hand stuck in a structural minimum jitters.
+    std::array<Eigen::Vector3d, kRcpCount> p_W;
+    for (int r = 0; r < kRcpCount; ++r) p_W[static_cast<std::size_t>(r)] = sim_.rcp_position_W(static_cast<Rcp>(r));
+    const PalmPose palm = sim_.palm_pose();
+    ControlMode mode = ControlMode::explore;
+    const std::size_t window = static_cast<std::size_t>(options_.speed_window);
+    if (history_.size() == window) {
+      const double period = sim_.control_period() * options_.speed_window;
+      const std::array<Eigen::Vector3d, kRcpCount>& before = history_.front();
+      double mean_fingertip_speed = 0.0;
+      for (int f = 0; f < kFingerCount; ++f) {
+        const auto i = static_cast<std::size_t>(f);
+        mean_fingertip_speed += (p_W[i] - before[i]).norm() / period;
+      }
+      mean_fingertip_speed /= kFingerCount;
+      const auto tcp = static_cast<std::size_t>(Rcp::tcp);
+      const double tcp_speed = (p_W[tcp] - before[tcp]).norm() / period;
+      mode = observer_.update(step - 1, tcp_speed, mean_fingertip_speed, palm.p_W);
+    }
+    history_.push_back(p_W);
+    if (history_.size() > window) history_.pop_front();
+
+    // 2. The command.
+    ControlCommand command;
+    if (mode == ControlMode::large_reconfiguration) {
+      command.joint_targets = sim_.initial_configuration();
+    } else {
+      const bool invert = mode == ControlMode::small_reconfiguration;
+      for (int r = 0; r < kRcpCount; ++r) {
+        const auto rcp = static_cast<Rcp>(r);
+        command.rcp_velocity_W[static_cast<std::size_t>(r)] = rcp_velocity(rcp, p_W, invert);
+      }
+      if (options_.palm_faces_estimate) {
+        const Eigen::Vector3d to_centre = estimate_.center_W - palm.p_W;
+        if (to_centre.norm() > 1e-6) {
+          const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(palm.normal_W, to_centre.normalized());
+          command.palm_orientation_W = (turn * palm.orientation_W).normalized();
+        }
+      }
+    }
+
+    // 3. Physics.
+    sim_.step_control(command);
+
+    // 4. Contacts: the last one of each sensor in this control step.
+    std::array<std::optional<TactileContact>, kSensorCount> last{};
+    for (const TactileContact& c : sim_.contacts()) last[static_cast<std::size_t>(c.sensor)] = c;
+    const std::vector<Eigen::Isometry3d> X_WL =
+        options_.normal_source == NormalSource::surface ? sim_.link_poses_W() : std::vector<Eigen::Isometry3d>{};
+    for (int s = 0; s < kSensorCount; ++s) {
+      touched_[static_cast<std::size_t>(s)] = last[static_cast<std::size_t>(s)].has_value();
+      if (!last[static_cast<std::size_t>(s)]) continue;
+      const TactileContact& c = *last[static_cast<std::size_t>(s)];
+      Eigen::Vector3d orientation_W = c.pad_normal_W;
+      if (options_.normal_source == NormalSource::surface) {
+        const std::optional<Eigen::Vector3d> n = sensor_surface_normal(sim_.robot(), X_WL, c.sensor, c.p_W);
+        if (n) orientation_W = *n;
+      }
+      contact_normal_W_[static_cast<std::size_t>(s)] = -orientation_W;
+      SensedContact sensed;
+      sensed.sensor = c.sensor;
+      sensed.p_W = c.p_W;
+      sensed.orientation_W = orientation_W;
+      const int index = recorder_.record(sensed, step);
+      if (index < 0) continue;
+      ++contacts_per_sensor_[static_cast<std::size_t>(s)];
+      field_.on_contact(c.p_W, recorder_.points_within(c.p_W, options_.placement.isolation_radius, index));
+    }
+
+    // 5. Attractive sources reached without contact.
+    for (int r = 0; r < kRcpCount; ++r) {
+      const auto rcp = static_cast<Rcp>(r);
+      field_.on_rcp(sim_.rcp_position_W(rcp), touched_[static_cast<std::size_t>(sensor_of(rcp))]);
+    }
+
+    // 6. Gap sources.
+    if (options_.placement.gap_sources && step % static_cast<std::uint32_t>(options_.placement.gap_interval) == 0) {
+      result.gap_updates.push_back(field_.update_gaps(recorder_.cloud(), step));
+    }
+  }
+
+  FieldQuery query_for(Rcp rcp, bool invert) const {
+    const bool tcp = rcp == Rcp::tcp;
+    FieldQuery query;
+    query.invert_attractive = invert;
+    query.repulsive_gain = tcp ? options_.tcp_repulsive_gain : options_.fingertip_repulsive_gain;
+    query.repulsive_range = tcp ? options_.tcp_repulsive_range : options_.fingertip_repulsive_range;
+    return query;
+  }
+
+  Eigen::Vector3d rcp_velocity(Rcp rcp, const std::array<Eigen::Vector3d, kRcpCount>& p_W, bool invert) const {
+    const bool tcp = rcp == Rcp::tcp;
+    const PotentialField& field = field_.field();
+    const FieldQuery query = query_for(rcp, invert);
+    Eigen::Vector3d force = field.force(p_W[static_cast<std::size_t>(rcp)], query);
+    if (tcp) {
+      // F_tcp = w_a F_a(p_tcp) + F_r(p_tcp) + w_f mean_i F(p_i): the hand is
+      // also pulled by the forces on its fingertips, which alone reach only
+      // a few centimetres by flexing.
+      if (options_.tcp_attractive_weight != 1.0) {
+        FieldQuery attractive_only = query;
+        attractive_only.repulsive_gain = 0.0;
+        force += (options_.tcp_attractive_weight - 1.0) * field.force(p_W[static_cast<std::size_t>(rcp)], attractive_only);
+      }
+      if (options_.tcp_fingertip_weight > 0.0) {
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (int f = 0; f < kFingerCount; ++f) {
+          mean += field.force(p_W[static_cast<std::size_t>(f)], query_for(static_cast<Rcp>(f), invert));
+        }
+        force += options_.tcp_fingertip_weight * mean / kFingerCount;
+      }
+    }
+    Eigen::Vector3d v =
+        bounded_velocity(force, tcp ? options_.tcp_max_speed : options_.fingertip_max_speed, options_.saturation_force);
+    const auto sensor = static_cast<std::size_t>(sensor_of(rcp));
+    if (touched_[sensor]) {
+      v = tangential_velocity(v, contact_normal_W_[sensor]);
+      // A slight lift keeps a resting sensor from pressing (and sinking) into the surface.
+      if (!tcp) v += options_.contact_lift_speed * contact_normal_W_[sensor];
+    }
+    if (tcp && options_.tcp_tangential_to_fingertips) {
+      // The hand carries the fingers: moving it into a surface a fingertip
+      // touches would press that finger into the object.
+      for (int f = 0; f < kFingerCount; ++f) {
+        if (touched_[static_cast<std::size_t>(f)]) v = tangential_velocity(v, contact_normal_W_[static_cast<std::size_t>(f)]);
+      }
+    }
+    return v;
+  }
+
+  const ExplorerOptions& options_;
+  ObjectEstimate estimate_;
+  Simulation sim_;
+  ExplorationField field_;
+  ContactRecorder recorder_;
+  ReconfigurationObserver observer_;
+  std::deque<std::array<Eigen::Vector3d, kRcpCount>> history_;  // RCP positions of the last speed_window steps
+  std::array<bool, kSensorCount> touched_{};
+  std::array<Eigen::Vector3d, kSensorCount> contact_normal_W_{};
+  std::array<std::size_t, kSensorCount> contacts_per_sensor_{};
+};
+
+}  // namespace
+
+ExplorationResult explore_object(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh_M,
+                                 const ObjectEstimate& estimate, const ExplorerOptions& options,
+                                 const ExplorationProgress& progress) {
+  options.check();
+  Explorer explorer(scene, robot, object_mesh_M, estimate, options);
+  return explorer.run(progress);
+}
+
+Json explore_log_to_json(const ExplorationResult& result, const ExplorerOptions& options,
+                         const Json& resolved_options, const Json& scene_json) {
+  Json log = make_document("explore-log", 1);
+  log["status"] = result.status;
+  log["message"] = result.message;
+  log["options"] = resolved_options;
+  log["explorer"] = options.to_json();
+  log["scene"] = scene_json;
+  log["estimate"] = to_json(result.estimate);
+
+  Json intervals = Json::array();
+  for (const ExplorationCounts& c : result.intervals) {
+    intervals.push_back(Json{{"step", c.step},
+                             {"contacts", c.contacts},
+                             {"sensed", c.sensed},
+                             {"contacts_per_sensor", per_sensor(c.contacts_per_sensor)},
+                             {"live_sources", per_origin(c.live)},
+                             {"added_sources", per_origin(c.added)},
+                             {"deleted_sources", per_origin(c.deleted)},
+                             {"small_reconfigurations", c.small_reconfigurations},
+                             {"large_reconfigurations", c.large_reconfigurations}});
+  }
+  log["intervals"] = intervals;
+
+  Json reconfigurations = Json::array();
+  for (const ReconfigurationEvent& e : result.reconfigurations) {
+    reconfigurations.push_back(Json{{"kind", reconfiguration_name(e.kind)},
+                                    {"step", e.step},
+                                    {"tcp_position", to_json(e.p_tcp_W)},
+                                    {"tcp_speed", e.tcp_speed},
+                                    {"mean_rcp_speed", e.mean_rcp_speed}});
+  }
+  log["reconfigurations"] = reconfigurations;
+
+  Json gaps = Json::array();
+  for (const GapUpdate& g : result.gap_updates) {
+    gaps.push_back(Json{{"step", g.step},
+                        {"contacts", g.contacts},
+                        {"triangles", g.triangles},
+                        {"method", g.method},
+                        {"largest_area", g.largest_area},
+                        {"sources_added", g.sources_added}});
+  }
+  log["gap_updates"] = gaps;
+
+  std::array<std::size_t, kSensorCount> sensors{};
+  for (const std::uint8_t s : result.cloud.sensors) {
+    if (s < kSensorCount) ++sensors[s];
+  }
+  std::size_t small = 0;
+  std::size_t large = 0;
+  for (const ReconfigurationEvent& e : result.reconfigurations) (e.kind == ReconfigurationKind::small ? small : large)++;
+  const ExplorationCounts* final_counts = result.intervals.empty() ? nullptr : &result.intervals.back();
+  log["statistics"] = Json{{"control_steps", result.steps_done},
+                           {"simulated_time", result.simulated_time},
+                           {"contacts", result.cloud.size()},
+                           {"sensed_contacts", final_counts ? final_counts->sensed : 0},
+                           {"contacts_per_sensor", per_sensor(sensors)},
+                           {"small_reconfigurations", small},
+                           {"large_reconfigurations", large},
+                           {"max_live_attractive_sources", result.max_live_attractive},
+                           {"max_live_repulsive_sources", result.max_live_repulsive}};
+  const double steps_per_second = result.wall_time > 0.0 ? result.steps_done / result.wall_time : 0.0;
+  log["timing"] = Json{{"wall_time", result.wall_time},
+                       {"steps_per_second", steps_per_second},
+                       {"real_time_factor", result.wall_time > 0.0 ? result.simulated_time / result.wall_time : 0.0}};
+  return log;
+}
+
+}  // namespace tg

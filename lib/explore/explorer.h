@@ -1,0 +1,172 @@
+#pragma once
+// The explorer (paper Sec. IV-A): the dynamic-potential-field controller that
+// drives the five fingertip RCPs and the TCP over the unknown object in the
+// simulation and records the contacts as an oriented point set.
+//
+// Each control step:
+//   1. the reconfiguration observer takes the measured speeds (net
+//      displacement over the last speed_window steps) and decides the mode
+//      (explore, small or large reconfiguration);
+//   2. explore / small: every RCP gets v = bounded_velocity(F(p)) from the
+//      field (attractive sources inverted in a small reconfiguration); an RCP
+//      whose sensor touched the object in the last step moves tangentially
+//      (its component into the surface, along the sensor's pad normal, is
+//      dropped); the palm turns to face the centre of the rough estimate;
+//      large: the robot is driven back to its initial configuration by joint
+//      motors;
+//   3. the simulation advances one control step;
+//   4. contacts: the last sensed contact of each sensor in the step goes to
+//      the recorder (one per sensor per control step; none within
+//      min_spacing of the cloud) with the sensor's orientation there, each
+//      one added gets a repulsive source (and eight charges when isolated);
+//   5. attractive sources reached by an RCP without contact are deleted;
+//   6. every gap_interval steps: gap sources from the triangulation.
+//
+// The explorer knows the object only through the ObjectEstimate; the true
+// mesh goes to the simulation's collision and nowhere else.
+//
+// Out of reach: when no contact has been made and no attractive source has
+// been deleted for unreachable_budget control steps in a row, the object is
+// declared out of reach and the run ends early with an empty cloud (status
+// "unreachable"); with contacts the run always goes on to `steps`.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cloud.h"
+#include "core/json_io.h"
+#include "core/mesh.h"
+#include "explore/contact_recorder.h"
+#include "explore/estimate.h"
+#include "explore/exploration_field.h"
+#include "explore/potential_field.h"
+#include "explore/reconfiguration.h"
+#include "geometry/triangulation.h"
+#include "robot/robot_model.h"
+#include "scene/scene.h"
+#include "sim/simulation.h"
+
+namespace tg {
+
+// Which sensor orientation a contact's normal is averaged from.
+enum class NormalSource : std::uint8_t {
+  surface,  // outward normal of the touched part of the sensor shape (explore/sensor_normal.h)
+  pad,      // the sensor's pad normal from the hand profile (the paper's flat pads)
+};
+// "surface", "pad"; and back (nullopt for another name).
+const char* normal_source_name(NormalSource source);
+std::optional<NormalSource> normal_source_from_name(const std::string& name);
+
+struct ExplorerOptions {
+  // Control steps of the exploration (the paper's 2000 of 40 ms).
+  int steps = 2000;
+  // Speed bound of a fingertip RCP (m/s).
+  double fingertip_max_speed = 0.05;
+  // Speed bound of the TCP (m/s).
+  double tcp_max_speed = 0.04;
+  // Field magnitude below which an RCP slows down linearly (near an
+  // equilibrium); in the units of attractive_gain / m^2.
+  double saturation_force = 10.0;
+  // eta and rho_0 of the repulsive sources as the fingertips feel them.
+  double fingertip_repulsive_gain = 2e-4;
+  double fingertip_repulsive_range = 0.015;
+  // eta and rho_0 as the TCP feels them: a longer reach keeps the palm about
+  // a finger's length off the explored surface.
+  double tcp_repulsive_gain = 2e-3;
+  double tcp_repulsive_range = 0.06;
+  // The TCP feels the attractive sources scaled by this (0 = only repulsion).
+  double tcp_attractive_weight = 1.0;
+  // The TCP is also pulled by the mean of the fingertips' field forces,
+  // scaled by this (0 = not at all).
+  double tcp_fingertip_weight = 0.0;
+  // The TCP's motion is made tangential to the surface each touching
+  // fingertip feels too (the hand would otherwise press that finger in).
+  bool tcp_tangential_to_fingertips = true;
+  // A touching fingertip also moves away from the surface at this speed
+  // (m/s), so it slides instead of pressing into the object.
+  double contact_lift_speed = 0.0;
+  // Turn the palm to face the centre of the rough estimate.
+  bool palm_faces_estimate = true;
+  // The sensor orientation averaged into contact normals.
+  NormalSource normal_source = NormalSource::surface;
+  // The observer's speeds are net displacements over this many control
+  // steps, divided by their duration.
+  int speed_window = 25;
+  // Control steps between two entries of the log's per-interval counts.
+  int log_interval = 100;
+  // Without any contact and without deleting an attractive source for this
+  // many control steps in a row, the object is out of reach.
+  int unreachable_budget = 400;
+
+  PotentialFieldOptions field;
+  SourcePlacementOptions placement;
+  ContactRecorderOptions contacts;
+  ReconfigurationOptions reconfiguration;
+  TriangulationOptions triangulation;
+  // The simulation; exploration asks for 8 contact points per touching geom
+  // pair instead of the simulation's 3: with 3, a capsule lying on the
+  // object's triangles sinks in by millimetres, which moves the sensed
+  // contacts off the surface and tilts their sensor normals (measured in
+  // docs/exploration.md).
+  SimulationOptions simulation = exploration_simulation_options();
+
+  // The simulation options exploration starts from.
+  static SimulationOptions exploration_simulation_options();
+
+  // Throws InputError naming the bad field (and checks the nested options).
+  void check() const;
+  Json to_json() const;
+};
+
+// Counts at one control step (the log's "intervals").
+struct ExplorationCounts {
+  std::uint32_t step = 0;                              // control steps done
+  std::size_t contacts = 0;                            // points of the cloud
+  std::size_t sensed = 0;                              // sensed contacts handed to the recorder
+  std::array<std::size_t, kSensorCount> contacts_per_sensor{};
+  std::array<std::size_t, kSourceOriginCount> live{};     // live sources by origin
+  std::array<std::size_t, kSourceOriginCount> added{};    // ever added, by origin
+  std::array<std::size_t, kSourceOriginCount> deleted{};  // ever deleted, by origin
+  std::size_t small_reconfigurations = 0;
+  std::size_t large_reconfigurations = 0;
+};
+
+struct ExplorationResult {
+  // "completed" (ran all steps) or "unreachable" (ended early, empty cloud).
+  std::string status = "completed";
+  std::string message;                                 // why, for "unreachable"
+  OrientedCloud cloud;
+  ObjectEstimate estimate;
+  std::vector<ExplorationCounts> intervals;            // every log_interval steps, and the last step
+  std::vector<ReconfigurationEvent> reconfigurations;
+  std::vector<GapUpdate> gap_updates;
+  std::uint32_t steps_done = 0;
+  double simulated_time = 0.0;                         // s
+  double wall_time = 0.0;                              // s (not deterministic)
+  std::size_t max_live_attractive = 0;
+  std::size_t max_live_repulsive = 0;
+};
+
+// Called after every control step with the counts so far and the simulation
+// in its state after the step (progress display, snapshots, traces).
+using ExplorationProgress = std::function<void(const ExplorationCounts&, const Simulation&)>;
+
+// Runs the exploration of `scene` in a new simulation. `object_mesh_M` is
+// the object as the simulation collides it (object frame); the controller
+// sees only `estimate`. Throws WorkError when the simulation diverges.
+ExplorationResult explore_object(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh_M,
+                                 const ObjectEstimate& estimate, const ExplorerOptions& options,
+                                 const ExplorationProgress& progress = {});
+
+// The "explore-log" document, version 1 (docs/formats/explore-log.md).
+// `resolved_options`: the tool's options as given; `scene_json`: the scene
+// with its defaults filled in.
+Json explore_log_to_json(const ExplorationResult& result, const ExplorerOptions& options,
+                         const Json& resolved_options, const Json& scene_json);
+
+}  // namespace tg

@@ -1,0 +1,348 @@
+#include "plan/approach_planner.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace tg {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+Eigen::Isometry3d pose_of(const ob::State* state) {
+  const auto* se3 = state->as<ob::SE3StateSpace::StateType>();
+  const auto& r = se3->rotation();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(se3->getX(), se3->getY(), se3->getZ());
+  X.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+  return X;
+}
+
+void set_pose(ob::State* state, const Eigen::Isometry3d& X) {
+  auto* se3 = state->as<ob::SE3StateSpace::StateType>();
+  se3->setXYZ(X.translation().x(), X.translation().y(), X.translation().z());
+  const Eigen::Quaterniond q(X.linear());
+  se3->rotation().x = q.x();
+  se3->rotation().y = q.y();
+  se3->rotation().z = q.z();
+  se3->rotation().w = q.w();
+}
+
+ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si, const PlannerOptions& options) {
+  const double range = options.range;
+  if (name == "rrtconnect") {
+    auto p = std::make_shared<og::RRTConnect>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  if (name == "rrt") {
+    auto p = std::make_shared<og::RRT>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  if (name == "rrtstar") {
+    auto p = std::make_shared<og::RRTstar>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  if (name == "informedrrtstar") {
+    auto p = std::make_shared<og::InformedRRTstar>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  if (name == "prm") return std::make_shared<og::PRM>(si);
+  if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
+  if (name == "lazyprm") {
+    auto p = std::make_shared<og::LazyPRM>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  if (name == "bitstar") {
+    auto p = std::make_shared<og::BITstar>(si);
+    p->setStopOnSolnImprovement(!options.optimize);
+    return p;
+  }
+  if (name == "kpiece") {
+    auto p = std::make_shared<og::KPIECE1>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  if (name == "bkpiece") {
+    auto p = std::make_shared<og::BKPIECE1>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  if (name == "est") {
+    auto p = std::make_shared<og::EST>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  if (name == "sbl") {
+    auto p = std::make_shared<og::SBL>(si);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  TG_DEMAND(false);  // names are checked by PlannerOptions::check()
+  return nullptr;
+}
+
+// The planner's metric between the path's states, and its translation and
+// rotation parts.
+void measure(const std::vector<Eigen::Isometry3d>& path, double rotation_weight, double& length,
+             double& translation, double& rotation) {
+  length = translation = rotation = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double t = (path[i].translation() - path[i - 1].translation()).norm();
+    const double r = Eigen::AngleAxisd(path[i - 1].linear().transpose() * path[i].linear()).angle();
+    translation += t;
+    rotation += r;
+    length += t + rotation_weight * r;
+  }
+}
+
+std::vector<Eigen::Isometry3d> poses_of(const og::PathGeometric& path) {
+  std::vector<Eigen::Isometry3d> poses;
+  poses.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) poses.push_back(pose_of(path.getState(i)));
+  return poses;
+}
+
+}  // namespace
+
+std::vector<std::string> planner_names() {
+  return {"rrtconnect", "rrt",    "rrtstar", "informedrrtstar", "prm", "prmstar",
+          "lazyprm",    "bitstar", "kpiece", "bkpiece",         "est", "sbl"};
+}
+
+void PlannerOptions::check() const {
+  const std::string where = "planner options";
+  const auto names = planner_names();
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  require_input(std::find(names.begin(), names.end(), planner) != names.end(), where,
+                "unknown planner '" + planner + "' (expected one of " + list + ")");
+  require_input(std::isfinite(time_limit) && time_limit > 0.0 && time_limit <= 3600.0, where,
+                "time_limit must be in (0, 3600] s");
+  require_input(std::isfinite(bounds_padding) && bounds_padding >= 0.0, where, "bounds_padding must be >= 0 m");
+  require_input(std::isfinite(rotation_weight) && rotation_weight > 0.0, where, "rotation_weight must be > 0 m/rad");
+  require_input(std::isfinite(motion_resolution) && motion_resolution > 1e-5, where,
+                "motion_resolution must be > 0.00001");
+  require_input(std::isfinite(range) && range >= 0.0, where, "range must be >= 0");
+  require_input(simplify_rounds >= 0 && simplify_rounds <= 1000, where, "simplify_rounds must be in [0, 1000]");
+}
+
+Json PlannerOptions::to_json() const {
+  Json json;
+  json["planner"] = planner;
+  json["time_limit"] = time_limit;
+  json["optimize"] = optimize;
+  json["bounds_padding"] = bounds_padding;
+  json["rotation_weight"] = rotation_weight;
+  json["motion_resolution"] = motion_resolution;
+  json["range"] = range;
+  json["simplify_rounds"] = simplify_rounds;
+  return json;
+}
+
+const char* plan_status_name(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::solved: return "solved";
+    case PlanStatus::start_invalid: return "start_invalid";
+    case PlanStatus::goal_invalid: return "goal_invalid";
+    case PlanStatus::no_path: return "no_path";
+  }
+  return "unknown";
+}
+
+Json PlannerStatistics::to_json(bool with_times) const {
+  Json json;
+  json["planner"] = planner;
+  json["ompl_status"] = ompl_status;
+  if (with_times) {
+    json["planning_time"] = planning_time;
+    json["simplify_time"] = simplify_time;
+  }
+  json["planner_states"] = planner_states;
+  json["raw_path_states"] = raw_path_states;
+  json["raw_path_length"] = raw_path_length;
+  json["path_states"] = path_states;
+  json["path_length"] = path_length;
+  json["translation_length"] = translation_length;
+  json["rotation_length"] = rotation_length;
+  json["min_clearance"] = min_clearance;
+  return json;
+}
+
+void seed_planner(std::uint64_t seed) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  // OMPL's seed is 32 bits; fold the 64-bit seed so high bits still matter.
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>((seed ^ (seed >> 32)) & 0xffffffffu));
+}
+
+double pose_distance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double rotation_weight) {
+  return (a.translation() - b.translation()).norm() +
+         rotation_weight * Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+}
+
+std::vector<Eigen::Isometry3d> interpolate_path(const std::vector<Eigen::Isometry3d>& waypoints, double step,
+                                                double rotation_weight) {
+  TG_DEMAND(step > 0.0);
+  std::vector<Eigen::Isometry3d> poses;
+  if (waypoints.empty()) return poses;
+  poses.push_back(waypoints.front());
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    const Eigen::Isometry3d& a = waypoints[i - 1];
+    const Eigen::Isometry3d& b = waypoints[i];
+    const int n = std::max(1, static_cast<int>(std::ceil(pose_distance(a, b, rotation_weight) / step)));
+    const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+    for (int k = 1; k <= n; ++k) {
+      const double s = double(k) / n;
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.translation() = (1.0 - s) * a.translation() + s * b.translation();
+      X.linear() = qa.slerp(s, qb).toRotationMatrix();
+      poses.push_back(X);
+    }
+  }
+  return poses;
+}
+
+PlanResult plan_approach(const CloudCollisionChecker& checker, const Eigen::Isometry3d& X_WH_start,
+                         const Eigen::Isometry3d& X_WH_goal, const PlannerOptions& options) {
+  options.check();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  PlanResult result;
+  result.statistics.planner = options.planner;
+  if (!checker.is_valid(X_WH_start)) {
+    result.status = PlanStatus::start_invalid;
+    result.statistics.ompl_status = "not run";
+    return result;
+  }
+  if (!checker.is_valid(X_WH_goal)) {
+    result.status = PlanStatus::goal_invalid;
+    result.statistics.ompl_status = "not run";
+    return result;
+  }
+
+  // The planning box: start, goal and every obstacle within reach of them.
+  Eigen::Vector3d lo = X_WH_start.translation().cwiseMin(X_WH_goal.translation());
+  Eigen::Vector3d hi = X_WH_start.translation().cwiseMax(X_WH_goal.translation());
+  lo.array() -= options.bounds_padding;
+  hi.array() += options.bounds_padding;
+
+  auto space = std::make_shared<ob::SE3StateSpace>();
+  ob::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    bounds.setLow(i, lo[i]);
+    bounds.setHigh(i, hi[i]);
+  }
+  space->setBounds(bounds);
+  // OMPL's SO(3) distance is half the rotation angle.
+  space->setSubspaceWeight(1, 2.0 * options.rotation_weight);
+
+  og::SimpleSetup setup(space);
+  setup.setStateValidityChecker(
+      [&checker](const ob::State* state) { return checker.is_valid(pose_of(state)); });
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(options.motion_resolution /
+                                                                  space->getMaximumExtent());
+  ob::ScopedState<ob::SE3StateSpace> start(space), goal(space);
+  set_pose(start.get(), X_WH_start);
+  set_pose(goal.get(), X_WH_goal);
+  setup.setStartAndGoalStates(start, goal);
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation());
+  if (!options.optimize) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  setup.setOptimizationObjective(objective);
+  setup.setPlanner(make_planner(options.planner, setup.getSpaceInformation(), options));
+  setup.setup();
+
+  const auto search_start = Clock::now();
+  const ob::PlannerStatus status = setup.solve(options.time_limit);
+  result.statistics.planning_time = seconds_since(search_start);
+  result.statistics.ompl_status = status.asString();
+  {
+    ob::PlannerData data(setup.getSpaceInformation());
+    setup.getPlanner()->getPlannerData(data);
+    result.statistics.planner_states = data.numVertices();
+  }
+  const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && setup.haveExactSolutionPath();
+  if (!exact) {
+    result.status = PlanStatus::no_path;
+    return result;
+  }
+
+  og::PathGeometric path = setup.getSolutionPath();
+  double translation = 0.0, rotation = 0.0;
+  measure(poses_of(path), options.rotation_weight, result.statistics.raw_path_length, translation, rotation);
+  result.statistics.raw_path_states = path.getStateCount();
+
+  const auto simplify_start = Clock::now();
+  if (options.simplify_rounds > 0) {
+    og::PathSimplifier simplifier(setup.getSpaceInformation());
+    // Fixed rounds rather than a time budget, so the result does not depend
+    // on the machine's speed.
+    for (int round = 0; round < options.simplify_rounds; ++round) {
+      const bool reduced = simplifier.reduceVertices(path);
+      const bool shortened = simplifier.shortcutPath(path);
+      if (!reduced && !shortened) break;
+    }
+    simplifier.collapseCloseVertices(path);
+  }
+  result.statistics.simplify_time = seconds_since(simplify_start);
+
+  result.path = poses_of(path);
+  // The exact start and goal, not their float round trip through OMPL.
+  result.path.front() = X_WH_start;
+  result.path.back() = X_WH_goal;
+  result.statistics.path_states = result.path.size();
+  measure(result.path, options.rotation_weight, result.statistics.path_length, result.statistics.translation_length,
+          result.statistics.rotation_length);
+  // The controller follows the interpolated path: every state of it must be
+  // valid, not only the states OMPL's motion validator happened to check.
+  double min_clearance = std::numeric_limits<double>::infinity();
+  bool all_valid = true;
+  for (const auto& X : interpolate_path(result.path, 0.5 * options.motion_resolution, options.rotation_weight)) {
+    min_clearance = std::min(min_clearance, checker.clearance(X));
+    all_valid = all_valid && checker.is_valid(X);
+  }
+  result.statistics.min_clearance = min_clearance;
+  if (!all_valid) {
+    result.status = PlanStatus::no_path;
+    result.statistics.ompl_status = "path failed the re-check at half the motion resolution";
+    result.path.clear();
+    return result;
+  }
+  result.status = PlanStatus::solved;
+  return result;
+}
+
+}  // namespace tg

@@ -1,0 +1,891 @@
+#include "sim/simulation.h"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/mesh_io.h"
+#include "robot/kinematics.h"
+#include "sim/object_mass.h"
+#include "surface/deviation.h"
+#include "surface/simplify.h"
+
+namespace tg {
+
+namespace {
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// ODE needs one process-wide initialisation; a function-local static does it
+// once (thread-safe in C++11) and is no mutable global of ours.
+void ensure_ode_initialised() {
+  struct OdeLibrary {
+    OdeLibrary() {
+      dInitODE2(0);
+      dAllocateODEDataForThread(dAllocateMaskAll);
+    }
+    ~OdeLibrary() { dCloseODE(); }
+  };
+  static const OdeLibrary library;
+  (void)library;
+}
+
+Eigen::Isometry3d to_isometry(const dReal* position, const dReal* rotation) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(position[0], position[1], position[2]);
+  // ODE stores a 3x4 row-major rotation.
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = rotation[r * 4 + c];
+  }
+  return X;
+}
+
+void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 rotation) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) rotation[r * 4 + c] = R(r, c);
+    rotation[r * 4 + 3] = 0.0;
+  }
+}
+
+Eigen::Vector3d to_vector(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+bool finite(const dReal* v, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+// Orientation error as a rotation vector (world): the rotation that takes
+// `current` to `target`.
+Eigen::Vector3d rotation_error(const Eigen::Quaterniond& current, const Eigen::Quaterniond& target) {
+  Eigen::Quaterniond delta = target * current.conjugate();
+  if (delta.w() < 0.0) delta.coeffs() = -delta.coeffs();
+  const Eigen::AngleAxisd angle_axis(delta.normalized());
+  return angle_axis.angle() * angle_axis.axis();
+}
+
+enum class GeomKind : std::uint8_t { robot, object, ground };
+
+struct GeomInfo {
+  GeomKind kind = GeomKind::robot;
+  int link = -1;
+  int body = -1;                 // robot body index, -1 for static geometry
+  std::optional<Sensor> sensor;
+};
+
+}  // namespace
+
+void SimulationOptions::check() const {
+  const std::string source = "simulation options";
+  require_input(fingertip_max_force > 0.0, source, "fingertip_max_force must be > 0");
+  require_input(tcp_max_force > 0.0, source, "tcp_max_force must be > 0");
+  require_input(palm_max_torque > 0.0, source, "palm_max_torque must be > 0");
+  require_input(palm_orientation_gain > 0.0, source, "palm_orientation_gain must be > 0");
+  require_input(max_palm_angular_speed > 0.0, source, "max_palm_angular_speed must be > 0");
+  require_input(joint_position_gain > 0.0, source, "joint_position_gain must be > 0");
+  require_input(joint_speed_limit_factor > 0.0, source, "joint_speed_limit_factor must be > 0");
+  require_input(joint_armature >= 0.0, source, "joint_armature must be >= 0");
+  require_input(joint_stop_erp > 0.0 && joint_stop_erp <= 1.0, source, "joint_stop_erp must be in (0, 1]");
+  require_input(joint_stop_cfm >= 0.0 && joint_stop_cfm < 1.0, source, "joint_stop_cfm must be in [0, 1)");
+  require_input(max_contacts_per_geom_pair >= 1 && max_contacts_per_geom_pair <= 64, source,
+                "max_contacts_per_geom_pair must be in [1, 64]");
+  require_input(contact_erp > 0.0 && contact_erp <= 1.0, source, "contact_erp must be in (0, 1]");
+  require_input(contact_cfm >= 0.0 && contact_cfm < 1.0, source, "contact_cfm must be in [0, 1)");
+  require_input(contact_surface_layer >= 0.0, source, "contact_surface_layer must be >= 0");
+  require_input(contact_max_correcting_speed > 0.0, source, "contact_max_correcting_speed must be > 0");
+  require_input(solver_iterations >= 1 && solver_iterations <= 10000, source, "solver_iterations must be in [1, 10000]");
+  require_input(solver_over_relaxation > 0.0 && solver_over_relaxation < 2.0, source,
+                "solver_over_relaxation must be in (0, 2)");
+  require_input(max_linear_speed > 0.0, source, "max_linear_speed must be > 0");
+  require_input(max_angular_speed > 0.0, source, "max_angular_speed must be > 0");
+  require_input(max_object_triangles == 0 || max_object_triangles >= 4, source,
+                "max_object_triangles must be 0 (keep the original) or >= 4");
+}
+
+Json SimulationOptions::to_json() const {
+  return Json{
+      {"object_mode", object_mode == ObjectMode::fixed ? "fixed" : "fixture"},
+      {"fingertip_max_force", fingertip_max_force},
+      {"tcp_max_force", tcp_max_force},
+      {"palm_max_torque", palm_max_torque},
+      {"palm_orientation_gain", palm_orientation_gain},
+      {"max_palm_angular_speed", max_palm_angular_speed},
+      {"joint_position_gain", joint_position_gain},
+      {"robot_gravity_compensation", robot_gravity_compensation},
+      {"joint_armature", joint_armature},
+      {"joint_speed_limit_factor", joint_speed_limit_factor},
+      {"joint_stop_erp", joint_stop_erp},
+      {"joint_stop_cfm", joint_stop_cfm},
+      {"max_contacts_per_geom_pair", max_contacts_per_geom_pair},
+      {"contact_erp", contact_erp},
+      {"contact_cfm", contact_cfm},
+      {"contact_surface_layer", contact_surface_layer},
+      {"contact_max_correcting_speed", contact_max_correcting_speed},
+      {"hand_self_collision", hand_self_collision},
+      {"ground", ground},
+      {"solver_iterations", solver_iterations},
+      {"solver_over_relaxation", solver_over_relaxation},
+      {"max_linear_speed", max_linear_speed},
+      {"max_angular_speed", max_angular_speed},
+      {"max_object_triangles", max_object_triangles},
+  };
+}
+
+std::vector<double> finger_targets(const RobotModel& robot, Sensor finger, double closure) {
+  TG_DEMAND(finger != Sensor::palm);
+  const RobotFinger& joints = robot.finger(finger);
+  std::vector<double> angles(joints.dofs.size());
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    angles[k] = joints.open_angles[k] + closure * (joints.closed_angles[k] - joints.open_angles[k]);
+  }
+  return angles;
+}
+
+// ---------------------------------------------------------------------------
+
+struct Simulation::World {
+  Scene scene;
+  const RobotModel& robot;
+  SimulationOptions options;
+  Eigen::Isometry3d X_WBase = Eigen::Isometry3d::Identity();
+
+  dWorldID world = nullptr;
+  dSpaceID robot_space = nullptr;
+  dJointGroupID contact_group = nullptr;
+  unsigned long random_state = 0;   // ODE's dRand state, owned per simulation
+
+  // Robot: links grouped into rigid bodies (links joined by fixed joints share one).
+  std::vector<int> link_body;                      // link -> body index, -1 = static (welded to the world)
+  std::vector<Eigen::Isometry3d> X_BodyLink;       // link frame in its body frame (or world for static links)
+  std::vector<dBodyID> bodies;
+  std::vector<std::string> body_names;             // the group's first link, for messages
+  std::vector<bool> hand_body;                     // body in the hand (palm and fingers)
+  std::vector<std::vector<bool>> adjacent;         // bodies joined by a hinge
+  std::vector<dJointID> hinges;                    // per DoF: the revolute joint and its stops
+  // Per DoF: a one-axis angular motor along the hinge for joint friction and
+  // direct joint control. Kept apart from the hinge's own motor because ODE
+  // handles "at a stop and powered away from it" with a one-step raw torque
+  // (dParamFudgeFactor) that flings the light finger links; as a separate
+  // constraint row the solver treats stop and motor together.
+  std::vector<dJointID> joint_motors;
+  std::array<dJointID, kRcpCount> rcp_motors{};
+  dJointID palm_motor = nullptr;
+
+  // Geometry.
+  std::vector<dGeomID> geoms;
+  std::vector<GeomInfo> geom_info;                 // dGeomSetData holds the index + 1
+  dGeomID ground = nullptr;
+  dTriMeshDataID object_data = nullptr;
+  dGeomID object_geom = nullptr;
+  // Object frame (scaled), or COM frame for a dynamic object. Single
+  // precision: OPCODE works in floats and would convert doubles on every
+  // triangle fetch (3e-8 m resolution at 0.5 m is far below contact accuracy).
+  std::vector<float> object_vertices;
+  std::vector<dTriIndex> object_indices;
+  TriangleMesh object_mesh_O;                      // as collided, object (mesh) frame, scaled
+  double simplification_error = 0.0;
+  dBodyID object_body = nullptr;
+  dJointID fixture = nullptr;
+  Eigen::Vector3d object_com_O = Eigen::Vector3d::Zero();
+
+  // State.
+  long physics_steps = 0;
+  long control_steps = 0;
+  bool diverged = false;
+  std::vector<TactileContact> contacts;
+  std::vector<RobotObjectContact> object_contacts;
+  std::array<bool, kSensorCount> touching{};
+  int other_contacts = 0;
+  std::vector<dContact> contact_buffer;
+
+  World(const Scene& scene_in, const RobotModel& robot_in, const SimulationOptions& options_in)
+      : scene(scene_in), robot(robot_in), options(options_in) {}
+
+  ~World() {
+    if (contact_group != nullptr) dJointGroupDestroy(contact_group);
+    for (dGeomID geom : geoms) dGeomDestroy(geom);
+    if (object_geom != nullptr) dGeomDestroy(object_geom);
+    if (object_data != nullptr) dGeomTriMeshDataDestroy(object_data);
+    if (ground != nullptr) dGeomDestroy(ground);
+    if (robot_space != nullptr) dSpaceDestroy(robot_space);
+    if (world != nullptr) dWorldDestroy(world);   // destroys bodies and joints
+  }
+
+  void build_bodies();
+  void build_joints();
+  void build_geoms();
+  void build_object(const TriangleMesh& mesh);
+
+  Eigen::Isometry3d body_pose(int body) const {
+    return to_isometry(dBodyGetPosition(bodies[body]), dBodyGetRotation(bodies[body]));
+  }
+  Eigen::Isometry3d link_pose(int link) const {
+    const int body = link_body[link];
+    return body < 0 ? X_BodyLink[link] : body_pose(body) * X_BodyLink[link];
+  }
+  dBodyID link_ode_body(int link) const { return link_body[link] < 0 ? nullptr : bodies[link_body[link]]; }
+  Eigen::Vector3d rcp_position(Rcp rcp) const {
+    const RobotControlPoint& point = robot.control_point(rcp);
+    return link_pose(point.link) * point.offset_L;
+  }
+  Eigen::Vector3d rcp_velocity(Rcp rcp) const {
+    const RobotControlPoint& point = robot.control_point(rcp);
+    const dBodyID body = link_ode_body(point.link);
+    if (body == nullptr) return Eigen::Vector3d::Zero();
+    const Eigen::Vector3d p = rcp_position(rcp);
+    dVector3 velocity;
+    dBodyGetPointVel(body, p.x(), p.y(), p.z(), velocity);
+    return to_vector(velocity);
+  }
+  Eigen::Vector3d sensor_normal(Sensor sensor) const {
+    const RobotSensor& area = robot.sensor(sensor);
+    return link_pose(area.link).linear() * area.pad_normal_L;
+  }
+  double joint_angle(int dof) const { return dJointGetHingeAngle(hinges[dof]); }
+
+  void set_configuration(const Eigen::VectorXd& q);
+  void apply_command(const ControlCommand& command);
+  void limit_joint_speeds();
+  void collide();
+  void physics_step(const ControlCommand& command);
+  void check_state();
+  static void near_callback(void* data, dGeomID a, dGeomID b);
+  void handle_pair(dGeomID a, dGeomID b);
+};
+
+void Simulation::World::build_bodies() {
+  const std::vector<RobotLink>& links = robot.links();
+  const int link_count = static_cast<int>(links.size());
+  // Build at the zero configuration: ODE measures hinge angles from the
+  // configuration at joint creation, so zero there means zero in the URDF.
+  const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot, X_WBase, Eigen::VectorXd::Zero(robot.dof_count()));
+  link_body.assign(link_count, -1);
+  X_BodyLink.assign(link_count, Eigen::Isometry3d::Identity());
+  std::vector<int> group_root(link_count, 0);
+  for (int link = 1; link < link_count; ++link) {
+    const RobotJoint& joint = robot.joints()[links[link].parent_joint];
+    group_root[link] = joint.type == JointType::fixed ? group_root[joint.parent_link] : link;
+  }
+  // Bodies in link order; the root's group is welded to the world.
+  std::vector<int> body_of_root(link_count, -1);
+  for (int link = 0; link < link_count; ++link) {
+    const int root = group_root[link];
+    if (root == robot.root_link()) continue;
+    if (body_of_root[root] < 0) {
+      body_of_root[root] = static_cast<int>(bodies.size());
+      bodies.push_back(nullptr);
+      body_names.push_back(links[root].name);
+    }
+    link_body[link] = body_of_root[root];
+  }
+  // Lumped mass of each body about its centre of mass, in the group root's axes.
+  const int body_count = static_cast<int>(bodies.size());
+  std::vector<double> mass(body_count, 0.0);
+  std::vector<Eigen::Vector3d> com_W(body_count, Eigen::Vector3d::Zero());
+  for (int link = 0; link < link_count; ++link) {
+    const int body = link_body[link];
+    if (body < 0) continue;
+    mass[body] += links[link].mass;
+    com_W[body] += links[link].mass * (X_WL[link] * links[link].com_L);
+  }
+  std::vector<Eigen::Isometry3d> X_WBody(body_count, Eigen::Isometry3d::Identity());
+  for (int link = 0; link < link_count; ++link) {
+    const int body = link_body[link];
+    if (body < 0 || group_root[link] != link) continue;
+    if (!(mass[body] > 0.0)) {
+      throw InputError(robot.urdf_path() + ": link \"" + links[link].name +
+                       "\" moves on a revolute joint but has no mass (nor any link welded to it)");
+    }
+    X_WBody[body].linear() = X_WL[link].linear();
+    X_WBody[body].translation() = com_W[body] / mass[body];
+  }
+  std::vector<Eigen::Matrix3d> inertia_B(body_count, Eigen::Matrix3d::Zero());
+  for (int link = 0; link < link_count; ++link) {
+    const int body = link_body[link];
+    if (body < 0) {
+      X_BodyLink[link] = X_WL[link];
+      continue;
+    }
+    X_BodyLink[link] = X_WBody[body].inverse() * X_WL[link];
+    const Eigen::Matrix3d R_BL = X_BodyLink[link].linear();
+    const Eigen::Vector3d d = X_BodyLink[link] * links[link].com_L;   // link COM relative to the body COM
+    inertia_B[body] += R_BL * links[link].inertia_L * R_BL.transpose() +
+                       links[link].mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  // Armature: the rotor inertia a joint drive reflects onto its link, about
+  // the joint axis. It also keeps the light finger links from being
+  // ill-conditioned against the heavy arm in the iterative solve.
+  for (int dof = 0; dof < robot.dof_count(); ++dof) {
+    const RobotJoint& joint = robot.dof_joint(dof);
+    const int body = link_body[joint.child_link];
+    const Eigen::Vector3d axis_B = X_BodyLink[joint.child_link].linear() * joint.axis_J;
+    inertia_B[body] += options.joint_armature * axis_B * axis_B.transpose();
+  }
+  for (int body = 0; body < body_count; ++body) {
+    dBodyID id = dBodyCreate(world);
+    dMass m;
+    dMassSetZero(&m);
+    const Eigen::Matrix3d& I = inertia_B[body];
+    dMassSetParameters(&m, mass[body], 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+    dBodySetMass(id, &m);
+    const Eigen::Vector3d p = X_WBody[body].translation();
+    dBodySetPosition(id, p.x(), p.y(), p.z());
+    dMatrix3 rotation;
+    to_ode_rotation(X_WBody[body].linear(), rotation);
+    dBodySetRotation(id, rotation);
+    dBodySetAutoDisableFlag(id, 0);
+    dBodySetGravityMode(id, options.robot_gravity_compensation ? 0 : 1);
+    // Finite rotation mode keeps fast-spinning light fingers accurate.
+    dBodySetFiniteRotationMode(id, 1);
+    bodies[body] = id;
+  }
+  // Which bodies belong to the hand: the palm's and everything below it.
+  hand_body.assign(body_count, false);
+  const int palm = robot.palm_link();
+  for (int link = 0; link < link_count; ++link) {
+    for (int up = link; up >= 0;) {
+      if (up == palm) {
+        if (link_body[link] >= 0) hand_body[link_body[link]] = true;
+        break;
+      }
+      const int joint = links[up].parent_joint;
+      up = joint < 0 ? -1 : robot.joints()[joint].parent_link;
+    }
+  }
+}
+
+void Simulation::World::build_joints() {
+  const int body_count = static_cast<int>(bodies.size());
+  adjacent.assign(body_count, std::vector<bool>(body_count, false));
+  hinges.assign(robot.dof_count(), nullptr);
+  joint_motors.assign(robot.dof_count(), nullptr);
+  for (int dof = 0; dof < robot.dof_count(); ++dof) {
+    const RobotJoint& joint = robot.dof_joint(dof);
+    const int child = link_body[joint.child_link];
+    const int parent = link_body[joint.parent_link];
+    TG_DEMAND(child >= 0);
+    dJointID hinge = dJointCreateHinge(world, nullptr);
+    dJointAttach(hinge, bodies[child], parent < 0 ? nullptr : bodies[parent]);
+    const Eigen::Isometry3d X_WC = link_pose(joint.child_link);
+    const Eigen::Vector3d anchor = X_WC.translation();
+    const Eigen::Vector3d axis = X_WC.linear() * joint.axis_J;
+    dJointSetHingeAnchor(hinge, anchor.x(), anchor.y(), anchor.z());
+    dJointSetHingeAxis(hinge, axis.x(), axis.y(), axis.z());
+    dJointSetHingeParam(hinge, dParamLoStop, joint.lower);
+    dJointSetHingeParam(hinge, dParamHiStop, joint.upper);
+    dJointSetHingeParam(hinge, dParamStopERP, options.joint_stop_erp);
+    dJointSetHingeParam(hinge, dParamStopCFM, options.joint_stop_cfm);
+    dJointSetHingeParam(hinge, dParamBounce, 0.0);
+    hinges[dof] = hinge;
+    dJointID motor = dJointCreateAMotor(world, nullptr);
+    dJointAttach(motor, bodies[child], parent < 0 ? nullptr : bodies[parent]);
+    dJointSetAMotorMode(motor, dAMotorUser);
+    dJointSetAMotorNumAxes(motor, 1);
+    dJointSetAMotorAxis(motor, 0, 1, axis.x(), axis.y(), axis.z());   // fixed in the child body
+    dJointSetAMotorParam(motor, dParamVel, 0.0);
+    dJointSetAMotorParam(motor, dParamFMax, joint.friction);
+    joint_motors[dof] = motor;
+    if (parent >= 0) {
+      adjacent[child][parent] = true;
+      adjacent[parent][child] = true;
+    }
+  }
+  // Virtual actuators, enabled only while commanded.
+  for (int r = 0; r < kRcpCount; ++r) {
+    const int link = robot.control_point(static_cast<Rcp>(r)).link;
+    const dBodyID body = link_ode_body(link);
+    if (body == nullptr) {
+      throw InputError(robot.urdf_path() + ": control point " + rcp_name(static_cast<Rcp>(r)) + " sits on link \"" +
+                       robot.links()[link].name + "\", which is welded to the world");
+    }
+    dJointID motor = dJointCreateLMotor(world, nullptr);
+    dJointAttach(motor, body, nullptr);
+    dJointSetLMotorNumAxes(motor, 3);
+    dJointSetLMotorAxis(motor, 0, 0, 1, 0, 0);
+    dJointSetLMotorAxis(motor, 1, 0, 0, 1, 0);
+    dJointSetLMotorAxis(motor, 2, 0, 0, 0, 1);
+    const double force = r == static_cast<int>(Rcp::tcp) ? options.tcp_max_force : options.fingertip_max_force;
+    dJointSetLMotorParam(motor, dParamFMax, force);
+    dJointSetLMotorParam(motor, dParamFMax2, force);
+    dJointSetLMotorParam(motor, dParamFMax3, force);
+    dJointDisable(motor);
+    rcp_motors[r] = motor;
+  }
+  palm_motor = dJointCreateAMotor(world, nullptr);
+  dJointAttach(palm_motor, link_ode_body(robot.tcp_link()), nullptr);
+  dJointSetAMotorMode(palm_motor, dAMotorUser);
+  dJointSetAMotorNumAxes(palm_motor, 3);
+  dJointSetAMotorAxis(palm_motor, 0, 0, 1, 0, 0);
+  dJointSetAMotorAxis(palm_motor, 1, 0, 0, 1, 0);
+  dJointSetAMotorAxis(palm_motor, 2, 0, 0, 0, 1);
+  dJointSetAMotorParam(palm_motor, dParamFMax, options.palm_max_torque);
+  dJointSetAMotorParam(palm_motor, dParamFMax2, options.palm_max_torque);
+  dJointSetAMotorParam(palm_motor, dParamFMax3, options.palm_max_torque);
+  dJointDisable(palm_motor);
+}
+
+void Simulation::World::build_geoms() {
+  robot_space = dSimpleSpaceCreate(nullptr);
+  const std::vector<RobotLink>& links = robot.links();
+  for (std::size_t link = 0; link < links.size(); ++link) {
+    for (const RobotShape& shape : links[link].shapes) {
+      dGeomID geom = nullptr;
+      switch (shape.kind) {
+        case RobotShape::Kind::box:
+          geom = dCreateBox(robot_space, shape.box_size.x(), shape.box_size.y(), shape.box_size.z());
+          break;
+        case RobotShape::Kind::sphere:
+          geom = dCreateSphere(robot_space, shape.radius);
+          break;
+        case RobotShape::Kind::capsule:
+          geom = dCreateCapsule(robot_space, shape.radius, shape.length - 2.0 * shape.radius);
+          break;
+      }
+      const int body = link_body[link];
+      const Eigen::Isometry3d X = X_BodyLink[link] * shape.X_LS;   // in the body frame, or the world
+      dMatrix3 rotation;
+      to_ode_rotation(X.linear(), rotation);
+      if (body >= 0) {
+        dGeomSetBody(geom, bodies[body]);
+        dGeomSetOffsetPosition(geom, X.translation().x(), X.translation().y(), X.translation().z());
+        dGeomSetOffsetRotation(geom, rotation);
+      } else {
+        dGeomSetPosition(geom, X.translation().x(), X.translation().y(), X.translation().z());
+        dGeomSetRotation(geom, rotation);
+      }
+      geom_info.push_back(GeomInfo{GeomKind::robot, static_cast<int>(link), body, shape.sensor});
+      dGeomSetData(geom, reinterpret_cast<void*>(geom_info.size()));
+      geoms.push_back(geom);
+    }
+  }
+  if (options.ground) {
+    ground = dCreatePlane(nullptr, 0, 0, 1, 0);
+    geom_info.push_back(GeomInfo{GeomKind::ground, -1, -1, std::nullopt});
+    dGeomSetData(ground, reinterpret_cast<void*>(geom_info.size()));
+  }
+}
+
+void Simulation::World::build_object(const TriangleMesh& mesh_in) {
+  TriangleMesh mesh = mesh_in;
+  for (Eigen::Vector3d& v : mesh.vertices) v *= scene.object.scale;
+  if (options.max_object_triangles > 0 && static_cast<int>(mesh.triangle_count()) > options.max_object_triangles) {
+    SimplifyOptions simplify;
+    simplify.target_triangles = static_cast<std::size_t>(options.max_object_triangles);
+    TriangleMesh simplified = simplify_mesh(mesh, simplify, scene.object.mesh);
+    DeviationOptions deviation_options;
+    deviation_options.samples = 20000;
+    deviation_options.seed = scene.seed;
+    simplification_error = measure_deviation(simplified, mesh, deviation_options).hausdorff();
+    mesh = std::move(simplified);
+  }
+  object_mesh_O = mesh;
+
+  const Eigen::Matrix3d R_WO = scene.object.orientation.toRotationMatrix();
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();   // vertex shift into the geom frame
+  MassProperties mass;
+  if (options.object_mode == ObjectMode::fixture) {
+    mass = mass_properties(mesh, scene.object.density);
+    if (!(mass.mass > 0.0)) {
+      throw InputError(scene.object.mesh + ": the object mesh encloses no volume (open or inside-out), so it cannot be "
+                       "a dynamic body for execution");
+    }
+    object_com_O = mass.com;
+    offset = -mass.com;
+  }
+  object_vertices.clear();
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    for (int k = 0; k < 3; ++k) object_vertices.push_back(static_cast<float>(v[k] + offset[k]));
+  }
+  object_indices.clear();
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) object_indices.push_back(static_cast<dTriIndex>(t[k]));
+  }
+  object_data = dGeomTriMeshDataCreate();
+  dGeomTriMeshDataBuildSingle(object_data, object_vertices.data(), 3 * sizeof(float),
+                              static_cast<int>(mesh.vertex_count()), object_indices.data(),
+                              static_cast<int>(object_indices.size()), 3 * sizeof(dTriIndex));
+  object_geom = dCreateTriMesh(nullptr, object_data, nullptr, nullptr, nullptr);
+  geom_info.push_back(GeomInfo{GeomKind::object, -1, -1, std::nullopt});
+  dGeomSetData(object_geom, reinterpret_cast<void*>(geom_info.size()));
+  dMatrix3 rotation;
+  to_ode_rotation(R_WO, rotation);
+  if (options.object_mode == ObjectMode::fixed) {
+    const Eigen::Vector3d& p = scene.object.position;
+    dGeomSetPosition(object_geom, p.x(), p.y(), p.z());
+    dGeomSetRotation(object_geom, rotation);
+    return;
+  }
+  object_body = dBodyCreate(world);
+  dMass m;
+  dMassSetZero(&m);
+  const Eigen::Matrix3d& I = mass.inertia;
+  dMassSetParameters(&m, mass.mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+  dBodySetMass(object_body, &m);
+  const Eigen::Vector3d com_W = scene.object.position + R_WO * mass.com;
+  dBodySetPosition(object_body, com_W.x(), com_W.y(), com_W.z());
+  dBodySetRotation(object_body, rotation);
+  dBodySetAutoDisableFlag(object_body, 0);
+  dGeomSetBody(object_geom, object_body);
+  fixture = dJointCreateFixed(world, nullptr);
+  dJointAttach(fixture, object_body, nullptr);
+  dJointSetFixed(fixture);
+}
+
+void Simulation::World::set_configuration(const Eigen::VectorXd& q) {
+  TG_DEMAND(q.size() == robot.dof_count());
+  const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot, X_WBase, q);
+  for (std::size_t link = 0; link < X_WL.size(); ++link) {
+    const int body = link_body[link];
+    if (body < 0) continue;
+    // Any link of the body fixes its pose; take each (they agree).
+    const Eigen::Isometry3d X_WBody = X_WL[link] * X_BodyLink[link].inverse();
+    const Eigen::Vector3d p = X_WBody.translation();
+    dBodySetPosition(bodies[body], p.x(), p.y(), p.z());
+    dMatrix3 rotation;
+    to_ode_rotation(X_WBody.linear(), rotation);
+    dBodySetRotation(bodies[body], rotation);
+    dBodySetLinearVel(bodies[body], 0, 0, 0);
+    dBodySetAngularVel(bodies[body], 0, 0, 0);
+  }
+}
+
+void Simulation::World::apply_command(const ControlCommand& command) {
+  TG_DEMAND(!(command.palm_orientation_W && command.palm_angular_velocity_W));
+  if (command.joint_targets) {
+    // Controller-free motion: joint motors only.
+    TG_DEMAND(command.joint_targets->size() == robot.dof_count());
+    for (dJointID motor : rcp_motors) dJointDisable(motor);
+    dJointDisable(palm_motor);
+    for (int dof = 0; dof < robot.dof_count(); ++dof) {
+      const RobotJoint& joint = robot.dof_joint(dof);
+      const double target = std::clamp((*command.joint_targets)[dof], joint.lower, joint.upper);
+      const double speed = std::clamp(options.joint_position_gain * (target - joint_angle(dof)), -joint.velocity,
+                                      joint.velocity);
+      dJointSetAMotorParam(joint_motors[dof], dParamVel, speed);
+      dJointSetAMotorParam(joint_motors[dof], dParamFMax, joint.effort);
+    }
+    return;
+  }
+  // Joint friction and damping everywhere, replaced by position control on
+  // commanded fingers. Damping goes into the zero-velocity motor's force
+  // bound (Coulomb + viscous, b |w|): implicit, so stable for any damping,
+  // where an explicit torque -b w on a light finger link is not.
+  for (int dof = 0; dof < robot.dof_count(); ++dof) {
+    const RobotJoint& joint = robot.dof_joint(dof);
+    dJointSetAMotorParam(joint_motors[dof], dParamVel, 0.0);
+    dJointSetAMotorParam(joint_motors[dof], dParamFMax,
+                         joint.friction + joint.damping * std::abs(dJointGetHingeAngleRate(hinges[dof])));
+  }
+  std::array<bool, kRcpCount> direct{};
+  for (int f = 0; f < kFingerCount; ++f) {
+    const auto& targets = command.finger_joint_targets[f];
+    if (!targets) continue;
+    const RobotFinger& finger = robot.finger(static_cast<Sensor>(f));
+    TG_DEMAND(targets->size() == finger.dofs.size());
+    direct[f] = true;
+    for (std::size_t k = 0; k < finger.dofs.size(); ++k) {
+      const int dof = finger.dofs[k];
+      const RobotJoint& joint = robot.dof_joint(dof);
+      const double target = std::clamp((*targets)[k], joint.lower, joint.upper);
+      const double speed = std::clamp(options.joint_position_gain * (target - joint_angle(dof)), -joint.velocity,
+                                      joint.velocity);
+      dJointSetAMotorParam(joint_motors[dof], dParamVel, speed);
+      dJointSetAMotorParam(joint_motors[dof], dParamFMax, joint.effort);
+    }
+  }
+  for (int r = 0; r < kRcpCount; ++r) {
+    const auto& velocity = command.rcp_velocity_W[r];
+    dJointID motor = rcp_motors[r];
+    if (!velocity || direct[r]) {
+      dJointDisable(motor);
+      continue;
+    }
+    // ODE's linear motor drives the body's centre of mass; the robot
+    // description puts the centre of mass of each RCP's body at the RCP
+    // (docs/robot.md), so the RCP moves at the command. (Feeding the motor
+    // v - w x r for an offset RCP makes a positive feedback through w that
+    // spins the light fingers.)
+    const Eigen::Vector3d& v_com = *velocity;
+    dJointEnable(motor);
+    dJointSetLMotorParam(motor, dParamVel, v_com.x());
+    dJointSetLMotorParam(motor, dParamVel2, v_com.y());
+    dJointSetLMotorParam(motor, dParamVel3, v_com.z());
+  }
+  std::optional<Eigen::Vector3d> omega_W = command.palm_angular_velocity_W;
+  if (command.palm_orientation_W) {
+    const Eigen::Quaterniond current(link_pose(robot.tcp_link()).linear());
+    Eigen::Vector3d omega = options.palm_orientation_gain * rotation_error(current, command.palm_orientation_W->normalized());
+    if (omega.norm() > options.max_palm_angular_speed) omega *= options.max_palm_angular_speed / omega.norm();
+    omega_W = omega;
+  }
+  if (omega_W) {
+    dJointEnable(palm_motor);
+    dJointSetAMotorParam(palm_motor, dParamVel, omega_W->x());
+    dJointSetAMotorParam(palm_motor, dParamVel2, omega_W->y());
+    dJointSetAMotorParam(palm_motor, dParamVel3, omega_W->z());
+  } else {
+    dJointDisable(palm_motor);
+  }
+}
+
+void Simulation::World::limit_joint_speeds() {
+  // VMC pushes a fingertip with a bounded force; near a stretched (singular)
+  // finger that force folds the joints at tens of rad/s, and ODE engages a
+  // stop only after the joint has passed it (0.08 rad per 4 ms step at
+  // 20 rad/s). A joint faster than its drive's speed limit is braked by its
+  // motor, with the drive's torque bound.
+  for (int dof = 0; dof < robot.dof_count(); ++dof) {
+    const RobotJoint& joint = robot.dof_joint(dof);
+    const double limit = options.joint_speed_limit_factor * joint.velocity;
+    const double rate = dJointGetHingeAngleRate(hinges[dof]);
+    if (std::abs(rate) <= limit) continue;
+    dJointSetAMotorParam(joint_motors[dof], dParamVel, rate > 0.0 ? limit : -limit);
+    dJointSetAMotorParam(joint_motors[dof], dParamFMax, joint.effort);
+  }
+}
+
+void Simulation::World::near_callback(void* data, dGeomID a, dGeomID b) {
+  static_cast<World*>(data)->handle_pair(a, b);
+}
+
+void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
+  const GeomInfo& info_a = geom_info[reinterpret_cast<std::uintptr_t>(dGeomGetData(a)) - 1];
+  const GeomInfo& info_b = geom_info[reinterpret_cast<std::uintptr_t>(dGeomGetData(b)) - 1];
+  const dBodyID body_a = dGeomGetBody(a);
+  const dBodyID body_b = dGeomGetBody(b);
+  if (body_a == nullptr && body_b == nullptr) return;  // static against static
+  if (info_a.kind == GeomKind::robot && info_b.kind == GeomKind::robot) {
+    if (info_a.body < 0 || info_b.body < 0 || info_a.body == info_b.body) return;
+    if (!options.hand_self_collision || !hand_body[info_a.body] || !hand_body[info_b.body]) return;
+    if (adjacent[info_a.body][info_b.body]) return;
+  }
+  if (info_a.kind == GeomKind::robot && info_a.body < 0 && info_b.kind == GeomKind::ground) return;
+  if (info_b.kind == GeomKind::robot && info_b.body < 0 && info_a.kind == GeomKind::ground) return;
+
+  const int n = dCollide(a, b, options.max_contacts_per_geom_pair, &contact_buffer[0].geom, sizeof(dContact));
+  if (n <= 0) return;
+  const bool robot_object = (info_a.kind == GeomKind::robot && info_b.kind == GeomKind::object) ||
+                            (info_b.kind == GeomKind::robot && info_a.kind == GeomKind::object);
+  const GeomInfo& robot_info = info_a.kind == GeomKind::robot ? info_a : info_b;
+  for (int i = 0; i < n; ++i) {
+    dContact& contact = contact_buffer[i];
+    contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    contact.surface.mu = scene.physics.friction;
+    contact.surface.soft_erp = options.contact_erp;
+    contact.surface.soft_cfm = options.contact_cfm;
+    dJointID joint = dJointCreateContact(world, contact_group, &contact);
+    dJointAttach(joint, body_a, body_b);
+    const Eigen::Vector3d p_W = to_vector(contact.geom.pos);
+    if (robot_object) {
+      object_contacts.push_back(RobotObjectContact{robot_info.link, robot_info.sensor, p_W, physics_steps});
+      if (robot_info.sensor) {
+        contacts.push_back(TactileContact{*robot_info.sensor, p_W, sensor_normal(*robot_info.sensor), physics_steps});
+        touching[static_cast<int>(*robot_info.sensor)] = true;
+      }
+    } else if (info_a.kind == GeomKind::robot || info_b.kind == GeomKind::robot) {
+      ++other_contacts;
+    }
+  }
+}
+
+void Simulation::World::collide() {
+  dJointGroupEmpty(contact_group);
+  touching.fill(false);
+  dSpaceCollide(robot_space, this, &World::near_callback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), object_geom, this, &World::near_callback);
+  if (ground != nullptr) {
+    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), ground, this, &World::near_callback);
+    if (object_body != nullptr) handle_pair(object_geom, ground);
+  }
+}
+
+void Simulation::World::physics_step(const ControlCommand& command) {
+  apply_command(command);
+  limit_joint_speeds();
+  collide();
+  // ODE's QuickStep reorders constraints with its global dRand; each
+  // simulation keeps its own state so that runs are reproducible.
+  dRandSetSeed(random_state);
+  dWorldQuickStep(world, scene.physics.time_step);
+  random_state = dRandGetSeed();
+  ++physics_steps;
+  check_state();
+}
+
+void Simulation::World::check_state() {
+  auto check_body = [&](dBodyID body, const std::string& name) {
+    const dReal* p = dBodyGetPosition(body);
+    const dReal* q = dBodyGetQuaternion(body);
+    const dReal* v = dBodyGetLinearVel(body);
+    const dReal* w = dBodyGetAngularVel(body);
+    std::string problem;
+    if (!finite(p, 3) || !finite(q, 4) || !finite(v, 3) || !finite(w, 3)) {
+      problem = "non-finite state";
+    } else if (to_vector(v).norm() > options.max_linear_speed) {
+      problem = "speed " + number_text(to_vector(v).norm()) + " m/s > max_linear_speed " +
+                number_text(options.max_linear_speed);
+    } else if (to_vector(w).norm() > options.max_angular_speed) {
+      problem = "angular speed " + number_text(to_vector(w).norm()) + " rad/s > max_angular_speed " +
+                number_text(options.max_angular_speed);
+    }
+    if (!problem.empty()) {
+      diverged = true;
+      throw WorkError("simulation diverged at step " + std::to_string(physics_steps) + " (control step " +
+                      std::to_string(control_steps) + "): " + name + ": " + problem);
+    }
+  };
+  for (std::size_t body = 0; body < bodies.size(); ++body) check_body(bodies[body], "link \"" + body_names[body] + "\"");
+  if (object_body != nullptr) check_body(object_body, "the object");
+}
+
+// ---------------------------------------------------------------------------
+
+Simulation::Simulation(const Scene& scene, const RobotModel& robot, const SimulationOptions& options)
+    : Simulation(scene, robot, read_mesh(scene.object.mesh), options) {}
+
+Simulation::Simulation(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh,
+                       const SimulationOptions& options) {
+  options.check();
+  ensure_ode_initialised();
+  world_ = std::make_unique<World>(scene, robot, options);
+  World& w = *world_;
+  w.X_WBase = base_pose(scene.robot.base_position, scene.robot.base_yaw);
+  w.random_state = static_cast<unsigned long>(scene.seed);
+  w.world = dWorldCreate();
+  dWorldSetGravity(w.world, 0, 0, -scene.physics.gravity);
+  dWorldSetQuickStepNumIterations(w.world, options.solver_iterations);
+  dWorldSetQuickStepW(w.world, options.solver_over_relaxation);
+  dWorldSetContactMaxCorrectingVel(w.world, options.contact_max_correcting_speed);
+  dWorldSetContactSurfaceLayer(w.world, options.contact_surface_layer);
+  dWorldSetAutoDisableFlag(w.world, 0);
+  w.contact_group = dJointGroupCreate(0);
+  w.contact_buffer.resize(options.max_contacts_per_geom_pair);
+  w.build_bodies();
+  w.build_joints();
+  w.build_geoms();
+  w.build_object(object_mesh);
+  w.set_configuration(robot.initial_configuration());
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::step_control(const ControlCommand& command) {
+  World& w = *world_;
+  if (w.diverged) throw WorkError("simulation diverged earlier; it cannot continue");
+  w.contacts.clear();
+  w.object_contacts.clear();
+  w.other_contacts = 0;
+  for (int i = 0; i < w.scene.physics.steps_per_control_step; ++i) w.physics_step(command);
+  ++w.control_steps;
+}
+
+void Simulation::reset_to_initial_configuration() { set_configuration(world_->robot.initial_configuration()); }
+
+void Simulation::set_configuration(const Eigen::VectorXd& q) {
+  TG_DEMAND(q.size() == world_->robot.dof_count());
+  world_->set_configuration(q);
+}
+
+double Simulation::time() const { return world_->physics_steps * world_->scene.physics.time_step; }
+long Simulation::control_step_index() const { return world_->control_steps; }
+long Simulation::physics_step_index() const { return world_->physics_steps; }
+double Simulation::control_period() const { return world_->scene.control_period(); }
+
+Eigen::Vector3d Simulation::rcp_position_W(Rcp rcp) const { return world_->rcp_position(rcp); }
+Eigen::Vector3d Simulation::rcp_velocity_W(Rcp rcp) const { return world_->rcp_velocity(rcp); }
+
+Eigen::VectorXd Simulation::joint_angles() const {
+  Eigen::VectorXd q(world_->robot.dof_count());
+  for (int dof = 0; dof < q.size(); ++dof) q[dof] = world_->joint_angle(dof);
+  return q;
+}
+
+Eigen::VectorXd Simulation::joint_velocities() const {
+  Eigen::VectorXd rate(world_->robot.dof_count());
+  for (int dof = 0; dof < rate.size(); ++dof) rate[dof] = dJointGetHingeAngleRate(world_->hinges[dof]);
+  return rate;
+}
+
+PalmPose Simulation::palm_pose() const {
+  const World& w = *world_;
+  const Eigen::Isometry3d X_WT = w.link_pose(w.robot.tcp_link());
+  PalmPose pose;
+  pose.p_W = w.rcp_position(Rcp::tcp);
+  pose.orientation_W = Eigen::Quaterniond(X_WT.linear());
+  pose.normal_W = X_WT.linear() * w.robot.palm_normal_in_tcp();
+  return pose;
+}
+
+Eigen::Vector3d Simulation::sensor_center_W(Sensor sensor) const {
+  const RobotSensor& area = world_->robot.sensor(sensor);
+  return world_->link_pose(area.link) * area.pad_center_L;
+}
+
+Eigen::Vector3d Simulation::sensor_normal_W(Sensor sensor) const { return world_->sensor_normal(sensor); }
+
+std::vector<Eigen::Isometry3d> Simulation::link_poses_W() const {
+  std::vector<Eigen::Isometry3d> poses(world_->robot.links().size());
+  for (std::size_t link = 0; link < poses.size(); ++link) poses[link] = world_->link_pose(static_cast<int>(link));
+  return poses;
+}
+
+const Eigen::VectorXd& Simulation::initial_configuration() const { return world_->robot.initial_configuration(); }
+const Eigen::Isometry3d& Simulation::base_pose_W() const { return world_->X_WBase; }
+
+const std::vector<TactileContact>& Simulation::contacts() const { return world_->contacts; }
+bool Simulation::in_contact(Sensor sensor) const { return world_->touching[static_cast<int>(sensor)]; }
+const std::vector<RobotObjectContact>& Simulation::robot_object_contacts() const { return world_->object_contacts; }
+int Simulation::other_contact_count() const { return world_->other_contacts; }
+
+ObjectMode Simulation::object_mode() const { return world_->options.object_mode; }
+
+Eigen::Isometry3d Simulation::object_pose_W() const {
+  const World& w = *world_;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  if (w.object_body == nullptr) {
+    X_WO.linear() = w.scene.object.orientation.toRotationMatrix();
+    X_WO.translation() = w.scene.object.position;
+    return X_WO;
+  }
+  const Eigen::Isometry3d X_WCom = to_isometry(dBodyGetPosition(w.object_body), dBodyGetRotation(w.object_body));
+  X_WO.linear() = X_WCom.linear();
+  X_WO.translation() = X_WCom * (-w.object_com_O);
+  return X_WO;
+}
+
+Eigen::Vector3d Simulation::object_velocity_W() const {
+  if (world_->object_body == nullptr) return Eigen::Vector3d::Zero();
+  return to_vector(dBodyGetLinearVel(world_->object_body));
+}
+
+bool Simulation::fixture_active() const { return world_->fixture != nullptr; }
+
+void Simulation::release_fixture() {
+  World& w = *world_;
+  TG_DEMAND(w.options.object_mode == ObjectMode::fixture);
+  TG_DEMAND(w.fixture != nullptr);
+  dJointDestroy(w.fixture);
+  w.fixture = nullptr;
+}
+
+TriangleMesh Simulation::object_mesh_W() const {
+  TriangleMesh mesh = world_->object_mesh_O;
+  const Eigen::Isometry3d X_WO = object_pose_W();
+  for (Eigen::Vector3d& v : mesh.vertices) v = X_WO * v;
+  return mesh;
+}
+
+double Simulation::object_simplification_error() const { return world_->simplification_error; }
+const RobotModel& Simulation::robot() const { return world_->robot; }
+const Scene& Simulation::scene() const { return world_->scene; }
+const SimulationOptions& Simulation::options() const { return world_->options; }
+
+}  // namespace tg

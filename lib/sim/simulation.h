@@ -1,0 +1,252 @@
+#pragma once
+// The ODE world of touchgrasp (paper Sec. III, V; docs/robot.md): the robot
+// from its URDF + hand profile, the object from the scene, gravity and
+// Coulomb friction, a control step of `steps_per_control_step` (10) physics
+// steps. Controllers (exploration, grasp execution) talk to it only through
+// ControlCommand and the queries below.
+//
+// Virtual Model Control: a commanded RCP velocity is realised by an ODE
+// linear motor between the RCP's link and the world, whose force is bounded
+// (SimulationOptions::fingertip_max_force / tcp_max_force); the palm's
+// orientation by an angular motor. The joint angles follow from the
+// constrained rigid-body solve: joint stops hold, joint friction (a
+// zero-velocity hinge motor with the URDF's friction as force bound) shares
+// the load along the serial chains, contacts stop the links. No IK.
+//
+// Tactile sensing: only contacts between a sensor geometry (the collision
+// element `<sensor>_sensor` of a sensor link) and the object are sensed. A
+// contact reports the sensor, the contact position and the sensor's pad
+// normal in the world at that moment (not ODE's contact normal; no force).
+//
+// The linear motor drives the centre of mass of the RCP's rigid body; the
+// robot description must put that centre of mass at the RCP (docs/robot.md,
+// checked for the bundled robot by tests/robot).
+//
+// Typical use (exploration):
+//   tg::RobotModel robot = tg::RobotModel::load(scene.robot.hand_profile);
+//   tg::Simulation sim(scene, robot, tg::SimulationOptions{});
+//   for (int i = 0; i < 2000; ++i) {
+//     tg::ControlCommand command;
+//     command.rcp_velocity_W[int(tg::Rcp::index)] = v;   // m/s
+//     sim.step_control(command);
+//     for (const tg::TactileContact& c : sim.contacts()) ...
+//   }
+//
+// Determinism: same scene, options and commands give identical trajectories
+// (bit for bit on one build). ODE's constraint reordering draws from ODE's
+// global random state; every Simulation saves and restores its own copy of
+// it, so several simulations in one process (on one thread) do not disturb
+// each other. A Simulation is not thread safe; ODE's collision library is
+// used from the constructing thread only.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cloud.h"
+#include "core/json_io.h"
+#include "core/mesh.h"
+#include "robot/robot_model.h"
+#include "scene/scene.h"
+
+namespace tg {
+
+// How the object takes part in the physics.
+enum class ObjectMode {
+  fixed,    // a static trimesh (exploration: "fixated floating above the ground")
+  fixture,  // a dynamic body held in place by a fixed joint, the virtual
+            // fixture, until release_fixture() (grasp execution)
+};
+
+struct SimulationOptions {
+  ObjectMode object_mode = ObjectMode::fixed;
+
+  // --- virtual actuators (Virtual Model Control) ---
+  double fingertip_max_force = 2.0;    // N: force bound of a fingertip RCP's linear motor
+  double tcp_max_force = 20.0;         // N: force bound of the TCP's linear motor
+  double palm_max_torque = 8.0;        // Nm: torque bound of the palm's angular motor
+  double palm_orientation_gain = 4.0;  // 1/s: commanded palm angular velocity = gain * orientation error
+  double max_palm_angular_speed = 1.5; // rad/s: bound of that angular velocity
+  // Direct joint control (fingers opened/closed, ControlCommand::joint_targets):
+  // joint speed = gain * (target - angle), bounded by the URDF's <limit velocity>,
+  // with the URDF's <limit effort> as torque bound.
+  double joint_position_gain = 8.0;    // 1/s
+
+  // --- robot dynamics ---
+  // True: every robot link is exempt from gravity (an ideal gravity-compensating
+  // arm and hand controller); the object still falls. False: gravity acts on
+  // the robot, and only joint friction and the virtual actuators hold it.
+  bool robot_gravity_compensation = true;
+  // Rotor inertia a joint drive reflects onto its link (kg m^2), added about
+  // each joint axis; it also conditions the light fingers against the arm in
+  // the iterative solve (a finger link alone has ~1e-6 kg m^2).
+  double joint_armature = 2e-5;
+  // A joint never turns faster than this factor times its URDF <limit
+  // velocity>: its motor brakes it (with the URDF effort) beyond that.
+  double joint_speed_limit_factor = 2.0;
+  double joint_stop_erp = 0.8;         // ERP of the hinge stops (how fast a violated stop is corrected)
+  double joint_stop_cfm = 1e-7;        // CFM of the hinge stops (their softness)
+
+  // --- contacts ---
+  int max_contacts_per_geom_pair = 3;  // contact points ODE generates per touching geom pair
+  double contact_erp = 0.3;            // ERP of contacts (penetration correction per step)
+  double contact_cfm = 1e-5;           // CFM of contacts (soft contacts for a stable solve)
+  double contact_surface_layer = 0.0005;        // m: penetration allowed without correction
+  double contact_max_correcting_speed = 0.5;    // m/s: bound of the penetration correction
+  bool hand_self_collision = true;     // hand links collide with each other (never adjacent links)
+  bool ground = true;                  // a ground plane at z = 0 collides with robot and object
+
+  // --- solver ---
+  int solver_iterations = 40;          // dWorldQuickStep iterations
+  double solver_over_relaxation = 1.3; // SOR factor of dWorldQuickStep
+
+  // --- stability watchdog (checked after every physics step) ---
+  double max_linear_speed = 5.0;       // m/s: any body faster means the run diverged
+  double max_angular_speed = 100.0;    // rad/s
+
+  // --- object collision geometry ---
+  // Object meshes with more triangles than this are collided as a simplified
+  // copy (vertex clustering); 0 keeps the original. The simplification's
+  // distance to the original is reported by object_simplification_error().
+  int max_object_triangles = 0;
+
+  // Throws InputError naming the option when a value is out of range.
+  void check() const;
+  Json to_json() const;
+};
+
+// What the controller asks for during one control step. Every part is
+// optional; an absent part applies no virtual actuator.
+struct ControlCommand {
+  // Desired linear velocity (world, m/s) of each RCP (index with tg::Rcp).
+  std::array<std::optional<Eigen::Vector3d>, kRcpCount> rcp_velocity_W;
+  // Palm (TCP frame) orientation target, or a desired angular velocity (world,
+  // rad/s); not both.
+  std::optional<Eigen::Quaterniond> palm_orientation_W;
+  std::optional<Eigen::Vector3d> palm_angular_velocity_W;
+  // Direct joint control of a finger (index with tg::Sensor thumb..pinkie):
+  // target angles in the order of the profile's finger joints. Overrides that
+  // finger's RCP velocity. Use finger_targets() for open/closed.
+  std::array<std::optional<std::vector<double>>, kFingerCount> finger_joint_targets;
+  // Controller-free motion: every DoF driven to these angles by joint motors
+  // (e.g. the initial configuration for a large reconfiguration); when set,
+  // all other parts of the command are ignored.
+  std::optional<Eigen::VectorXd> joint_targets;
+};
+
+// Target angles for a finger at `closure` between open (0) and closed (1).
+std::vector<double> finger_targets(const RobotModel& robot, Sensor finger, double closure);
+
+// A sensed contact.
+struct TactileContact {
+  Sensor sensor;
+  Eigen::Vector3d p_W;              // contact position, world (m)
+  // The sensor's outward pad normal at that moment (world, unit). It points
+  // out of the pad, i.e. into the object: the object's outward surface
+  // normal estimate is -pad_normal_W.
+  Eigen::Vector3d pad_normal_W;
+  long physics_step = 0;            // index of the physics step (since the start) that produced it
+};
+
+// Any contact between a robot link and the object during the last control step
+// (sensed or not), e.g. to detect a collision of the arm on approach.
+struct RobotObjectContact {
+  int link = -1;                    // RobotModel link index
+  std::optional<Sensor> sensor;     // set when the geometry was a sensor
+  Eigen::Vector3d p_W;
+  long physics_step = 0;
+};
+
+// Pose of the palm: the TCP frame.
+struct PalmPose {
+  Eigen::Vector3d p_W;              // TCP position
+  Eigen::Quaterniond orientation_W; // TCP frame
+  Eigen::Vector3d normal_W;         // outward palm normal (palm_normal_in_tcp rotated)
+};
+
+class Simulation {
+ public:
+  // Builds the world: the robot at its initial configuration (from the hand
+  // profile), the object mesh from scene.object (scaled, posed), gravity and
+  // friction from scene.physics. The robot model must outlive the simulation.
+  // InputError for an unreadable mesh, bad options, a robot link that moves
+  // but has no mass, or (fixture mode) a mesh that encloses no volume.
+  Simulation(const Scene& scene, const RobotModel& robot, const SimulationOptions& options);
+  // Same with the object mesh given (in the object frame, before scale and pose).
+  Simulation(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh,
+             const SimulationOptions& options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Advances one control step (steps_per_control_step physics steps) under
+  // `command`, records the contacts, then checks that the state is finite and
+  // speeds are bounded; throws WorkError("simulation diverged at step N: ...")
+  // otherwise (the simulation is unusable afterwards).
+  void step_control(const ControlCommand& command);
+
+  // Teleports the robot to its initial configuration at rest (no physics in
+  // between), e.g. to start a new run. A physical return (the paper's large
+  // reconfiguration) is ControlCommand::joint_targets = initial_configuration().
+  void reset_to_initial_configuration();
+  // Teleports the robot to q at rest; use for tests and set-ups only.
+  void set_configuration(const Eigen::VectorXd& q);
+
+  // --- time ---
+  double time() const;                 // simulated seconds since the start
+  long control_step_index() const;     // control steps done
+  long physics_step_index() const;     // physics steps done
+  double control_period() const;       // s per control step
+
+  // --- robot state ---
+  Eigen::Vector3d rcp_position_W(Rcp rcp) const;
+  Eigen::Vector3d rcp_velocity_W(Rcp rcp) const;
+  Eigen::VectorXd joint_angles() const;       // DoF order (rad)
+  Eigen::VectorXd joint_velocities() const;   // rad/s
+  PalmPose palm_pose() const;
+  Eigen::Vector3d sensor_center_W(Sensor sensor) const;
+  Eigen::Vector3d sensor_normal_W(Sensor sensor) const;
+  // World pose of every link (RobotModel::links() order).
+  std::vector<Eigen::Isometry3d> link_poses_W() const;
+  const Eigen::VectorXd& initial_configuration() const;
+  const Eigen::Isometry3d& base_pose_W() const;
+
+  // --- touch ---
+  // Sensed contacts of the last control step, in the order ODE produced them.
+  const std::vector<TactileContact>& contacts() const;
+  // Whether the sensor touched the object in the last physics step.
+  bool in_contact(Sensor sensor) const;
+  // Every robot-object contact of the last control step.
+  const std::vector<RobotObjectContact>& robot_object_contacts() const;
+  // Robot geometry touching anything but the object (ground, other links) in
+  // the last control step: number of contact points.
+  int other_contact_count() const;
+
+  // --- object ---
+  ObjectMode object_mode() const;
+  Eigen::Isometry3d object_pose_W() const;    // pose of the mesh frame
+  Eigen::Vector3d object_velocity_W() const;  // of its centre of mass; zero when fixed
+  bool fixture_active() const;
+  // Removes the virtual fixture (fixture mode only; once).
+  void release_fixture();
+  // The object mesh as collided, in world coordinates (the simplified copy
+  // when one is used).
+  TriangleMesh object_mesh_W() const;
+  // Largest distance of a simplified-copy vertex to the original mesh (m); 0
+  // without simplification.
+  double object_simplification_error() const;
+
+  const RobotModel& robot() const;
+  const Scene& scene() const;
+  const SimulationOptions& options() const;
+
+ private:
+  struct World;
+  std::unique_ptr<World> world_;
+};
+
+}  // namespace tg

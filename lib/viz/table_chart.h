@@ -1,0 +1,37 @@
+#pragma once
+// A bar chart from a results table (plot-bars): one bar per row, labelled
+// by one or more columns, coloured by a true/false column the way Fig. 5
+// colours its bars (blue: the best affordance was executed successfully,
+// red: it failed).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viz/charts.h"
+#include "viz/table.h"
+
+namespace tg {
+
+struct TableChartOptions {
+  // Columns whose values, joined by "/", label a bar.
+  std::vector<std::string> label_columns;
+  // Column of the bar heights (numbers; an empty cell draws a zero bar).
+  std::string value_column;
+  // Column of symmetric error bars (empty: none).
+  std::string error_column;
+  // Column of true/false colouring the bars blue/red (empty: one colour).
+  std::string success_column;
+  std::string title, xlabel, ylabel;
+  std::optional<double> ymax;
+};
+
+// Throws InputError naming `source` for unknown columns, non-numeric values,
+// or a success cell other than true, false or empty.
+BarChart bar_chart_from_table(const Table& table, const TableChartOptions& options, const std::string& source);
+
+// The colours of Fig. 5.
+Rgb success_color();
+Rgb failure_color();
+
+}  // namespace tg

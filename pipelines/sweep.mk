@@ -1,0 +1,54 @@
+# touchgrasp pipeline: helpers for sweeps (Makefile.experiments). A sweep is
+# a list of run folders, each with its own generated scene, and a manifest
+# (runs.tsv) that tells collect-results which folder is which row.
+
+comma := ,
+empty :=
+space := $(empty) $(empty)
+tab := $(empty)	$(empty)
+
+# $(call tg_text_rule,FILE,TEXT): FILE holds TEXT, rewritten only when TEXT
+# changes (so a changed sweep setting re-runs only what depends on it).
+define tg_text_rule
+$(1): TG_TEXT = $(2)
+$(1): tg-force
+	+@mkdir -p $$(@D) && printf '%b\n' '$$(TG_TEXT)' > $$@.new && \
+	  if cmp -s $$@.new $$@; then rm -f $$@.new; else mv -f $$@.new $$@; fi
+endef
+
+# The makefile that sweeps re-enter for each run (set by Makefile.experiments).
+TG_MAKEFILE ?= $(firstword $(MAKEFILE_LIST))
+
+# $(call tg_run,DIR,BASE_SCENE,MAKE_SCENE_ARGS,EXPLORE_PARAMS,EXECUTE_PARAMS,TARGETS)
+# One run folder: its scene is BASE_SCENE changed by make-scene's arguments;
+# its exploration and execution get the given params (JSON text; write
+# commas as $(comma)).
+#
+# DIR/status makes the run's TARGETS (file names in DIR) in a nested make and
+# records "ok", or "failed" and the first error line: one run of a sweep that
+# fails (a diverged simulation, say) is a result of the sweep, not the end of
+# it. The status file changes only when the run did something, so the
+# sweep's tables are remade only then; a failed run is retried by the next
+# make.
+define tg_run
+$(call tg_text_rule,$(1)/scene.args,$(3))
+$(1)/scene.json: $(2) $(1)/scene.args
+	@mkdir -p $$(@D)
+	$$(LAUNCH) $$(BIN)/make-scene --base $(2) $(3) -o $$@
+$(1)/explore.params.json: EXPLORE_PARAMS = $(4)
+$(1)/execute.params.json: EXECUTE_PARAMS = $(5)
+$(1)/status: tg-force
+	+@mkdir -p $(1) && if [ -f $$@ ] && $$(MAKE) -s -q -f $$(TG_MAKEFILE) $(addprefix $(1)/,$(6)) 2> /dev/null; then :; \
+	elif $$(MAKE) -f $$(TG_MAKEFILE) $(addprefix $(1)/,$(6)) 2> $(1)/status.log; then \
+	  echo ok > $$@.new; mv -f $$@.new $$@; \
+	else cat $(1)/status.log >&2; { echo failed; grep -m1 'error' $(1)/status.log || tail -1 $(1)/status.log; } > $$@.new; \
+	  if cmp -s $$@.new $$@; then rm -f $$@.new; else mv -f $$@.new $$@; fi; fi
+endef
+
+# $(call tg_manifest,FILE,COLUMNS,ROWS): a tab-separated manifest with the
+# header "dir COLUMNS" and one row per word of ROWS, a row being
+# dir|value|value... (no spaces inside values).
+tg_manifest_text = dir$(tab)$(subst $(space),$(tab),$(strip $(1)))$(subst $(space)\n,\n,$(foreach row,$(2),\n$(subst |,$(tab),$(row))))
+define tg_manifest
+$(call tg_text_rule,$(1),$(call tg_manifest_text,$(2),$(3)))
+endef

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/, clang, ASan + UBSan) in their own build
+# folder and runs each for a bounded time, seeded with the repository's test
+# and data files. Prints the executions per target; fails when a target
+# crashes, leaks, times out or runs out of memory, and keeps the input that
+# did it under $BUILD_DIR/fuzz-artifacts/<target>/ (move it to
+# tests/regressions/<reader>/ and add a line to tests/regressions/manifest.txt).
+#   FUZZ_SECONDS  seconds per target (default 60)
+#   FUZZ_TARGETS  space-separated subset (default: all)
+#   BUILD_DIR     build folder (default build-fuzz)
+#   FUZZ_NO_BUILD=1  run the targets already built there
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source_dir=$(pwd)
+build_dir=${BUILD_DIR:-build-fuzz}
+seconds=${FUZZ_SECONDS:-60}
+targets=${FUZZ_TARGETS:-"cloud_ply mesh scene faces grasps hand_profile urdf"}
+
+# The libraries get coverage instrumentation (fuzzer-no-link) and the
+# sanitizers; the fuzz targets themselves link the libFuzzer driver.
+if [[ -z ${FUZZ_NO_BUILD:-} ]]; then
+  sanitizers="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+  CC=clang CXX=clang++ cmake -S . -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTOUCHGRASP_FUZZ=ON -DTOUCHGRASP_BUILD_TESTS=OFF -DTOUCHGRASP_BUILD_BENCHMARKS=OFF \
+    "-DCMAKE_CXX_FLAGS=${sanitizers}" "-DCMAKE_C_FLAGS=-fsanitize=fuzzer-no-link,address,undefined"
+  build_targets=()
+  for target in ${targets}; do build_targets+=("fuzz_${target}"); done
+  cmake --build "${build_dir}" -j2 --target "${build_targets[@]}"
+fi
+
+# Seed files per target: the test inputs and bundled data that reader reads.
+seeds_of() {
+  case $1 in
+    cloud_ply) ls tests/extract-faces/data/*.ply tests/malformed/files/cloud_*.ply \
+                  tests/compare-outputs/cases/cloud*.ply tests/inspect/cases/*.ply data/recorded/*/contacts.ply ;;
+    mesh) ls data/objects/*.off data/objects/*.stl tests/malformed/files/mesh_* \
+             tests/compare-outputs/cases/tetra*.ply tests/triangulate/golden/*.surface.ply ;;
+    scene) ls data/scenes/*.json data/recorded/*/scene.json tests/malformed/files/scene_*.json ;;
+    faces) ls tests/extract-faces/golden/*.faces.json ;;
+    grasps) ls tests/filter-grasps/golden/*.grasps.json ;;
+    hand_profile) ls data/hands/*.json tests/filter-grasps/data/narrow-hand.json tests/malformed/files/hand_*.json ;;
+    urdf) ls data/robots/*.urdf ;;
+  esac 2>/dev/null || true
+}
+
+# The mesh target reads its first byte as the source name's extension
+# (0 .off, 1 .ply, 2 .stl, 3 none), so its seeds get that byte prepended.
+mesh_prefix() {
+  case $1 in
+    *.off) printf '\000' ;;
+    *.ply) printf '\001' ;;
+    *.stl) printf '\002' ;;
+    *) printf '\003' ;;
+  esac
+}
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+export TOUCHGRASP_DATA_DIR=${source_dir}/data
+failed=()
+summary=()
+for target in ${targets}; do
+  seeds=${build_dir}/fuzz-seeds/${target}
+  corpus=${build_dir}/fuzz-corpus/${target}
+  artifacts=${build_dir}/fuzz-artifacts/${target}
+  rm -rf "${seeds}" && mkdir -p "${seeds}" "${corpus}" "${artifacts}"
+  count=0
+  for file in $(seeds_of "${target}"); do
+    [[ $(stat -c %s "${file}") -le 65536 ]] || continue
+    name=${seeds}/$(echo "${file}" | tr / _)
+    if [[ ${target} == mesh ]]; then
+      { mesh_prefix "${file}"; cat "${file}"; } > "${name}"
+    else
+      cp "${file}" "${name}"
+    fi
+    count=$((count + 1))
+  done
+  log=${build_dir}/fuzz-${target}.log
+  echo "== fuzz_${target}: ${seconds} s, ${count} seed files"
+  status=0
+  "${build_dir}/fuzz/fuzz_${target}" -max_len=65536 -rss_limit_mb=2048 -timeout=10 \
+    -max_total_time="${seconds}" -print_final_stats=1 -artifact_prefix="${artifacts}/" \
+    "${corpus}" "${seeds}" > "${log}" 2>&1 || status=$?
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "${log}" | tail -1)
+  if [[ ${status} != 0 ]]; then
+    failed+=("${target}")
+    summary+=("fuzz_${target}: FAILED (status ${status}) after ${runs:-?} executions; input: $(ls "${artifacts}" | tr '\n' ' ')")
+    grep -m 20 -E "ERROR|SUMMARY|runtime error|terminate|internal error|#[0-9]+ 0x" "${log}" || true
+  else
+    summary+=("fuzz_${target}: ok, ${runs:-?} executions in ${seconds} s, corpus $(ls "${corpus}" | wc -l) inputs")
+  fi
+done
+echo "== fuzz summary"
+printf '%s\n' "${summary[@]}"
+if [[ ${#failed[@]} -gt 0 ]]; then
+  echo "ci-fuzz: crashes in: ${failed[*]} (inputs under ${build_dir}/fuzz-artifacts/, logs ${build_dir}/fuzz-<target>.log)"
+  exit 1
+fi

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer
+# (-DTOUCHGRASP_SANITIZE=ON) in its own build folder. Any sanitizer report
+# fails the test it happens in: ASan aborts on the first error, UBSan is
+# built with -fno-sanitize-recover, and leaks are reported at exit.
+#   BUILD_DIR        build folder (default build-asan)
+#   SANITIZE_EXCLUDE ctest -LE regex of labels left out (default "slow": the
+#                    end-to-end pipelines, minutes each already without ASan;
+#                    their stages are covered by the per-tool tests)
+#   SANITIZE_TARGETS build only these targets (default: all)
+#   SANITIZE_TESTS   ctest -R regex, run only these tests (default: all)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${BUILD_DIR:-build-asan}
+exclude=${SANITIZE_EXCLUDE-slow}
+
+cmake -S . -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTOUCHGRASP_SANITIZE=ON \
+  -DTOUCHGRASP_BUILD_BENCHMARKS=OFF
+if [[ -n ${SANITIZE_TARGETS:-} ]]; then
+  # shellcheck disable=SC2086
+  cmake --build "${build_dir}" -j2 --target ${SANITIZE_TARGETS}
+else
+  cmake --build "${build_dir}" -j2
+fi
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+ctest_args=(--test-dir "${build_dir}" -j2 --output-on-failure --timeout 1800)
+[[ -n ${exclude} ]] && ctest_args+=(-LE "${exclude}")
+[[ -n ${SANITIZE_TESTS:-} ]] && ctest_args+=(-R "${SANITIZE_TESTS}")
+ctest "${ctest_args[@]}"

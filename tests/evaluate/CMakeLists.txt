@@ -1,0 +1,3 @@
+touchgrasp_unit_test(evaluate_test
+  SOURCES cloud_evaluation_test.cpp
+  DEPENDS touchgrasp_evaluate)

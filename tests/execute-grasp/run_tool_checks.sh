@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Checks of the execute-grasp tool on the box scene, in a fresh folder:
+#  1. a bad input (missing grasps file) exits 2 and leaves no output;
+#  2. a grasps file with no valid affordance gives reason no_valid_grasp, exit 0;
+#  3. two runs with one seed and --no-timings write identical bytes, and the
+#     result is a `result` document with a planned path.
+# Usage: run_tool_checks.sh BIN_DIR DATA_DIR WORK_DIR
+set -euo pipefail
+bin=$1 data=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$bin/sample-surface" "$data/objects/box.off" -o box_mesh_frame.ply -n 1500 --seed 17
+# The scene puts the box at (0.4, 0, 0.2): move the samples there.
+python3 - <<'PY'
+import struct
+data = open("box_mesh_frame.ply", "rb").read()
+end = data.index(b"end_header\n") + len(b"end_header\n")
+header = data[:end].decode()
+assert "binary_little_endian" in header, header
+props = [l.split()[-1] for l in header.splitlines() if l.startswith("property")]
+count = int([l for l in header.splitlines() if l.startswith("element vertex")][0].split()[-1])
+assert props[:6] == ["x", "y", "z", "nx", "ny", "nz"] and len(props) == 6, props
+out = bytearray(data[:end])
+for i in range(count):
+    x, y, z, nx, ny, nz = struct.unpack_from("<6f", data, end + 24 * i)
+    out += struct.pack("<6f", x + 0.4, y, z + 0.2, nx, ny, nz)
+open("contacts.ply", "wb").write(bytes(out))
+PY
+"$bin/extract-faces" contacts.ply -o faces.json
+"$bin/filter-grasps" faces.json -o grasps.json
+
+set +e
+"$bin/execute-grasp" "$data/scenes/box.json" contacts.ply missing.json -o bad.json 2> bad.err
+status=$?
+set -e
+[ "$status" -eq 2 ] || fail "missing input: exit $status, expected 2"
+[ ! -e bad.json ] || fail "missing input left an output file"
+grep -q "missing.json" bad.err || fail "the error line does not name the file: $(cat bad.err)"
+
+python3 - <<'PY'
+import json
+g = json.load(open("grasps.json"))
+for a in g["affordances"]:
+    a["valid"] = False
+    a["grasp"] = None
+json.dump(g, open("none.json", "w"))
+PY
+"$bin/execute-grasp" "$data/scenes/box.json" contacts.ply none.json -o none_result.json --no-timings \
+  || fail "no valid grasp: non-zero exit"
+python3 -c "
+import json, sys
+r = json.load(open('none_result.json'))
+assert r['format'] == 'result' and r['version'] == 1, r['format']
+assert r['reason'] == 'no_valid_grasp' and r['success'] is False and r['attempts'] == [], r['reason']
+" || fail "no valid grasp: wrong result"
+
+"$bin/execute-grasp" "$data/scenes/box.json" contacts.ply grasps.json -o a.json --seed 3 --no-timings \
+  || fail "run 1 exited non-zero"
+"$bin/execute-grasp" "$data/scenes/box.json" contacts.ply grasps.json -o b.json --seed 3 --no-timings \
+  || fail "run 2 exited non-zero"
+cmp -s a.json b.json || fail "two runs with one seed differ"
+python3 -c "
+import json
+r = json.load(open('a.json'))
+a = r['attempts'][r['chosen_attempt']]
+assert a['plan'] is not None and a['plan']['status'] == 'solved', a['reason']
+assert len(a['plan']['path']) >= 2
+assert len(a['trajectory']['rows']) == a['control_steps'] > 0
+assert 'timings' not in r
+" || fail "result of the box run incomplete"
+echo "execute-grasp tool checks: 1 passed, 0 failed"

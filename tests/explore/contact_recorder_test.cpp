@@ -1,0 +1,93 @@
+#include "explore/contact_recorder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/random.h"
+
+namespace tg {
+namespace {
+
+SensedContact contact(Sensor sensor, const Eigen::Vector3d& p, const Eigen::Vector3d& pad_normal) {
+  SensedContact c;
+  c.sensor = sensor;
+  c.p_W = p;
+  c.orientation_W = pad_normal;
+  return c;
+}
+
+TEST(ContactRecorder, SkipsContactsCloserThanTheMinimumSpacing) {
+  ContactRecorderOptions options;
+  options.min_spacing = 0.002;
+  ContactRecorder recorder(options);
+  const Eigen::Vector3d down(0.0, 0.0, -1.0);
+  EXPECT_EQ(recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), down), 3), 0);
+  // A resting pad: the same place again, and 1 mm away.
+  EXPECT_EQ(recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), down), 4), -1);
+  EXPECT_EQ(recorder.record(contact(Sensor::middle, Eigen::Vector3d(0.001, 0, 0), down), 4), -1);
+  EXPECT_EQ(recorder.record(contact(Sensor::thumb, Eigen::Vector3d(0.0025, 0, 0), down), 5), 1);
+  EXPECT_EQ(recorder.size(), 2u);
+  EXPECT_EQ(recorder.sensed_count(), 4u);
+  const OrientedCloud cloud = recorder.cloud();
+  ASSERT_TRUE(cloud.consistent());
+  EXPECT_EQ(cloud.sensors, (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_EQ(cloud.steps, (std::vector<std::uint32_t>{3, 5}));
+  EXPECT_EQ(recorder.points_within(Eigen::Vector3d::Zero(), 0.003, 0), 1u);
+  EXPECT_EQ(recorder.points_within(Eigen::Vector3d::Zero(), 0.003), 2u);
+}
+
+TEST(ContactRecorder, NormalIsTheOppositeOfTheMeanPadOrientationInTheNeighbourhood) {
+  ContactRecorderOptions options;
+  options.min_spacing = 0.0;
+  options.normal_radius = 0.01;
+  ContactRecorder recorder(options);
+  // Pads pressing down onto a plane z = 0, tilted by +-20 degrees about x.
+  const double tilt = 20.0 * 3.14159265358979 / 180.0;
+  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, std::sin(tilt), -std::cos(tilt))), 1);
+  recorder.record(contact(Sensor::middle, Eigen::Vector3d(0.005, 0, 0), Eigen::Vector3d(0, -std::sin(tilt), -std::cos(tilt))), 1);
+  // Far away, facing +x: must not count for the first two.
+  recorder.record(contact(Sensor::thumb, Eigen::Vector3d(0.05, 0, 0), Eigen::Vector3d(1, 0, 0)), 2);
+  const OrientedCloud cloud = recorder.cloud();
+  ASSERT_EQ(cloud.size(), 3u);
+  EXPECT_TRUE(cloud.normals[0].isApprox(Eigen::Vector3d(0, 0, 1), 1e-12));
+  EXPECT_TRUE(cloud.normals[1].isApprox(Eigen::Vector3d(0, 0, 1), 1e-12));
+  EXPECT_TRUE(cloud.normals[2].isApprox(Eigen::Vector3d(-1, 0, 0), 1e-12));
+}
+
+TEST(ContactRecorder, SkippedContactsStillCountForNormals) {
+  ContactRecorderOptions options;
+  options.min_spacing = 0.002;
+  options.normal_radius = 0.01;
+  ContactRecorder recorder(options);
+  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, -1).normalized()), 1);
+  // Skipped for spacing, but its pad orientation averages in.
+  EXPECT_EQ(recorder.record(contact(Sensor::index, Eigen::Vector3d(0.0005, 0, 0), Eigen::Vector3d(0, -1, -1).normalized()), 2), -1);
+  const OrientedCloud cloud = recorder.cloud();
+  ASSERT_EQ(cloud.size(), 1u);
+  EXPECT_TRUE(cloud.normals[0].isApprox(Eigen::Vector3d(0, 0, 1), 1e-12));
+}
+
+TEST(ContactRecorder, OppositePadsFallBackToTheNearestContact) {
+  ContactRecorderOptions options;
+  options.min_spacing = 0.0;
+  ContactRecorder recorder(options);
+  recorder.record(contact(Sensor::thumb, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -1)), 1);
+  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0.004), Eigen::Vector3d(0, 0, 1)), 1);
+  const OrientedCloud cloud = recorder.cloud();
+  EXPECT_TRUE(cloud.normals[0].isApprox(Eigen::Vector3d(0, 0, 1)));
+  EXPECT_TRUE(cloud.normals[1].isApprox(Eigen::Vector3d(0, 0, -1)));
+}
+
+TEST(ContactRecorder, OptionsAreChecked) {
+  ContactRecorderOptions options;
+  options.normal_radius = -1.0;
+  EXPECT_THROW(options.check(), InputError);
+  options.normal_radius = 0.01;
+  options.min_spacing = std::nan("");
+  EXPECT_THROW(options.check(), InputError);
+}
+
+}  // namespace
+}  // namespace tg

@@ -1,0 +1,194 @@
+#include "explore/exploration_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "explore/estimate.h"
+
+namespace tg {
+namespace {
+
+ExplorationField make_field(const SourcePlacementOptions& placement) {
+  return ExplorationField(PotentialFieldOptions{}, placement, TriangulationOptions{});
+}
+
+TEST(ExplorationField, InitialFieldIsAnAttractiveGridOverTheEstimateOnly) {
+  SourcePlacementOptions placement;
+  placement.estimate_grid = 4;
+  ExplorationField field = make_field(placement);
+  ObjectEstimate estimate;
+  estimate.center_W = Eigen::Vector3d(0.4, 0.0, 0.2);
+  estimate.size = 0.09;
+  field.seed_estimate(estimate);
+  const PotentialField& f = field.field();
+  EXPECT_EQ(f.live_count(SourceKind::attractive), 64u);
+  EXPECT_EQ(f.live_count(SourceKind::repulsive), 0u);
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(1e9);
+  Eigen::Vector3d high = -low;
+  for (const int id : f.attractive_ids()) {
+    low = low.cwiseMin(f.source(id).p_W);
+    high = high.cwiseMax(f.source(id).p_W);
+  }
+  EXPECT_TRUE(low.isApprox(estimate.center_W - Eigen::Vector3d::Constant(0.045)));
+  EXPECT_TRUE(high.isApprox(estimate.center_W + Eigen::Vector3d::Constant(0.045)));
+}
+
+TEST(ExplorationField, ReachedWithoutContactDeletesWithContactDoesNot) {
+  SourcePlacementOptions placement;
+  placement.reach_radius = 0.01;
+  ExplorationField field = make_field(placement);
+  ObjectEstimate estimate{Eigen::Vector3d::Zero(), 0.1};
+  field.seed_estimate(estimate);
+  const std::size_t before = field.field().live_count(SourceKind::attractive);
+  const Eigen::Vector3d corner(-0.05, -0.05, -0.05);
+  EXPECT_EQ(field.on_rcp(corner + Eigen::Vector3d(0.005, 0, 0), true), 0u);
+  EXPECT_EQ(field.field().live_count(SourceKind::attractive), before);
+  EXPECT_EQ(field.on_rcp(corner + Eigen::Vector3d(0.005, 0, 0), false), 1u);
+  EXPECT_EQ(field.field().live_count(SourceKind::attractive), before - 1);
+  EXPECT_EQ(field.field().deleted_count(SourceOrigin::estimate), 1u);
+}
+
+TEST(ExplorationField, ContactAddsRepulsiveSourceAndIsolatedChargesAroundIt) {
+  SourcePlacementOptions placement;
+  placement.isolated_charge_offset = 0.01;
+  ExplorationField field = make_field(placement);
+  const Eigen::Vector3d c(0.4, 0.0, 0.25);
+  field.on_contact(c, 0);
+  const PotentialField& f = field.field();
+  EXPECT_EQ(f.live_count(SourceKind::repulsive), 1u);
+  ASSERT_EQ(f.live_count(SourceOrigin::isolated), 8u);
+  // The eight corners of a cube of half-edge 1 cm around the contact.
+  for (const int id : f.attractive_ids()) {
+    const Eigen::Vector3d d = f.source(id).p_W - c;
+    for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(std::abs(d[axis]), 0.01, 1e-12);
+  }
+  // A contact with a neighbour is not isolated.
+  field.on_contact(c + Eigen::Vector3d(0.003, 0, 0), 1);
+  EXPECT_EQ(f.live_count(SourceOrigin::isolated), 8u);
+  EXPECT_EQ(f.live_count(SourceKind::repulsive), 2u);
+}
+
+TEST(ExplorationField, IsolatedChargesCanBeSwitchedOff) {
+  SourcePlacementOptions placement;
+  placement.isolated_charges = false;
+  ExplorationField field = make_field(placement);
+  field.on_contact(Eigen::Vector3d::Zero(), 0);
+  EXPECT_EQ(field.field().live_count(SourceKind::attractive), 0u);
+}
+
+TEST(ExplorationField, ContactDeletesTheAttractiveSourcesItExplored) {
+  SourcePlacementOptions placement;
+  placement.isolated_charges = false;
+  placement.reach_radius = 0.01;
+  ExplorationField field = make_field(placement);
+  field.seed_estimate(ObjectEstimate{Eigen::Vector3d::Zero(), 0.1});
+  const std::size_t before = field.field().live_count(SourceKind::attractive);
+  field.on_contact(Eigen::Vector3d(0.05, 0.05, 0.045), 0);
+  EXPECT_EQ(field.field().live_count(SourceKind::attractive), before - 1);
+
+  placement.delete_on_contact = false;
+  ExplorationField kept = make_field(placement);
+  kept.seed_estimate(ObjectEstimate{Eigen::Vector3d::Zero(), 0.1});
+  kept.on_contact(Eigen::Vector3d(0.05, 0.05, 0.045), 0);
+  EXPECT_EQ(kept.field().live_count(SourceKind::attractive), before);
+}
+
+// Points on a sphere of radius r with a cap z > 0.6 r left unexplored but
+// for its pole: the triangulation bridges the cap with large triangles.
+OrientedCloud sphere_with_sparse_cap(double r) {
+  OrientedCloud cloud;
+  const int n = 600;
+  const double golden = 3.14159265358979 * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n;
+    const double radius = std::sqrt(1.0 - z * z);
+    const Eigen::Vector3d p(radius * std::cos(golden * i), radius * std::sin(golden * i), z);
+    if (p.z() > 0.6) continue;
+    cloud.positions.push_back(r * p);
+    cloud.normals.push_back(p);
+  }
+  cloud.positions.push_back(Eigen::Vector3d(0, 0, r));
+  cloud.normals.push_back(Eigen::Vector3d(0, 0, 1));
+  return cloud;
+}
+
+TEST(ExplorationField, GapSourcesGoToTheCentresOfTheLargestTriangles) {
+  SourcePlacementOptions placement;
+  placement.gap_count = 10;
+  placement.gap_min_area = 0.0;
+  ExplorationField field = make_field(placement);
+  const double r = 0.04;
+  const OrientedCloud cloud = sphere_with_sparse_cap(r);
+  const GapUpdate update = field.update_gaps(cloud, 100);
+  EXPECT_EQ(update.step, 100u);
+  EXPECT_EQ(update.contacts, cloud.size());
+  EXPECT_GT(update.triangles, 0u);
+  ASSERT_EQ(update.sources_added, 10u);
+  const PotentialField& f = field.field();
+  ASSERT_EQ(f.live_count(SourceOrigin::gap), 10u);
+  // The largest triangles bridge the sparse cap: their centres lie above it.
+  for (const int id : f.attractive_ids()) EXPECT_GT(f.source(id).p_W.z(), 0.5 * r);
+  EXPECT_GT(update.largest_area, 1e-4);
+
+  // Switched off: nothing.
+  placement.gap_sources = false;
+  ExplorationField off = make_field(placement);
+  EXPECT_EQ(off.update_gaps(cloud, 100).sources_added, 0u);
+  EXPECT_EQ(off.field().live_count(SourceKind::attractive), 0u);
+}
+
+TEST(ExplorationField, TooFewContactsAreNotTriangulated) {
+  ExplorationField field = make_field(SourcePlacementOptions{});
+  OrientedCloud cloud;
+  for (int i = 0; i < 5; ++i) cloud.positions.push_back(Eigen::Vector3d(i * 0.01, (i % 2) * 0.01, (i % 3) * 0.01));
+  EXPECT_EQ(field.update_gaps(cloud, 100).sources_added, 0u);
+}
+
+TEST(ExplorationField, OptionsAreChecked) {
+  SourcePlacementOptions placement;
+  placement.gap_interval = 0;
+  try {
+    placement.check();
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gap-interval"), std::string::npos);
+  }
+}
+
+TEST(RoughEstimate, IsTheTrueBoxDisturbedByTheSeededError) {
+  TriangleMesh mesh;
+  mesh.vertices = {{-0.02, -0.03, -0.05}, {0.02, 0.03, 0.05}, {0.02, -0.03, 0.05}};
+  mesh.triangles = {{0, 1, 2}};
+  Scene scene;
+  scene.object.position = Eigen::Vector3d(0.4, 0.0, 0.2);
+  scene.estimate.position_error = 0.02;
+  scene.estimate.size_error = 0.2;
+  const ObjectEstimate truth = true_bounding_cube(mesh, scene.object);
+  EXPECT_TRUE(truth.center_W.isApprox(Eigen::Vector3d(0.4, 0.0, 0.2)));
+  EXPECT_NEAR(truth.size, 0.10, 1e-12);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const ObjectEstimate e = rough_estimate(scene, mesh, seed);
+    EXPECT_NEAR((e.center_W - truth.center_W).norm(), 0.02, 1e-12);
+    EXPECT_GE(e.size, 0.08 - 1e-12);
+    EXPECT_LE(e.size, 0.12 + 1e-12);
+    const ObjectEstimate again = rough_estimate(scene, mesh, seed);
+    EXPECT_EQ(e.center_W, again.center_W);
+    EXPECT_EQ(e.size, again.size);
+  }
+  EXPECT_NE(rough_estimate(scene, mesh, 1).center_W, rough_estimate(scene, mesh, 2).center_W);
+  // Scale and orientation apply before the box is taken.
+  scene.object.scale = 2.0;
+  scene.object.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(3.14159265358979 / 2, Eigen::Vector3d::UnitY()));
+  EXPECT_NEAR(true_bounding_cube(mesh, scene.object).size, 0.20, 1e-12);
+  // An explicit box is taken as it is.
+  scene.estimate.has_explicit_box = true;
+  scene.estimate.center = Eigen::Vector3d(1, 2, 3);
+  scene.estimate.size = 0.5;
+  EXPECT_EQ(rough_estimate(scene, mesh, 1).center_W, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(rough_estimate(scene, mesh, 1).size, 0.5);
+}
+
+}  // namespace
+}  // namespace tg

@@ -1,0 +1,122 @@
+// The explorer on the simulation: short runs on the bundled sphere scene.
+#include "explore/explorer.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "core/mesh_io.h"
+#include "evaluate/cloud_evaluation.h"
+#include "robot/robot_model.h"
+#include "scene/scene.h"
+#include "surface/mesh_distance.h"
+
+namespace tg {
+namespace {
+
+struct SphereScene {
+  Scene scene;
+  TriangleMesh mesh_M;
+};
+
+SphereScene sphere_setup(const std::string& position = "[0.40, 0.0, 0.20]") {
+  const std::string data = data_directory();
+  const std::string text = R"({"format": "scene", "version": 1,
+    "object": {"mesh": ")" + data + R"(/objects/sphere.off", "position": )" + position + "}}";
+  SphereScene s;
+  s.scene = parse_scene(text, "sphere-test.json", data + "/scenes");
+  s.mesh_M = read_mesh(s.scene.object.mesh);
+  return s;
+}
+
+ExplorationResult run(const SphereScene& s, const ExplorerOptions& options) {
+  const RobotModel robot = RobotModel::load(s.scene.robot.hand_profile);
+  return explore_object(s.scene, robot, s.mesh_M, rough_estimate(s.scene, s.mesh_M, s.scene.seed), options);
+}
+
+ExplorerOptions short_run(int steps) {
+  ExplorerOptions o;
+  o.steps = steps;
+  o.log_interval = 50;
+  o.placement.gap_interval = 50;
+  return o;
+}
+
+TEST(Explorer, CountsAgreeWithTheCloudAndContactsLieOnTheSurface) {
+  const SphereScene s = sphere_setup();
+  const ExplorerOptions o = short_run(300);
+  const ExplorationResult r = run(s, o);
+  EXPECT_EQ(r.status, "completed");
+  EXPECT_EQ(r.steps_done, 300u);
+  ASSERT_GT(r.cloud.size(), 5u) << "the hand should reach the sphere within 300 control steps";
+  ASSERT_TRUE(r.cloud.consistent());
+  ASSERT_TRUE(r.cloud.has_normals() && r.cloud.has_sensors() && r.cloud.has_steps());
+  ASSERT_FALSE(r.intervals.empty());
+  const ExplorationCounts& last = r.intervals.back();
+  EXPECT_EQ(last.step, 300u);
+  EXPECT_EQ(last.contacts, r.cloud.size());
+  // One repulsive source per contact of the cloud, never deleted.
+  EXPECT_EQ(last.added[static_cast<int>(SourceOrigin::contact)], r.cloud.size());
+  EXPECT_EQ(last.live[static_cast<int>(SourceOrigin::contact)], r.cloud.size());
+  std::array<std::size_t, kSensorCount> per_sensor{};
+  for (const std::uint8_t sensor : r.cloud.sensors) ++per_sensor[sensor];
+  EXPECT_EQ(last.contacts_per_sensor, per_sensor);
+  // At most one point per sensor per control step, steps within the run.
+  for (std::size_t i = 0; i < r.cloud.size(); ++i) {
+    EXPECT_GE(r.cloud.steps[i], 1u);
+    EXPECT_LE(r.cloud.steps[i], 300u);
+    for (std::size_t j = i + 1; j < r.cloud.size(); ++j) {
+      EXPECT_FALSE(r.cloud.steps[i] == r.cloud.steps[j] && r.cloud.sensors[i] == r.cloud.sensors[j]);
+      EXPECT_GE((r.cloud.positions[i] - r.cloud.positions[j]).norm(), o.contacts.min_spacing);
+    }
+  }
+  // The intervals are at every log_interval steps.
+  for (std::size_t k = 0; k + 1 < r.intervals.size(); ++k) EXPECT_EQ(r.intervals[k].step, 50u * (k + 1));
+  // Contacts lie on the true surface (the sensors touch it); a few
+  // millimetres of penetration of a pressing finger are the simulation's.
+  const MeshDistance distance(posed_object_mesh(s.mesh_M, s.scene.object));
+  for (const Eigen::Vector3d& p : r.cloud.positions) EXPECT_LT(distance.distance(p), 0.005) << p.transpose();
+}
+
+TEST(Explorer, SameInputsGiveTheSameRun) {
+  const SphereScene s = sphere_setup();
+  const ExplorationResult a = run(s, short_run(150));
+  const ExplorationResult b = run(s, short_run(150));
+  ASSERT_EQ(a.cloud.size(), b.cloud.size());
+  for (std::size_t i = 0; i < a.cloud.size(); ++i) {
+    EXPECT_EQ(a.cloud.positions[i], b.cloud.positions[i]);
+    EXPECT_EQ(a.cloud.normals[i], b.cloud.normals[i]);
+  }
+  EXPECT_EQ(format_json(explore_log_to_json(a, short_run(150), Json::object(), Json::object())["intervals"]),
+            format_json(explore_log_to_json(b, short_run(150), Json::object(), Json::object())["intervals"]));
+}
+
+TEST(Explorer, ObjectOutOfReachEndsEarlyWithAnEmptyCloud) {
+  // 1.5 m from the arm's base: far beyond its reach of about 0.7 m.
+  const SphereScene s = sphere_setup("[1.5, 0.0, 0.2]");
+  ExplorerOptions o = short_run(2000);
+  o.unreachable_budget = 150;
+  const ExplorationResult r = run(s, o);
+  EXPECT_EQ(r.status, "unreachable");
+  EXPECT_NE(r.message.find("out of reach"), std::string::npos);
+  EXPECT_TRUE(r.cloud.empty());
+  EXPECT_LT(r.steps_done, 2000u);
+  EXPECT_GE(r.steps_done, 150u);
+  ASSERT_FALSE(r.intervals.empty());
+  EXPECT_EQ(r.intervals.back().step, r.steps_done);
+}
+
+TEST(Explorer, OptionsAreChecked) {
+  ExplorerOptions o;
+  o.fingertip_max_speed = 0.0;
+  EXPECT_THROW(o.check(), InputError);
+  o = ExplorerOptions{};
+  o.placement.gap_count = -1;
+  EXPECT_THROW(o.check(), InputError);
+  EXPECT_EQ(normal_source_from_name("pad"), NormalSource::pad);
+  EXPECT_FALSE(normal_source_from_name("pads").has_value());
+}
+
+}  // namespace
+}  // namespace tg

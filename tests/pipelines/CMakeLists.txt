@@ -1,0 +1,19 @@
+# The pipeline's make rules with stand-in tools (always), and the real
+# `quick` experiments once every tool they run exists in this build.
+add_test(NAME pipelines.make
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_pipeline_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(pipelines.make PROPERTIES LABELS "pipelines" TIMEOUT 300)
+
+set(tg_quick_tools make-scene simulate-explore triangulate extract-faces filter-grasps execute-grasp
+    evaluate-cloud snapshot-robot render-scene render-cloud render-grasps plot-coverage collect-results plot-bars)
+set(tg_quick_ready TRUE)
+foreach(tool ${tg_quick_tools})
+  if(NOT TARGET ${tool})
+    set(tg_quick_ready FALSE)
+  endif()
+endforeach()
+if(tg_quick_ready)
+  add_test(NAME pipelines.quick
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quick_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin)
+  set_tests_properties(pipelines.quick PROPERTIES LABELS "pipelines;slow" TIMEOUT 1800)
+endif()

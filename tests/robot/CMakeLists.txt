@@ -1,0 +1,3 @@
+touchgrasp_unit_test(robot_test
+  SOURCES robot_test.cpp
+  DEPENDS touchgrasp_robot)

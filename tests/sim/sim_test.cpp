@@ -1,0 +1,435 @@
+// Physical-property tests of the simulation on small fixtures (issue: "What
+// it must show"), plus the API's bookkeeping.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "core/mesh_io.h"
+#include "core/random.h"
+#include "robot/kinematics.h"
+#include "scene/scene.h"
+#include "sim/object_mass.h"
+#include "sim/simulation.h"
+#include "sim/snapshot.h"
+#include "surface/mesh_distance.h"
+
+namespace tg {
+namespace {
+
+std::string data(const std::string& relative) { return std::string(TOUCHGRASP_SOURCE_DIR) + "/data/" + relative; }
+
+const RobotModel& robot() {
+  static const RobotModel model = RobotModel::load(data("hands/frh4.json"));
+  return model;
+}
+
+const TriangleMesh& sphere_mesh() {
+  static const TriangleMesh mesh = read_mesh(data("objects/sphere.off"));
+  return mesh;
+}
+
+double sphere_radius() {
+  Eigen::Vector3d low, high;
+  bounding_box(sphere_mesh(), low, high);
+  return (high - low).maxCoeff() / 2;
+}
+
+// The bundled sphere scene with the sphere at `centre`.
+Scene sphere_scene(const Eigen::Vector3d& centre) {
+  Scene scene = read_scene(data("scenes/sphere.json"));
+  scene.object.position = centre;
+  return scene;
+}
+
+// A sphere far away from the robot: free space.
+Scene free_space() { return sphere_scene(Eigen::Vector3d(2.0, 2.0, 2.0)); }
+
+double max_limit_violation(const Eigen::VectorXd& q) {
+  const Eigen::VectorXd below = robot().lower_limits() - q;
+  const Eigen::VectorXd above = q - robot().upper_limits();
+  return std::max({0.0, below.maxCoeff(), above.maxCoeff()});
+}
+
+// Random bounded commands as a controller might give them: RCP velocities
+// up to 0.15 m/s, palm angular velocities up to 1 rad/s, fingers opened or
+// closed past their limits, now and then a drive back to the initial configuration.
+ControlCommand random_command(Random& random, const Eigen::Vector3d& towards, const Simulation& sim) {
+  ControlCommand command;
+  for (int r = 0; r < kRcpCount; ++r) {
+    if (random.uniform() < 0.7) {
+      // Biased toward the object so that contacts happen.
+      const Eigen::Vector3d to_object = (towards - sim.rcp_position_W(static_cast<Rcp>(r))).normalized();
+      command.rcp_velocity_W[r] = 0.15 * random.uniform() * (0.5 * random.unit_vector() + 0.5 * to_object);
+    }
+  }
+  const double palm = random.uniform();
+  if (palm < 0.3) command.palm_angular_velocity_W = random.uniform() * random.unit_vector();
+  if (palm > 0.7) {
+    command.palm_orientation_W = Eigen::Quaterniond(Eigen::AngleAxisd(random.uniform(-1.0, 1.0), random.unit_vector())) *
+                                 sim.palm_pose().orientation_W;
+  }
+  for (int f = 0; f < kFingerCount; ++f) {
+    if (random.uniform() < 0.3) {
+      command.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), random.uniform(-0.5, 1.5));
+    }
+  }
+  if (random.uniform() < 0.02) command.joint_targets = robot().initial_configuration();
+  return command;
+}
+
+TEST(SimulationTest, StartsAtTheInitialConfiguration) {
+  Simulation sim(free_space(), robot(), SimulationOptions{});
+  EXPECT_LT((sim.joint_angles() - robot().initial_configuration()).cwiseAbs().maxCoeff(), 1e-9);
+  const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot(), sim.base_pose_W(), robot().initial_configuration());
+  for (int r = 0; r < kRcpCount; ++r) {
+    EXPECT_LT((sim.rcp_position_W(static_cast<Rcp>(r)) - rcp_position(robot(), X_WL, static_cast<Rcp>(r))).norm(), 1e-9);
+  }
+  EXPECT_EQ(sim.time(), 0.0);
+  EXPECT_EQ(sim.control_step_index(), 0);
+  EXPECT_DOUBLE_EQ(sim.control_period(), 0.04);
+  // Teleporting reads back: ODE's hinge angles follow the URDF's sign and zero.
+  Eigen::VectorXd q = robot().initial_configuration();
+  q[robot().find_dof("elbow")] = 1.0;
+  q[robot().find_dof("wrist_roll")] = -0.5;
+  q[robot().find_dof("thumb_mcp")] = 0.7;
+  sim.set_configuration(q);
+  EXPECT_LT((sim.joint_angles() - q).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(SimulationTest, HoldsStillWithoutCommands) {
+  Simulation sim(free_space(), robot(), SimulationOptions{});
+  for (int i = 0; i < 100; ++i) sim.step_control(ControlCommand{});
+  EXPECT_LT((sim.joint_angles() - robot().initial_configuration()).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_EQ(sim.control_step_index(), 100);
+  EXPECT_EQ(sim.physics_step_index(), 1000);
+  EXPECT_NEAR(sim.time(), 4.0, 1e-12);
+}
+
+// Mean velocity of an RCP over 0.4 s after 0.2 s of settling.
+Eigen::Vector3d measured_velocity(Simulation& sim, Rcp rcp, const ControlCommand& command) {
+  for (int i = 0; i < 5; ++i) sim.step_control(command);
+  const Eigen::Vector3d start = sim.rcp_position_W(rcp);
+  for (int i = 0; i < 10; ++i) sim.step_control(command);
+  return (sim.rcp_position_W(rcp) - start) / (10 * sim.control_period());
+}
+
+TEST(SimulationTest, FingertipTracksFiveCentimetresPerSecondInFreeSpace) {
+  for (const Sensor finger : {Sensor::index, Sensor::middle, Sensor::ring, Sensor::pinkie, Sensor::thumb}) {
+    Simulation sim(free_space(), robot(), SimulationOptions{});
+    // A direction the finger can move on its own (an arm-free motion): the
+    // fingertip's path when its last joint flexes.
+    const RobotJoint& last = robot().dof_joint(robot().finger(finger).dofs.back());
+    const Eigen::Isometry3d X_WC = sim.link_poses_W()[last.child_link];
+    const Eigen::Vector3d direction =
+        (X_WC.linear() * last.axis_J).cross(sim.rcp_position_W(fingertip_rcp(finger)) - X_WC.translation()).normalized();
+    ControlCommand command;
+    command.rcp_velocity_W[static_cast<int>(finger)] = 0.05 * direction;
+    const Eigen::Vector3d v = measured_velocity(sim, fingertip_rcp(finger), command);
+    RecordProperty(std::string(sensor_name(finger)) + "_speed_along_command", std::to_string(v.dot(direction)));
+    EXPECT_NEAR(v.dot(direction), 0.05, 0.005) << sensor_name(finger) << " " << v.transpose();
+    EXPECT_LT((v - v.dot(direction) * direction).norm(), 0.005) << sensor_name(finger) << " " << v.transpose();
+  }
+}
+
+TEST(SimulationTest, TcpTracksItsVelocityAndThePalmItsOrientation) {
+  Simulation sim(free_space(), robot(), SimulationOptions{});
+  const Eigen::Quaterniond start = sim.palm_pose().orientation_W;
+  ControlCommand command;
+  command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d(0.05, 0.0, -0.02);
+  command.palm_orientation_W = start;
+  const Eigen::Vector3d v = measured_velocity(sim, Rcp::tcp, command);
+  EXPECT_LT((v - Eigen::Vector3d(0.05, 0.0, -0.02)).norm(), 0.005) << v.transpose();
+  EXPECT_LT(sim.palm_pose().orientation_W.angularDistance(start), 0.02);
+
+  // Turning to a new orientation.
+  const Eigen::Quaterniond target = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY())) * start;
+  ControlCommand turn;
+  turn.palm_orientation_W = target;
+  turn.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 50; ++i) sim.step_control(turn);
+  EXPECT_LT(sim.palm_pose().orientation_W.angularDistance(target), 0.03);
+  EXPECT_NEAR(sim.palm_pose().normal_W.norm(), 1.0, 1e-9);
+}
+
+TEST(SimulationTest, DirectJointControlOpensAndClosesFingers) {
+  Simulation sim(free_space(), robot(), SimulationOptions{});
+  ControlCommand close;
+  for (int f = 0; f < kFingerCount; ++f) close.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), 1.0);
+  // It overrides an RCP velocity of the same finger.
+  close.rcp_velocity_W[static_cast<int>(Rcp::index)] = Eigen::Vector3d(0.0, 0.0, 0.1);
+  for (int i = 0; i < 50; ++i) sim.step_control(close);
+  const Eigen::VectorXd closed = robot().with_fingers(robot().initial_configuration(), 1.0);
+  for (int f = 0; f < kFingerCount; ++f) {
+    for (const int dof : robot().finger(static_cast<Sensor>(f)).dofs) {
+      EXPECT_NEAR(sim.joint_angles()[dof], closed[dof], 0.05) << robot().dof_joint(dof).name;
+    }
+  }
+  // Controller-free return to the initial configuration (large reconfiguration).
+  ControlCommand home;
+  home.joint_targets = sim.initial_configuration();
+  for (int i = 0; i < 75; ++i) sim.step_control(home);
+  EXPECT_LT((sim.joint_angles() - sim.initial_configuration()).cwiseAbs().maxCoeff(), 0.02);
+}
+
+TEST(SimulationTest, NoJointPassesItsStop) {
+  // Every command pushes hard into the limits: RCPs at 0.5 m/s, fingers
+  // driven far beyond their ranges, the palm turned at speed.
+  constexpr double kStopTolerance = 0.12;  // rad; stated in docs/robot.md
+  Simulation sim(sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20)), robot(), SimulationOptions{});
+  Random random(7);
+  double worst = 0.0;
+  for (int i = 0; i < 750; ++i) {
+    ControlCommand command;
+    const Eigen::Vector3d push = random.unit_vector();
+    for (int r = 0; r < kRcpCount; ++r) command.rcp_velocity_W[r] = 0.5 * (i % 50 < 25 ? push : random.unit_vector());
+    command.palm_angular_velocity_W = 1.5 * random.unit_vector();
+    if (i % 100 >= 50) {
+      for (int f = 0; f < kFingerCount; ++f) {
+        command.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), i % 2 ? 3.0 : -2.0);
+      }
+    }
+    if (i % 150 == 149) {
+      Eigen::VectorXd beyond = robot().upper_limits().array() + 1.0;
+      command.joint_targets = beyond;
+    }
+    sim.step_control(command);
+    worst = std::max(worst, max_limit_violation(sim.joint_angles()));
+  }
+  RecordProperty("worst_stop_violation", std::to_string(worst));
+  EXPECT_LT(worst, kStopTolerance) << "worst " << worst;
+}
+
+struct PressResult {
+  int contacts = 0;
+  double max_distance = 0.0;      // of a contact from the true surface (m)
+  double max_angle = 0.0;         // between the reported pad normal and the surface's inward normal (rad)
+  int other_sensors = 0;          // contacts reported by other sensors
+};
+
+// Presses `sensor` along its pad normal onto the sphere placed 3 mm in front
+// of the pad, for 5 control steps after the first touch.
+PressResult press_onto_sphere(Sensor sensor) {
+  Simulation probe(free_space(), robot(), SimulationOptions{});
+  const Eigen::Vector3d pad = probe.sensor_center_W(sensor);
+  const Eigen::Vector3d normal = probe.sensor_normal_W(sensor);
+  const Eigen::Vector3d centre = pad + normal * (sphere_radius() + 0.003);
+  Simulation sim(sphere_scene(centre), robot(), SimulationOptions{});
+  const MeshDistance surface(sim.object_mesh_W());
+  ControlCommand command;
+  command.rcp_velocity_W[static_cast<int>(sensor == Sensor::palm ? Rcp::tcp : fingertip_rcp(sensor))] = 0.05 * normal;
+  if (sensor == Sensor::palm) command.palm_orientation_W = sim.palm_pose().orientation_W;
+  PressResult result;
+  int first = -1;
+  for (int i = 0; i < 40 && (first < 0 || i <= first + 5); ++i) {
+    sim.step_control(command);
+    for (const TactileContact& contact : sim.contacts()) {
+      if (contact.sensor != sensor) {
+        ++result.other_sensors;
+        continue;
+      }
+      if (first < 0) first = i;
+      ++result.contacts;
+      const ClosestPoint closest = surface.closest(contact.p_W);
+      result.max_distance = std::max(result.max_distance, closest.distance);
+      const Eigen::Vector3d outward = (contact.p_W - centre).normalized();
+      result.max_angle = std::max(result.max_angle, std::acos(std::clamp(-contact.pad_normal_W.dot(outward), -1.0, 1.0)));
+      EXPECT_NEAR(contact.pad_normal_W.norm(), 1.0, 1e-9);
+      EXPECT_GT(contact.physics_step, 0);
+      EXPECT_LE(contact.physics_step, sim.physics_step_index());
+    }
+  }
+  return result;
+}
+
+TEST(SimulationTest, FingertipContactsLieOnTheSurfaceWithThePadNormal) {
+  for (const Sensor finger : {Sensor::thumb, Sensor::index, Sensor::middle, Sensor::ring, Sensor::pinkie}) {
+    const PressResult result = press_onto_sphere(finger);
+    RecordProperty(std::string(sensor_name(finger)) + "_max_distance_mm", std::to_string(1000 * result.max_distance));
+    RecordProperty(std::string(sensor_name(finger)) + "_max_angle_deg", std::to_string(result.max_angle * 180 / M_PI));
+    EXPECT_GT(result.contacts, 0) << sensor_name(finger);
+    EXPECT_LT(result.max_distance, 0.001) << sensor_name(finger);
+    EXPECT_LT(result.max_angle, 10.0 * M_PI / 180) << sensor_name(finger);
+  }
+}
+
+TEST(SimulationTest, PalmContactIsReportedAsThePalm) {
+  const PressResult result = press_onto_sphere(Sensor::palm);
+  RecordProperty("palm_max_distance_mm", std::to_string(1000 * result.max_distance));
+  RecordProperty("palm_max_angle_deg", std::to_string(result.max_angle * 180 / M_PI));
+  EXPECT_GT(result.contacts, 0);
+  EXPECT_EQ(result.other_sensors, 0);
+  EXPECT_LT(result.max_distance, 0.001);
+  EXPECT_LT(result.max_angle, 10.0 * M_PI / 180);
+}
+
+TEST(SimulationTest, ContactsWithAnythingButTheObjectAreNotSensed) {
+  // The object far away; the fingertips driven into the ground and into each other.
+  Simulation sim(free_space(), robot(), SimulationOptions{});
+  ControlCommand down;
+  for (int r = 0; r < kRcpCount; ++r) down.rcp_velocity_W[r] = Eigen::Vector3d(0.0, 0.0, -0.15);
+  int other = 0;
+  for (int i = 0; i < 120; ++i) {
+    sim.step_control(down);
+    EXPECT_TRUE(sim.contacts().empty());
+    EXPECT_TRUE(sim.robot_object_contacts().empty());
+    other += sim.other_contact_count();
+  }
+  EXPECT_GT(other, 0);  // it did touch the ground
+  for (int s = 0; s < kSensorCount; ++s) EXPECT_FALSE(sim.in_contact(static_cast<Sensor>(s)));
+}
+
+TEST(SimulationTest, StaysFiniteForOneHundredThousandStepsOfRandomCommands) {
+  const Eigen::Vector3d centre(0.40, 0.0, 0.20);
+  Simulation sim(sphere_scene(centre), robot(), SimulationOptions{});
+  Random random(11);
+  ControlCommand command;
+  long sensed = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 10000; ++i) {
+    if (i % 5 == 0) command = random_command(random, centre, sim);
+    ASSERT_NO_THROW(sim.step_control(command)) << "control step " << i;
+    sensed += static_cast<long>(sim.contacts().size());
+    worst = std::max(worst, max_limit_violation(sim.joint_angles()));
+  }
+  EXPECT_EQ(sim.physics_step_index(), 100000);
+  EXPECT_TRUE(sim.joint_angles().allFinite());
+  for (int r = 0; r < kRcpCount; ++r) EXPECT_TRUE(sim.rcp_position_W(static_cast<Rcp>(r)).allFinite());
+  EXPECT_GT(sensed, 0);        // the fixture really exercised contacts
+  RecordProperty("worst_stop_violation", std::to_string(worst));
+  RecordProperty("sensed_contacts", std::to_string(sensed));
+  EXPECT_LT(worst, 0.12) << "worst stop violation " << worst;  // the tolerance of docs/robot.md
+}
+
+TEST(SimulationTest, SameSeedGivesIdenticalTrajectories) {
+  // The sphere just below the fingers, so that contacts come early.
+  const Simulation probe(free_space(), robot(), SimulationOptions{});
+  const Eigen::Vector3d centre = probe.sensor_center_W(Sensor::middle) + Eigen::Vector3d(0, 0, -sphere_radius() - 0.02);
+  // Stepped side by side: the two must not disturb each other either.
+  Simulation a(sphere_scene(centre), robot(), SimulationOptions{});
+  Simulation b(sphere_scene(centre), robot(), SimulationOptions{});
+  Random commands_a(5), commands_b(5);
+  long contacts = 0;
+  for (int i = 0; i < 400; ++i) {
+    a.step_control(random_command(commands_a, centre, a));
+    b.step_control(random_command(commands_b, centre, b));
+    ASSERT_EQ(a.joint_angles(), b.joint_angles()) << "control step " << i;
+    ASSERT_EQ(a.rcp_position_W(Rcp::tcp), b.rcp_position_W(Rcp::tcp));
+    ASSERT_EQ(a.contacts().size(), b.contacts().size());
+    for (std::size_t k = 0; k < a.contacts().size(); ++k) {
+      ASSERT_EQ(a.contacts()[k].p_W, b.contacts()[k].p_W);
+      ASSERT_EQ(a.contacts()[k].pad_normal_W, b.contacts()[k].pad_normal_W);
+      ASSERT_EQ(a.contacts()[k].sensor, b.contacts()[k].sensor);
+    }
+    contacts += static_cast<long>(a.contacts().size());
+  }
+  EXPECT_GT(contacts, 0);
+}
+
+TEST(SimulationTest, DivergenceEndsTheRunWithAClearError) {
+  SimulationOptions options;
+  options.max_linear_speed = 0.01;  // a "runaway" threshold below the commanded speed
+  Simulation sim(free_space(), robot(), options);
+  ControlCommand command;
+  command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d(0.1, 0.0, 0.0);
+  try {
+    for (int i = 0; i < 10; ++i) sim.step_control(command);
+    ADD_FAILURE() << "no divergence detected";
+  } catch (const WorkError& error) {
+    EXPECT_NE(std::string(error.what()).find("simulation diverged at step"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("max_linear_speed"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(sim.step_control(command), WorkError);
+}
+
+TEST(SimulationTest, FixtureHoldsTheObjectUntilReleased) {
+  SimulationOptions options;
+  options.object_mode = ObjectMode::fixture;
+  // High and away from the hand, so that it falls freely for 0.2 s.
+  const Eigen::Vector3d centre(0.40, 0.40, 0.60);
+  Simulation sim(sphere_scene(centre), robot(), options);
+  EXPECT_TRUE(sim.fixture_active());
+  for (int i = 0; i < 10; ++i) sim.step_control(ControlCommand{});
+  EXPECT_LT((sim.object_pose_W().translation() - centre).norm(), 1e-4);
+  sim.release_fixture();
+  EXPECT_FALSE(sim.fixture_active());
+  for (int i = 0; i < 5; ++i) sim.step_control(ControlCommand{});
+  // Free fall for 0.2 s: v = g t, drop = g t^2 / 2.
+  EXPECT_NEAR(sim.object_velocity_W().z(), -9.81 * 0.2, 0.05);
+  EXPECT_NEAR(sim.object_pose_W().translation().z(), centre.z() - 9.81 * 0.2 * 0.2 / 2, 0.01);
+}
+
+TEST(SimulationTest, OptionsAreChecked) {
+  SimulationOptions options;
+  options.solver_iterations = 0;
+  EXPECT_THROW(options.check(), InputError);
+  options = SimulationOptions{};
+  options.contact_erp = 2.0;
+  EXPECT_THROW(Simulation(free_space(), robot(), options), InputError);
+  EXPECT_NO_THROW(SimulationOptions{}.check());
+  EXPECT_EQ(SimulationOptions{}.to_json().at("max_contacts_per_geom_pair"), 3);
+}
+
+TEST(SimulationTest, SimplifiedObjectCopyStaysCloseToTheOriginal) {
+  SimulationOptions options;
+  options.max_object_triangles = 1000;
+  Simulation sim(sphere_scene(Eigen::Vector3d(0.4, 0, 0.2)), robot(), options);
+  EXPECT_LE(sim.object_mesh_W().triangle_count(), 1000u);
+  EXPECT_GT(sim.object_simplification_error(), 0.0);
+  EXPECT_LT(sim.object_simplification_error(), 0.002);
+}
+
+TEST(ObjectMassTest, CubeOfUnitDensity) {
+  TriangleMesh cube;
+  for (int i = 0; i < 8; ++i) cube.vertices.emplace_back(i & 1 ? 0.1 : 0.0, i & 2 ? 0.1 : 0.0, i & 4 ? 0.1 : 0.0);
+  cube.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                    {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  const MassProperties mass = mass_properties(cube, 1000.0);
+  EXPECT_NEAR(mass.volume, 1e-3, 1e-15);
+  EXPECT_NEAR(mass.mass, 1.0, 1e-12);
+  EXPECT_LT((mass.com - Eigen::Vector3d(0.05, 0.05, 0.05)).norm(), 1e-12);
+  EXPECT_NEAR(mass.inertia(0, 0), 1.0 * 0.01 / 6, 1e-12);   // m a^2 / 6
+  EXPECT_NEAR(mass.inertia(1, 1), 1.0 * 0.01 / 6, 1e-12);
+  EXPECT_NEAR(mass.inertia(0, 1), 0.0, 1e-12);
+  // Inside out: no volume.
+  for (auto& t : cube.triangles) std::swap(t[1], t[2]);
+  EXPECT_LT(mass_properties(cube, 1000.0).volume, 0.0);
+}
+
+TEST(SnapshotTest, MeshCoversRobotAndObject) {
+  Simulation sim(sphere_scene(Eigen::Vector3d(0.4, 0, 0.2)), robot(), SimulationOptions{});
+  const ColoredMesh picture = robot_mesh(sim);
+  EXPECT_EQ(picture.colors.rgb.size(), picture.mesh.vertex_count());
+  SnapshotOptions no_object;
+  no_object.include_object = false;
+  const ColoredMesh robot_only = robot_mesh(sim, no_object);
+  EXPECT_EQ(picture.mesh.triangle_count(), robot_only.mesh.triangle_count() + sim.object_mesh_W().triangle_count());
+  for (const auto& t : picture.mesh.triangles) {
+    for (const int v : t) {
+      ASSERT_GE(v, 0);
+      ASSERT_LT(v, static_cast<int>(picture.mesh.vertex_count()));
+    }
+  }
+  // The robot mesh reaches from the ground to above the TCP, and the TCP and
+  // every pad centre lie inside its bounds.
+  Eigen::Vector3d low, high;
+  bounding_box(robot_only.mesh, low, high);
+  EXPECT_NEAR(low.z(), 0.0, 1e-9);
+  for (int s = 0; s < kSensorCount; ++s) {
+    const Eigen::Vector3d p = sim.sensor_center_W(static_cast<Sensor>(s));
+    EXPECT_TRUE((p.array() >= low.array() - 1e-9).all() && (p.array() <= high.array() + 1e-9).all());
+  }
+  // Closed shapes: every edge is shared by exactly two triangles of one shape,
+  // so the mesh's signed volume is positive (outward orientation).
+  double volume = 0.0;
+  for (const auto& t : robot_only.mesh.triangles) {
+    const Eigen::Vector3d& a = robot_only.mesh.vertices[t[0]];
+    volume += a.dot(robot_only.mesh.vertices[t[1]].cross(robot_only.mesh.vertices[t[2]])) / 6;
+  }
+  EXPECT_GT(volume, 0.0);
+}
+
+}  // namespace
+}  // namespace tg

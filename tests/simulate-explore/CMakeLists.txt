@@ -1,0 +1,37 @@
+# simulate-explore: a short exploration of the bundled sphere against its
+# golden cloud and log, determinism, the out-of-reach ending, bad input.
+include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
+set(scenes ${PROJECT_SOURCE_DIR}/data/scenes)
+# The log holds wall-clock timings and the scene's resolved absolute paths:
+# not compared. Everything else (counts, sources, reconfigurations, options)
+# is. Physics is deterministic on one build; 1e-6 m absorbs float32 rounding.
+set(log_ignores --ignore /timing --ignore /scene/object/mesh --ignore /scene/robot/urdf
+    --ignore /scene/robot/hand_profile)
+touchgrasp_golden_test(NAME simulate-explore.sphere-300
+  COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --log explore-log.json --steps 300 --seed 1
+          --log-interval 50 --gap-interval 50
+  OUTPUT contacts.ply explore-log.json
+  GOLDEN golden/sphere-300.contacts.ply golden/sphere-300.explore-log.json
+  COMPARE_ARGS --tolerance-position 1e-6 ${log_ignores})
+touchgrasp_determinism_test(NAME simulate-explore.deterministic
+  COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --steps 150 --seed 2
+  OUTPUT contacts.ply)
+# Out of reach: a clear message, an empty valid cloud, exit 0, no hang.
+touchgrasp_golden_test(NAME simulate-explore.out-of-reach
+  COMMAND simulate-explore ${CMAKE_CURRENT_SOURCE_DIR}/data/far_sphere.json -o contacts.ply --log explore-log.json
+          --unreachable-budget 150
+  OUTPUT contacts.ply explore-log.json
+  GOLDEN golden/out-of-reach.contacts.ply golden/out-of-reach.explore-log.json
+  COMPARE_ARGS ${log_ignores})
+touchgrasp_exit_test(NAME simulate-explore.out-of-reach-message EXIT_CODE 0
+  COMMAND simulate-explore ${CMAKE_CURRENT_SOURCE_DIR}/data/far_sphere.json -o contacts.ply --unreachable-budget 150
+  STDERR_MATCHES "object out of reach")
+touchgrasp_exit_test(NAME simulate-explore.missing-scene EXIT_CODE 2 NO_FILES_CREATED
+  COMMAND simulate-explore ${CMAKE_CURRENT_SOURCE_DIR}/data/no_such_scene.json -o contacts.ply
+  STDERR_MATCHES "no_such_scene.json")
+touchgrasp_exit_test(NAME simulate-explore.bad-option EXIT_CODE 2 NO_FILES_CREATED
+  COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --reach-radius -1
+  STDERR_MATCHES "reach-radius")
+touchgrasp_exit_test(NAME simulate-explore.bad-normal-source EXIT_CODE 2 NO_FILES_CREATED
+  COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --normal-source normals
+  STDERR_MATCHES "normal-source")

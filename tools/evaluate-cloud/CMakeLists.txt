@@ -1,0 +1,1 @@
+touchgrasp_tool(evaluate-cloud SOURCES main.cpp DEPENDS touchgrasp_evaluate touchgrasp_scene touchgrasp_core)

@@ -1,0 +1,1 @@
+touchgrasp_tool(execute-grasp SOURCES main.cpp DEPENDS touchgrasp_execute)

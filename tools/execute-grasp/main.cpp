@@ -1,0 +1,124 @@
+// execute-grasp SCENE.json CONTACTS.ply GRASPS.json -o RESULT.json
+// Executes the best valid grasp affordance on the simulation and writes the
+// `result` document (docs/formats/result.md, docs/execution.md).
+
+#include <string>
+
+#include "core/ply_io.h"
+#include "core/tool.h"
+#include "execute/grasp_execution.h"
+#include "grasp/grasp.h"
+#include "hand/hand_profile.h"
+#include "plan/approach_planner.h"
+#include "robot/robot_model.h"
+#include "scene/scene.h"
+
+int main(int argc, char** argv) {
+  tg::Tool tool("execute-grasp",
+                "Plans the hand's approach to the best valid grasp affordance against the contact cloud (OMPL), "
+                "executes and lifts it in the simulation, and writes the result.");
+  std::string scene_path, cloud_path, grasps_path, output;
+  std::uint64_t seed = 1;
+  bool no_timings = false;
+  tg::ExecutionOptions o;
+  tool.add_input(scene_path, "SCENE", "scene (JSON)");
+  tool.add_input(cloud_path, "CONTACTS", "contact cloud (PLY) the planner avoids");
+  tool.add_input(grasps_path, "GRASPS", "grasp affordances (JSON, from filter-grasps)");
+  tool.add_output(output);
+  tool.add_seed(seed);
+  CLI::App& app = tool.app();
+  app.add_option("--affordance", o.affordance, "rank of the affordance to execute (0 = best); -1: best valid")
+      ->capture_default_str();
+  app.add_flag("--fallback", o.fallback, "on failure, try the next valid affordances in rank order");
+  app.add_option("--max-attempts", o.max_attempts, "most attempts with --fallback")->capture_default_str();
+  app.add_option("--planner", o.planner.planner,
+                 "OMPL planner: rrtconnect, rrt, rrtstar, informedrrtstar, prm, prmstar, lazyprm, bitstar, kpiece, "
+                 "bkpiece, est, sbl")
+      ->capture_default_str();
+  app.add_option("--plan-time", o.planner.time_limit, "planning time bound (s)")->capture_default_str();
+  app.add_flag("--optimize", o.planner.optimize,
+               "asymptotically optimal planners use the whole --plan-time instead of stopping at the first path");
+  app.add_option("--simplify-rounds", o.planner.simplify_rounds, "path simplification rounds (0 = none)")
+      ->capture_default_str();
+  app.add_option("--rotation-weight", o.planner.rotation_weight, "m per rad in the SE(3) metric")
+      ->capture_default_str();
+  app.add_option("--motion-resolution", o.planner.motion_resolution, "largest step between checked states")
+      ->capture_default_str();
+  app.add_option("--bounds-padding", o.planner.bounds_padding, "planning box around start and goal (m)")
+      ->capture_default_str();
+  app.add_option("--safety-margin", o.collision.safety_margin, "smallest hand-to-cloud distance (m)")
+      ->capture_default_str();
+  app.add_option("--inside-test", o.collision.inside_test, "refuse poses inside the cloud by its normals")
+      ->capture_default_str();
+  app.add_option("--inside-neighbours", o.collision.inside_neighbours, "neighbours voting in the inside test")
+      ->capture_default_str();
+  app.add_option("--align-pinch", o.align_pinch,
+                 "shift the TCP goal so the hand's pinch point, not the TCP, is on the approach line")
+      ->capture_default_str();
+  app.add_option("--pinch-closure", o.pinch_closure, "finger closure at which the pinch point is taken")
+      ->capture_default_str();
+  app.add_option("--check-path-reachability", o.check_path_reachability, "IK along the planned path too")
+      ->capture_default_str();
+  app.add_option("--path-reachability-step", o.path_reachability_step, "TCP travel between IK checks (m)")
+      ->capture_default_str();
+  app.add_option("--path-speed", o.path_speed, "speed of the attractive source along the path (m/s)")
+      ->capture_default_str();
+  app.add_option("--path-lead", o.path_lead, "largest lead of that source over the TCP (m)")->capture_default_str();
+  app.add_option("--tcp-max-speed", o.tcp_max_speed, "m/s")->capture_default_str();
+  app.add_option("--fingertip-max-speed", o.fingertip_max_speed, "m/s")->capture_default_str();
+  app.add_option("--control-gain", o.control_gain, "gain of the attractive sources")->capture_default_str();
+  app.add_option("--control-softening", o.control_softening, "softening of the attractive potential (m)")
+      ->capture_default_str();
+  app.add_option("--saturation-force", o.saturation_force, "field force below which the speed falls")
+      ->capture_default_str();
+  app.add_option("--repulsive-gain", o.repulsive_gain, "gain of the repulsive sources at the contacts")
+      ->capture_default_str();
+  app.add_option("--tcp-repulsive-range", o.tcp_repulsive_range, "m")->capture_default_str();
+  app.add_option("--fingertip-repulsive-range", o.fingertip_repulsive_range, "m")->capture_default_str();
+  app.add_option("--target-plane-tolerance", o.target_plane_tolerance,
+                 "repulsive sources this close to a target face plane are deleted (m)")
+      ->capture_default_str();
+  app.add_option("--near-distance", o.near_distance, "TCP this close to its goal starts the fingers (m)")
+      ->capture_default_str();
+  app.add_option("--finger-reach-distance", o.finger_reach_distance, "fingertip this close to its target is there (m)")
+      ->capture_default_str();
+  app.add_option("--preshape-time", o.preshape_time, "most time for the fingertips to reach their targets (s)")
+      ->capture_default_str();
+  app.add_option("--close-speed", o.close_speed, "finger closure per second while closing")->capture_default_str();
+  app.add_option("--squeeze-force", o.squeeze_force, "N, force bound of the thumb's squeeze (fingertip RCP actuators)")
+      ->capture_default_str();
+  app.add_option("--squeeze-speed", o.squeeze_speed, "m/s, commanded thumb RCP speed while squeezing")
+      ->capture_default_str();
+  app.add_option("--squeeze-overshoot", o.squeeze_overshoot, "m, thumb aim past its target towards the fingers")
+      ->capture_default_str();
+  app.add_option("--grasp-depth", o.grasp_depth, "m, TCP moved from the planned goal towards the grasp centre")
+      ->capture_default_str();
+  app.add_option("--palm-shift", o.palm_shift, "m, TCP moved from the planned goal along the TCP y axis")
+      ->capture_default_str();
+  app.add_option("--hold-before-release", o.hold_before_release, "s")->capture_default_str();
+  app.add_option("--approach-timeout", o.approach_timeout, "s")->capture_default_str();
+  app.add_option("--abort-on-approach-collision", o.abort_on_approach_collision,
+                 "stop with collision_on_approach when the robot touches the object on the path")
+      ->capture_default_str();
+  app.add_option("--lift-height", o.lift_height, "m (0: no lift)")->capture_default_str();
+  app.add_option("--lift-speed", o.lift_speed, "m/s")->capture_default_str();
+  app.add_option("--hold-time", o.hold_time, "holding after the lift (s)")->capture_default_str();
+  app.add_option("--lift-ratio", o.lift_ratio, "success: object rise >= ratio * lift height")->capture_default_str();
+  app.add_option("--record-trajectory", o.record_trajectory, "object and TCP pose at every control step")
+      ->capture_default_str();
+  app.add_flag("--no-timings", no_timings, "leave wall-clock times out (byte-identical outputs)");
+
+  return tool.run(argc, argv, [&] {
+    o.ik.seed = seed;
+    o.check();
+    tg::seed_planner(seed);
+    const tg::Scene scene = tg::read_scene(scene_path);
+    const tg::OrientedCloud cloud = tg::read_cloud_ply(cloud_path);
+    const tg::GraspSet grasps = tg::read_grasps(grasps_path);
+    const tg::RobotModel robot = tg::load_scene_robot(scene);
+    const tg::ExecutionResult result = tg::execute_grasp(scene, robot, cloud, grasps, o);
+    const tg::Json inputs = {{"scene", scene_path}, {"contacts", cloud_path}, {"grasps", grasps_path}};
+    tg::write_json(output, tg::result_to_json(result, o, inputs, tool.resolved_options(), !no_timings));
+    return 0;
+  });
+}

@@ -1,0 +1,1 @@
+touchgrasp_tool(render-grasps SOURCES main.cpp DEPENDS touchgrasp_viz touchgrasp_grasp touchgrasp_faces touchgrasp_core)

@@ -1,0 +1,1 @@
+touchgrasp_tool(simulate-explore SOURCES main.cpp DEPENDS touchgrasp_explore touchgrasp_robot touchgrasp_scene touchgrasp_core)

@@ -1,0 +1,1 @@
+touchgrasp_tool(snapshot-robot SOURCES main.cpp DEPENDS touchgrasp_sim)
