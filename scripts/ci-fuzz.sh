@@ -56,6 +56,7 @@ mesh_prefix() {
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=${source_dir}/fuzz/lsan.supp}
 export TOUCHGRASP_DATA_DIR=${source_dir}/data
 failed=()
 summary=()

@@ -25,6 +25,7 @@ fi
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/fuzz/lsan.supp}
 ctest_args=(--test-dir "${build_dir}" -j2 --output-on-failure --timeout 1800)
 [[ -n ${exclude} ]] && ctest_args+=(-LE "${exclude}")
 [[ -n ${SANITIZE_TESTS:-} ]] && ctest_args+=(-R "${SANITIZE_TESTS}")

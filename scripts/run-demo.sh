@@ -22,7 +22,8 @@ field() { grep -m1 "\"$2\"" "$1" | sed -e 's/^ *"[^"]*": *//' -e 's/,$//'; }
 echo
 echo "run-demo: ${scene}"
 echo "  contacts:            $(build/bin/inspect "${run}/contacts.ply" -o - | field /dev/stdin points)"
-echo "  coverage (report):   $(field "${run}/report.json" coverage)"
+coverage=$(grep -A6 '"coverage": {' "${run}/report.json" | grep -m1 '"value"' | sed -e 's/^ *"value": *//' -e 's/,$//')
+echo "  coverage (5 mm):     ${coverage} of the true surface"
 echo "  valid affordances:   $(grep -c '"valid": true' "${run}/grasps.json" || true)"
 echo "  grasp success:       $(field "${run}/result.json" success) ($(field "${run}/result.json" reason))"
 echo "  files:"

@@ -76,8 +76,14 @@ tr -d ' \n' < variants/a/scene.json > compact.json
 has compact.json '"position":[0.5,0.11,0.2]' "make-scene places and moves the object"
 has compact.json '"quaternion":[0.0,0.0,0.7071067811865475,0.7071067811865476]' "make-scene turns the object 90 degrees about Z"
 mesh=$(grep -o '"mesh": "[^"]*"' variants/a/scene.json | cut -d'"' -f4)
-# /tmp and the source tree share no top folder: the path stays absolute.
-case "$mesh" in /*) ok "make-scene keeps a path out of the run's tree absolute ($mesh)" ;; *) fail "make-scene wrote $mesh" ;; esac
+# Relative (same top folder) or absolute (another top folder), the written
+# path must name the base scene's mesh from the new scene's folder.
+case "$mesh" in /*) resolved=$mesh ;; *) resolved=variants/a/$mesh ;; esac
+if [ "$(realpath "$resolved")" = "$(realpath "$source_dir/data/objects/receiver.off")" ]; then
+  ok "make-scene writes a mesh path that resolves from the new scene's folder ($mesh)"
+else
+  fail "make-scene wrote $mesh, which does not resolve to the base scene's mesh"
+fi
 mkdir -p data/objects
 cp "$source_dir/data/objects/receiver.off" data/objects/
 printf '{"format": "scene", "version": 1, "object": {"mesh": "../objects/receiver.off", "position": [0.4, 0, 0.2]}}\n' > data/local.json
