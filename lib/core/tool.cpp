@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <csignal>
+#include <cstring>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -173,6 +176,28 @@ class JsonParamsConfig : public CLI::Config {
   const std::vector<const CLI::Option*>& not_parameters_;
 };
 
+// SIGINT / SIGTERM: one line on stderr, then exit 128 + signal. Outputs are
+// written atomically (temp file + rename) and only at the end, so a run
+// stopped early leaves the previous outputs untouched. The message lives in
+// a fixed buffer because a signal handler may call only async-signal-safe
+// functions; it is filled once, before the handlers are installed.
+char interrupt_message[160];
+std::size_t interrupt_message_length = 0;
+
+extern "C" void on_interrupt(int signal_number) {
+  const ssize_t written = ::write(STDERR_FILENO, interrupt_message, interrupt_message_length);
+  static_cast<void>(written);
+  ::_exit(128 + signal_number);
+}
+
+void install_interrupt_handlers(const std::string& tool_name) {
+  const std::string message = tool_name + ": error: interrupted; outputs not yet complete are not written\n";
+  interrupt_message_length = std::min(message.size(), sizeof(interrupt_message));
+  std::memcpy(interrupt_message, message.data(), interrupt_message_length);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+}
+
 std::string one_line(std::string message) {
   std::replace(message.begin(), message.end(), '\n', ' ');
   while (!message.empty() && message.back() == ' ') message.pop_back();
@@ -218,6 +243,7 @@ int Tool::run(int argc, char** argv, const std::function<int()>& work) {
     std::fprintf(stderr, "%s: error: %s\n", name_.c_str(), one_line(message).c_str());
     std::fflush(stderr);
   };
+  install_interrupt_handlers(name_);
   try {
     try {
       app_.parse(argc, argv);

@@ -81,6 +81,7 @@ case "${case_name}" in
     ended=$(date +%s.%N)
     echo "SIG${signal}: status ${status}, ended $(awk -v a="${sent}" -v b="${ended}" 'BEGIN { printf "%.2f", b - a }') s after the signal, stderr: '$(cat stderr.txt)'"
     [[ ${status} != 0 ]] || fail "exit status 0 after SIG${signal}"
+    grep -q "interrupted" stderr.txt || fail "no message on stderr after SIG${signal}: '$(cat stderr.txt)'"
     cmp -s out/contacts.ply before.ply || fail "pre-existing out/contacts.ply was clobbered"
     cmp -s out/log.json before.json || fail "pre-existing out/log.json was clobbered"
     expect_listing out "contacts.ply log.json "
