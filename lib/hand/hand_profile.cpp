@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "core/json_io.h"
 
 namespace tg {
@@ -28,16 +29,6 @@ std::string number_text(double value) {
 
 void require_object(const JsonView& view) {
   if (!view.json().is_object()) view.fail("must be a JSON object");
-}
-
-// Typos must not be silently ignored: every key has to be one we know.
-void refuse_unknown_keys(const JsonView& view, std::initializer_list<const char*> known) {
-  require_object(view);
-  for (const auto& item : view.json().items()) {
-    const bool is_known = std::any_of(known.begin(), known.end(),
-                                      [&](const char* key) { return item.key() == key; });
-    if (!is_known) view.fail("unknown field \"" + item.key() + "\"");
-  }
 }
 
 Eigen::Vector3d unit_vector(const JsonView& view) {

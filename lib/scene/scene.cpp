@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/json_fields.h"
 
 namespace tg {
 
@@ -23,16 +24,6 @@ std::string number_text(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-// Typos must not be silently ignored: every key has to be one we know.
-void refuse_unknown_keys(const JsonView& view, std::initializer_list<const char*> known) {
-  if (!view.json().is_object()) view.fail("must be a JSON object");
-  for (const auto& item : view.json().items()) {
-    const bool is_known = std::any_of(known.begin(), known.end(),
-                                      [&](const char* key) { return item.key() == key; });
-    if (!is_known) view.fail("unknown field \"" + item.key() + "\"");
-  }
 }
 
 // A path in the scene, relative to the scene's folder; the file must exist.
