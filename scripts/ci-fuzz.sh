@@ -6,6 +6,7 @@
 # did it under $BUILD_DIR/fuzz-artifacts/<target>/ (move it to
 # tests/regressions/<reader>/ and add a line to tests/regressions/manifest.txt).
 #   FUZZ_SECONDS  seconds per target (default 60)
+#   FUZZ_JOBS     targets fuzzed at the same time, one core each (default 2)
 #   FUZZ_TARGETS  space-separated subset (default: all)
 #   BUILD_DIR     build folder (default build-fuzz)
 #   FUZZ_NO_BUILD=1  run the targets already built there
@@ -14,6 +15,7 @@ cd "$(dirname "$0")/.."
 source_dir=$(pwd)
 build_dir=${BUILD_DIR:-build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
+jobs=${FUZZ_JOBS:-2}
 targets=${FUZZ_TARGETS:-"cloud_ply mesh scene faces grasps hand_profile urdf"}
 
 # The libraries get coverage instrumentation (fuzzer-no-link) and the
@@ -58,14 +60,17 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=${source_dir}/fuzz/lsan.supp}
 export TOUCHGRASP_DATA_DIR=${source_dir}/data
-failed=()
-summary=()
-for target in ${targets}; do
-  seeds=${build_dir}/fuzz-seeds/${target}
-  corpus=${build_dir}/fuzz-corpus/${target}
-  artifacts=${build_dir}/fuzz-artifacts/${target}
-  rm -rf "${seeds}" && mkdir -p "${seeds}" "${corpus}" "${artifacts}"
-  count=0
+# One target: seeds, a bounded run, and one summary line in its .result
+# file (status 0 ok, else the failure), so targets can run side by side.
+fuzz_one() {
+  local target=$1
+  local seeds=${build_dir}/fuzz-seeds/${target}
+  local corpus=${build_dir}/fuzz-corpus/${target}
+  local artifacts=${build_dir}/fuzz-artifacts/${target}
+  local log=${build_dir}/fuzz-${target}.log
+  local result=${build_dir}/fuzz-${target}.result
+  rm -rf "${seeds}" "${result}" && mkdir -p "${seeds}" "${corpus}" "${artifacts}"
+  local count=0 file name
   for file in $(seeds_of "${target}"); do
     [[ $(stat -c %s "${file}") -le 65536 ]] || continue
     name=${seeds}/$(echo "${file}" | tr / _)
@@ -76,20 +81,37 @@ for target in ${targets}; do
     fi
     count=$((count + 1))
   done
-  log=${build_dir}/fuzz-${target}.log
   echo "== fuzz_${target}: ${seconds} s, ${count} seed files"
-  status=0
+  local status=0
   "${build_dir}/fuzz/fuzz_${target}" -max_len=65536 -rss_limit_mb=2048 -timeout=10 \
     -max_total_time="${seconds}" -print_final_stats=1 -artifact_prefix="${artifacts}/" \
     "${corpus}" "${seeds}" > "${log}" 2>&1 || status=$?
+  local runs
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "${log}" | tail -1)
   if [[ ${status} != 0 ]]; then
-    failed+=("${target}")
-    summary+=("fuzz_${target}: FAILED (status ${status}) after ${runs:-?} executions; input: $(ls "${artifacts}" | tr '\n' ' ')")
+    echo "fuzz_${target}: FAILED (status ${status}) after ${runs:-?} executions; input: $(ls "${artifacts}" | tr '\n' ' ')" > "${result}"
     grep -m 20 -E "ERROR|SUMMARY|runtime error|terminate|internal error|#[0-9]+ 0x" "${log}" || true
   else
-    summary+=("fuzz_${target}: ok, ${runs:-?} executions in ${seconds} s, corpus $(ls "${corpus}" | wc -l) inputs")
+    echo "fuzz_${target}: ok, ${runs:-?} executions in ${seconds} s, corpus $(ls "${corpus}" | wc -l) inputs" > "${result}"
   fi
+}
+
+running=0
+for target in ${targets}; do
+  fuzz_one "${target}" &
+  running=$((running + 1))
+  if [[ ${running} -ge ${jobs} ]]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait
+failed=()
+summary=()
+for target in ${targets}; do
+  line=$(cat "${build_dir}/fuzz-${target}.result" 2>/dev/null || echo "fuzz_${target}: FAILED (no result)")
+  summary+=("${line}")
+  [[ ${line} == *": ok,"* ]] || failed+=("${target}")
 done
 echo "== fuzz summary"
 printf '%s\n' "${summary[@]}"

@@ -3,12 +3,14 @@
 # chain on one bundled scene through the make pipeline (pipelines/):
 # explore by touch -> faces -> grasp affordances -> execute and lift, plus the
 # evaluation against the true mesh and the Fig. 4 pictures.
-#   scripts/run-demo.sh [SCENE]   SCENE names data/scenes/SCENE.json (default bunny_sim,
-#                                 the bunny with its light simulation mesh)
+#   scripts/run-demo.sh [SCENE]   SCENE names data/scenes/SCENE.json (default sphere:
+#                                 of the paper's three objects the one whose explored
+#                                 cloud gives valid affordances today, so every stage
+#                                 runs; receiver and bunny end at no_valid_grasp)
 # Outputs go to out/SCENE/; make re-runs only what is missing or out of date.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scene=${1:-bunny_sim}
+scene=${1:-sphere}
 [ -f "data/scenes/${scene}.json" ] || { echo "run-demo: no scene data/scenes/${scene}.json" >&2; exit 2; }
 
 ./scripts/install-deps.sh

@@ -20,11 +20,14 @@ namespace {
 
 std::string scene_path(const std::string& name) { return std::string(TOUCHGRASP_SOURCE_DIR) + "/data/scenes/" + name; }
 
+// Arguments: solver iterations (SimulationOptions::solver_iterations, default
+// 40) and max_object_triangles (-1: the default, 10000; 0: the original mesh).
 void touching(benchmark::State& state, const std::string& scene_name) {
   const tg::Scene scene = tg::read_scene(scene_path(scene_name));
   const tg::RobotModel robot = tg::RobotModel::load(scene.robot.hand_profile);
   tg::SimulationOptions options;
-  options.solver_iterations = static_cast<int>(state.range(0));   // the default is 40
+  options.solver_iterations = static_cast<int>(state.range(0));
+  if (state.range(1) >= 0) options.max_object_triangles = static_cast<int>(state.range(1));
   tg::Simulation sim(scene, robot, options);
   const Eigen::Quaterniond palm = sim.palm_pose().orientation_W;
   // Close in until the hand touches (about 5 s of simulated time).
@@ -48,14 +51,16 @@ void touching(benchmark::State& state, const std::string& scene_name) {
   state.counters["contacts_per_control_step"] =
       benchmark::Counter(static_cast<double>(contacts), benchmark::Counter::kAvgIterations);
   state.counters["object_triangles"] = static_cast<double>(sim.object_mesh_W().triangle_count());
+  state.counters["simplification_error_mm"] = 1000.0 * sim.object_simplification_error();
 }
 
 }  // namespace
 
-// Argument: solver iterations (SimulationOptions::solver_iterations).
 BENCHMARK_CAPTURE(touching, bunny_sim, std::string("bunny_sim.json"))
-    ->Arg(40)->Arg(20)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(touching, bunny_full, std::string("bunny.json"))->Arg(40)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(touching, sphere, std::string("sphere.json"))->Arg(40)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+    ->Args({40, -1})->Args({20, -1})->Unit(benchmark::kMillisecond)->MinTime(3.0);
+// The full bunny (75k triangles): its default 10k simulation copy, and the original.
+BENCHMARK_CAPTURE(touching, bunny_full, std::string("bunny.json"))
+    ->Args({40, -1})->Args({40, 0})->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(touching, sphere, std::string("sphere.json"))->Args({40, -1})->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 

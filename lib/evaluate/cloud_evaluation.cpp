@@ -123,13 +123,6 @@ Json CloudEvaluationOptions::to_json() const {
   return j;
 }
 
-TriangleMesh posed_object_mesh(const TriangleMesh& mesh_M, const SceneObject& object) {
-  TriangleMesh mesh_W = mesh_M;
-  const Eigen::Matrix3d R_WM = object.orientation.normalized().toRotationMatrix();
-  for (Eigen::Vector3d& v : mesh_W.vertices) v = R_WM * (object.scale * v) + object.position;
-  return mesh_W;
-}
-
 CloudEvaluation evaluate_cloud(const OrientedCloud& cloud, const TriangleMesh& mesh_W,
                                const CloudEvaluationOptions& options) {
   options.check();

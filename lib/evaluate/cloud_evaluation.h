@@ -29,8 +29,10 @@ namespace tg {
 
 struct CloudEvaluationOptions {
   // R: a mesh point is covered when a contact lies within this distance (m);
-  // 1 cm, about the radius of a fingertip sensor, the patch one touch stands for.
-  double coverage_radius = 0.01;
+  // 5 mm, half a fingertip sensor's radius: a touch vouches for the surface
+  // right under the pad, not for the whole patch the pad might have felt
+  // (--radius 0.01 gives the fingertip-sized patch).
+  double coverage_radius = 0.005;
   // Mean spacing of the coverage samples (m): area / spacing^2 samples,
   // rounded, are drawn (at least 1000, at most 2 000 000).
   double coverage_sample_spacing = 0.001;
@@ -73,10 +75,6 @@ struct CloudEvaluation {
 // Throws InputError when the mesh has no area.
 CloudEvaluation evaluate_cloud(const OrientedCloud& cloud, const TriangleMesh& mesh_W,
                                const CloudEvaluationOptions& options);
-
-// The object's mesh as the scene places it: scaled about its origin, then
-// rotated and moved to the scene's pose (p_W = R (s p_M) + t).
-TriangleMesh posed_object_mesh(const TriangleMesh& mesh_M, const SceneObject& object);
 
 // The "cloud-report" document, version 1.
 Json cloud_report_to_json(const CloudEvaluation& evaluation, const CloudEvaluationOptions& options,

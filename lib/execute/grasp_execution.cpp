@@ -249,7 +249,8 @@ class Controller {
     begin_phase("close");
     const Eigen::VectorXd q = sim_.joint_angles();
     std::vector<double> closure;
-    std::vector<bool> touched(targets_.size(), false);
+    std::vector<bool>& touched = touched_;
+    touched.assign(targets_.size(), false);
     for (const auto& [finger, target] : targets_) closure.push_back(closure_of(robot_, q, finger));
     const long limit = steps_for(1.0 / options_.close_speed + 1.0);
     for (long i = 0; i < limit; ++i) {
@@ -263,10 +264,11 @@ class Controller {
         touched[t] = touched[t] || touching(sim_, finger);
         if (!touched[t]) closure[t] = std::min(1.0, closure[t] + options_.close_speed * dt());
         if (finger == Sensor::thumb)
-          command.rcp_velocity_W[static_cast<int>(Rcp::thumb)] = thumb_squeeze(tcp_hold_);
+          command.rcp_velocity_W[static_cast<int>(Rcp::thumb)] = squeeze_velocity(finger, tcp_hold_);
+        else if (touched[t])
+          squeeze_opposing(command, finger, tcp_hold_);
         else
-          command.finger_joint_targets[static_cast<int>(finger)] =
-              finger_targets(robot_, finger, touched[t] ? 1.0 : closure[t]);
+          command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, closure[t]);
         done = done && (touched[t] || closure[t] >= 1.0);
       }
       open_unused(command, false);
@@ -290,15 +292,29 @@ class Controller {
     return has(Sensor::thumb) && std::any_of(std::begin(kOpposing), std::end(kOpposing), has);
   }
 
-  // The thumb RCP's velocity while squeezing: towards a point past its
-  // target along the pinch direction, moved with the TCP's target (so it
-  // follows the lift).
-  Eigen::Vector3d thumb_squeeze(const Eigen::Vector3d& tcp_target) const {
+  // The velocity of a finger's RCP while squeezing: towards a point
+  // squeeze_overshoot past its target along the pinch direction (the thumb
+  // towards the fingers' face, an opposing finger towards the thumb's face),
+  // moved with the TCP's target (so that it follows the lift). A blocked RCP
+  // presses with its actuator's force bound.
+  Eigen::Vector3d squeeze_velocity(Sensor finger, const Eigen::Vector3d& tcp_target) const {
     const Eigen::Vector3d towards_fingers = (0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb).normalized();
-    const Eigen::Vector3d aim = grasp_.thumb + options_.squeeze_overshoot * towards_fingers + (tcp_target - tcp_hold_);
-    const Eigen::Vector3d to_aim = aim - sim_.rcp_position_W(Rcp::thumb);
+    const auto target = std::find_if(targets_.begin(), targets_.end(), [&](const auto& t) { return t.first == finger; });
+    const double sign = finger == Sensor::thumb ? 1.0 : -1.0;
+    const Eigen::Vector3d aim =
+        target->second + sign * options_.squeeze_overshoot * towards_fingers + (tcp_target - tcp_hold_);
+    const Eigen::Vector3d to_aim = aim - sim_.rcp_position_W(fingertip_rcp(finger));
     const double distance = to_aim.norm();
     return distance < 1e-9 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(options_.squeeze_speed / distance * to_aim);
+  }
+
+  // An opposing finger that touches: squeezed by its RCP actuator like the
+  // thumb (options.squeeze_fingers), or driven fully closed by its joints.
+  void squeeze_opposing(ControlCommand& command, Sensor finger, const Eigen::Vector3d& tcp_target) const {
+    if (options_.squeeze_fingers)
+      command.rcp_velocity_W[static_cast<int>(fingertip_rcp(finger))] = squeeze_velocity(finger, tcp_target);
+    else
+      command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, 1.0);
   }
 
   ControlCommand holding_command(const Eigen::Vector3d& tcp_target) {
@@ -306,9 +322,13 @@ class Controller {
     command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] =
         velocity(Rcp::tcp, tcp_target, 0.0, options_.tcp_max_speed);
     command.palm_orientation_W = palm_hold_;
-    for (const auto& [finger, target] : targets_) {
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+      const Sensor finger = targets_[t].first;
+      touched_[t] = touched_[t] || touching(sim_, finger);
       if (finger == Sensor::thumb)
-        command.rcp_velocity_W[static_cast<int>(Rcp::thumb)] = thumb_squeeze(tcp_target);
+        command.rcp_velocity_W[static_cast<int>(Rcp::thumb)] = squeeze_velocity(finger, tcp_target);
+      else if (touched_[t])
+        squeeze_opposing(command, finger, tcp_target);
       else
         command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, 1.0);
     }
@@ -372,6 +392,7 @@ class Controller {
   PotentialField repulsive_;
   std::vector<AttractiveSource> attractive_;
   std::vector<std::pair<Sensor, Eigen::Vector3d>> targets_;
+  std::vector<bool> touched_;  // per targets_ entry: its sensor has touched since `close` began
   Eigen::Quaterniond palm_hold_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d tcp_hold_ = Eigen::Vector3d::Zero();
 };
@@ -465,6 +486,7 @@ Json ExecutionOptions::to_json() const {
   json["squeeze_force"] = squeeze_force;
   json["squeeze_speed"] = squeeze_speed;
   json["squeeze_overshoot"] = squeeze_overshoot;
+  json["squeeze_fingers"] = squeeze_fingers;
   json["grasp_depth"] = grasp_depth;
   json["palm_shift"] = palm_shift;
   json["hold_before_release"] = hold_before_release;

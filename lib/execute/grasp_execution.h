@@ -91,18 +91,25 @@ struct ExecutionOptions {
   // joint-driven but its RCP's virtual actuator drives it at squeeze_speed
   // towards a point squeeze_overshoot past its target, towards the fingers'
   // face, so that it presses with its force bound squeeze_force (the
-  // simulation's fingertip_max_force for this attempt) against the fingers,
-  // which close with their joints. Joint torque alone gives the FRH-4 thumb
-  // only 1-2 N in the pinch posture, far less than index and middle push.
+  // simulation's fingertip_max_force for this attempt) against the fingers.
+  // Joint torque alone gives the FRH-4 thumb only 1-2 N in the pinch
+  // posture, far less than index and middle push.
   double squeeze_force = 14.0;           // N, fingertip RCP force bound in the execution simulation
-  double squeeze_speed = 0.05;           // m/s, commanded thumb RCP speed while squeezing
-  double squeeze_overshoot = 0.02;       // m past the thumb target along the pinch direction
+  double squeeze_speed = 0.05;           // m/s, commanded fingertip RCP speed while squeezing
+  double squeeze_overshoot = 0.02;       // m past a squeezing finger's target along the pinch direction
+  // Once an opposing finger (index, middle, ring, pinkie) touches, squeeze it
+  // too by its RCP actuator, towards a point squeeze_overshoot past its
+  // target towards the thumb's face, so that every contact force acts along
+  // the pinch axis (docs/execution.md §5: with joint-driven fingers the
+  // contacts sat 2-3 cm nearer the palm than the thumb's and the released
+  // box turned); false: driven fully closed by their joints.
+  bool squeeze_fingers = true;
   // After the approach, the TCP moves from the planned goal by grasp_depth
   // along -approach (deeper, towards the grasp centre) and by palm_shift
   // along the TCP y axis, so that the contacts meet the faces near the
   // object's centre of mass; the planner's goal (checked against the cloud
   // with the safety margin) is the unshifted one.
-  double grasp_depth = 0.02;             // m
+  double grasp_depth = 0.015;            // m
   double palm_shift = -0.015;            // m, along the TCP frame's y axis
   double hold_before_release = 0.5;      // s of holding, fingers closed, before the fixture goes
   double approach_timeout = 30.0;        // s for the approach along the path

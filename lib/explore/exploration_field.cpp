@@ -1,5 +1,6 @@
 #include "explore/exploration_field.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,6 +19,8 @@ void SourcePlacementOptions::check() const {
   require(estimate_grid >= 2 && estimate_grid <= 20, "estimate-grid", "must be in [2, 20]");
   require(positive(estimate_grid_scale), "estimate-grid-scale", "must be > 0");
   require(positive(reach_radius), "reach-radius", "must be > 0 (m)");
+  require(estimate_reach_fraction >= 0.0 && estimate_reach_fraction <= 1.0, "estimate-reach-fraction",
+          "must be in [0, 1]");
   require(positive(isolation_radius), "isolation-radius", "must be > 0 (m)");
   require(positive(isolated_charge_offset), "isolated-charge-offset", "must be > 0 (m)");
   require(gap_interval >= 1, "gap-interval", "must be >= 1");
@@ -30,6 +33,7 @@ Json SourcePlacementOptions::to_json() const {
   return Json{{"estimate_grid", estimate_grid},
               {"estimate_grid_scale", estimate_grid_scale},
               {"reach_radius", reach_radius},
+              {"estimate_reach_fraction", estimate_reach_fraction},
               {"delete_on_contact", delete_on_contact},
               {"isolated_charges", isolated_charges},
               {"isolation_radius", isolation_radius},
@@ -44,7 +48,8 @@ Json SourcePlacementOptions::to_json() const {
 ExplorationField::ExplorationField(const PotentialFieldOptions& field_options,
                                    const SourcePlacementOptions& placement,
                                    const TriangulationOptions& triangulation)
-    : placement_(placement), triangulation_(triangulation), field_(field_options) {
+    : placement_(placement), triangulation_(triangulation), field_(field_options),
+      estimate_reach_(placement.reach_radius) {
   placement_.check();
   triangulation_.check();
 }
@@ -56,6 +61,7 @@ void ExplorationField::seed_estimate(const ObjectEstimate& estimate) {
   const double span = estimate.size * placement_.estimate_grid_scale;
   const Eigen::Vector3d low = estimate.center_W - Eigen::Vector3d::Constant(0.5 * span);
   const double spacing = span / (n - 1);
+  estimate_reach_ = std::max(placement_.reach_radius, placement_.estimate_reach_fraction * spacing);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       for (int k = 0; k < n; ++k) {
@@ -67,9 +73,7 @@ void ExplorationField::seed_estimate(const ObjectEstimate& estimate) {
 
 void ExplorationField::on_contact(const Eigen::Vector3d& p_W, std::size_t others_nearby) {
   field_.add(SourceOrigin::contact, p_W);
-  if (placement_.delete_on_contact) {
-    for (const int id : field_.attractive_within(p_W, placement_.reach_radius)) field_.remove(id);
-  }
+  if (placement_.delete_on_contact) remove_reached(p_W);
   if (placement_.isolated_charges && others_nearby == 0) {
     const double a = placement_.isolated_charge_offset;
     for (int corner = 0; corner < 8; ++corner) {
@@ -81,8 +85,16 @@ void ExplorationField::on_contact(const Eigen::Vector3d& p_W, std::size_t others
 
 std::size_t ExplorationField::on_rcp(const Eigen::Vector3d& p_W, bool in_contact) {
   if (in_contact) return 0;
+  return remove_reached(p_W);
+}
+
+std::size_t ExplorationField::remove_reached(const Eigen::Vector3d& p_W) {
   std::size_t removed = 0;
-  for (const int id : field_.attractive_within(p_W, placement_.reach_radius)) removed += field_.remove(id) ? 1 : 0;
+  for (const int id : field_.attractive_within(p_W, std::max(placement_.reach_radius, estimate_reach_))) {
+    const PotentialSource& source = field_.source(id);
+    const double reach = source.origin == SourceOrigin::estimate ? estimate_reach_ : placement_.reach_radius;
+    if ((source.p_W - p_W).norm() <= reach) removed += field_.remove(id) ? 1 : 0;
+  }
   return removed;
 }
 

@@ -39,7 +39,15 @@ struct SourcePlacementOptions {
   double estimate_grid_scale = 1.0;
   // An RCP (not in contact) this close to an attractive source deletes it (m).
   double reach_radius = 0.01;
-  // A contact recorded this close to an attractive source deletes it.
+  // The estimate grid's sources are reached within the larger of
+  // reach_radius and this fraction of the grid's spacing: a grid source
+  // stands for its cell, and with a fixed 1 cm on a coarse grid (a 20 cm box:
+  // 5 cm spacing) almost no path of an RCP comes close enough to delete one,
+  // so the initial field never changes (measured on the receiver). 0: always
+  // reach_radius.
+  double estimate_reach_fraction = 0.5;
+  // A contact recorded this close to an attractive source deletes it (the
+  // estimate's sources: within their reach as above).
   bool delete_on_contact = true;
   // Eight cubically arranged charges around each isolated contact.
   bool isolated_charges = true;
@@ -80,9 +88,12 @@ class ExplorationField {
 
   const PotentialField& field() const { return field_; }
   const SourcePlacementOptions& placement() const { return placement_; }
+  // Distance within which the estimate grid's sources are reached (m).
+  double estimate_reach() const { return estimate_reach_; }
 
   // Fills the initial field: the estimate grid's attractive sources. Removes
-  // any attractive sources there were; repulsive ones stay.
+  // any attractive sources there were; repulsive ones stay. Sets the grid
+  // sources' reach (estimate_reach_fraction).
   void seed_estimate(const ObjectEstimate& estimate);
   // A new contact at p_W was added to the cloud; `others_nearby` is the
   // number of other cloud contacts within isolation_radius of it. Adds its
@@ -97,9 +108,13 @@ class ExplorationField {
   GapUpdate update_gaps(const OrientedCloud& cloud, std::uint32_t step);
 
  private:
+  // Deletes the attractive sources within their reach of p_W; returns how many.
+  std::size_t remove_reached(const Eigen::Vector3d& p_W);
+
   SourcePlacementOptions placement_;
   TriangulationOptions triangulation_;
   PotentialField field_;
+  double estimate_reach_ = 0.0;  // reach of the estimate grid's sources (m)
 };
 
 }  // namespace tg

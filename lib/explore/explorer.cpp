@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <cmath>
+#include <deque>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -36,6 +37,32 @@ Json per_sensor(const std::array<std::size_t, kSensorCount>& counts) {
 }
 
 }  // namespace
+
+std::array<std::optional<TactileContact>, kSensorCount> representative_contacts(
+    const std::vector<TactileContact>& contacts) {
+  std::array<long, kSensorCount> last_step{};
+  last_step.fill(-1);
+  for (const TactileContact& c : contacts) {
+    long& step = last_step[static_cast<std::size_t>(c.sensor)];
+    step = std::max(step, c.physics_step);
+  }
+  std::array<std::optional<TactileContact>, kSensorCount> chosen{};
+  std::array<double, kSensorCount> best{};
+  best.fill(std::numeric_limits<double>::infinity());
+  for (const TactileContact& c : contacts) {
+    const auto s = static_cast<std::size_t>(c.sensor);
+    if (c.physics_step != last_step[s]) continue;
+    double sum = 0.0;
+    for (const TactileContact& other : contacts) {
+      if (other.sensor == c.sensor && other.physics_step == c.physics_step) sum += (other.p_W - c.p_W).norm();
+    }
+    if (sum < best[s]) {
+      best[s] = sum;
+      chosen[s] = c;
+    }
+  }
+  return chosen;
+}
 
 const char* normal_source_name(NormalSource source) {
   return source == NormalSource::surface ? "surface" : "pad";
@@ -91,6 +118,7 @@ Json ExplorerOptions::to_json() const {
   j["tcp_tangential_to_fingertips"] = tcp_tangential_to_fingertips;
   j["contact_lift_speed"] = contact_lift_speed;
   j["palm_faces_estimate"] = palm_faces_estimate;
+  j["palm_faces_estimate_in_contact"] = palm_faces_estimate_in_contact;
   j["normal_source"] = normal_source_name(normal_source);
   j["speed_window"] = speed_window;
   j["log_interval"] = log_interval;
@@ -227,7 +255,13 @@ class Explorer {
         const auto rcp = static_cast<Rcp>(r);
         command.rcp_velocity_W[static_cast<std::size_t>(r)] = rcp_velocity(rcp, p_W, invert);
       }
-      if (options_.palm_faces_estimate) {
+      // While a sensor touches, the palm is left to the contacts and the
+      // RCP motors unless asked otherwise: held facing the centre, the hand
+      // cannot roll over the object and stays on its first contact (held:
+      // mean coverage of seeds 1-3 lower on sphere, receiver and bunny;
+      // docs/exploration.md).
+      const bool touching = std::find(touched_.begin(), touched_.end(), true) != touched_.end();
+      if (options_.palm_faces_estimate && (options_.palm_faces_estimate_in_contact || !touching)) {
         const Eigen::Vector3d to_centre = estimate_.center_W - palm.p_W;
         if (to_centre.norm() > 1e-6) {
           const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(palm.normal_W, to_centre.normalized());
@@ -239,9 +273,9 @@ class Explorer {
     // 3. Physics.
     sim_.step_control(command);
 
-    // 4. Contacts: the last one of each sensor in this control step.
-    std::array<std::optional<TactileContact>, kSensorCount> last{};
-    for (const TactileContact& c : sim_.contacts()) last[static_cast<std::size_t>(c.sensor)] = c;
+    // 4. Contacts: one per sensor, from the last physics step of this
+    // control step in which the sensor touched.
+    const std::array<std::optional<TactileContact>, kSensorCount> last = representative_contacts(sim_.contacts());
     const std::vector<Eigen::Isometry3d> X_WL =
         options_.normal_source == NormalSource::surface ? sim_.link_poses_W() : std::vector<Eigen::Isometry3d>{};
     for (int s = 0; s < kSensorCount; ++s) {

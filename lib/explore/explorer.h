@@ -11,12 +11,13 @@
 //      field (attractive sources inverted in a small reconfiguration); an RCP
 //      whose sensor touched the object in the last step moves tangentially
 //      (its component into the surface, along the sensor's pad normal, is
-//      dropped); the palm turns to face the centre of the rough estimate;
+//      dropped); while no sensor touches, the palm turns to face the
+//      centre of the rough estimate;
 //      large: the robot is driven back to its initial configuration by joint
 //      motors;
 //   3. the simulation advances one control step;
-//   4. contacts: the last sensed contact of each sensor in the step goes to
-//      the recorder (one per sensor per control step; none within
+//   4. contacts: one sensed contact of each sensor in the step
+//      (representative_contacts) goes to the recorder (none within
 //      min_spacing of the cloud) with the sensor's orientation there, each
 //      one added gets a repulsive source (and eight charges when isolated);
 //   5. attractive sources reached by an RCP without contact are deleted;
@@ -92,6 +93,9 @@ struct ExplorerOptions {
   double contact_lift_speed = 0.0;
   // Turn the palm to face the centre of the rough estimate.
   bool palm_faces_estimate = true;
+  // ... also while a sensor touches the object (false: only on the way to it;
+  // in contact the palm's orientation is left to the contacts and the RCPs).
+  bool palm_faces_estimate_in_contact = false;
   // The sensor orientation averaged into contact normals.
   NormalSource normal_source = NormalSource::surface;
   // The observer's speeds are net displacements over this many control
@@ -155,6 +159,20 @@ struct ExplorationResult {
 // Called after every control step with the counts so far and the simulation
 // in its state after the step (progress display, snapshots, traces).
 using ExplorationProgress = std::function<void(const ExplorationCounts&, const Simulation&)>;
+
+// One contact per sensor: among the sensor's contacts of the last physics
+// step in which it touched, the medoid (least summed distance to the others).
+// ODE's capsule-trimesh collider reports a touching capsule as pairs of
+// points at the ends of its axis segment clipped by each triangle, and on a
+// curved object some of them lie millimetres off the surface (measured on
+// the bunny: points 4-8 mm outside the mesh in the same physics step as
+// points on it within 0.1 mm); the medoid is where most of them agree. Same
+// bunny trajectory, every third control step: mean distance to the mesh
+// 0.16 mm (medoid) vs 0.30 mm (the step's last contact, used before),
+// beyond 2 mm 0.5 % vs 2.7 % (docs/exploration.md).
+// Unset for a sensor without contacts.
+std::array<std::optional<TactileContact>, kSensorCount> representative_contacts(
+    const std::vector<TactileContact>& contacts);
 
 // Runs the exploration of `scene` in a new simulation. `object_mesh_M` is
 // the object as the simulation collides it (object frame); the controller

@@ -47,7 +47,7 @@ struct JointAngle {
 // Parameters of the four geometric filters (Sec. IV-B.2), SI units.
 struct GraspFilterParameters {
   double phi_max = 0.35;   // parallelism: largest accepted angle between face normals (rad)
-  double a_min = 4e-4;     // minimum face area and minimum mutual-visibility area (m^2)
+  double a_min = 1e-4;     // minimum face area and minimum mutual-visibility area (m^2)
   double k_a = 0.02;       // face-size normalisation (m^2): o = 1 + min(min(a1, a2) / k_a, 0.1)
   double k_mv = 0.02;      // mutual-visibility normalisation (m^2)
   double d_min = 0.01;     // smallest admitted distance between face centres (m)

@@ -75,8 +75,16 @@ CloudCollisionChecker::CloudCollisionChecker(const OrientedCloud& cloud, HandCol
       options_(checked(options)),
       cloud_(cloud.positions),
       normals_(cloud.normals),
-      obstacles_(obstacle_points(cloud, surface, options.surface_spacing)) {
+      obstacles_(obstacle_points(cloud, surface, options.surface_spacing)),
+      extent_axes_(principal_axes(cloud.positions)) {
   TG_DEMAND(cloud.consistent());
+  extent_min_.setConstant(std::numeric_limits<double>::infinity());
+  extent_max_.setConstant(-std::numeric_limits<double>::infinity());
+  for (const Eigen::Vector3d& p_W : cloud.positions) {
+    const Eigen::Vector3d p_A = extent_axes_.axes.transpose() * (p_W - extent_axes_.centroid);
+    extent_min_ = extent_min_.cwiseMin(p_A);
+    extent_max_ = extent_max_.cwiseMax(p_A);
+  }
 }
 
 double CloudCollisionChecker::ground_clearance(const CollisionShape& shape, const Eigen::Isometry3d& X_WS) const {
@@ -158,6 +166,11 @@ bool CloudCollisionChecker::inside_cloud(const Eigen::Vector3d& p_W) const {
       cloud_.k_nearest(p_W, static_cast<std::size_t>(options_.inside_neighbours));
   if (neighbours.empty()) return false;
   if ((cloud_.point(neighbours.front()) - p_W).norm() > options_.inside_range) return false;
+  // Beyond the explored extent the normals of the nearest points are those
+  // of the neighbouring explored faces, behind whose planes every point of an
+  // unexplored side lies: there the cloud cannot tell inside from outside.
+  const Eigen::Vector3d p_A = extent_axes_.axes.transpose() * (p_W - extent_axes_.centroid);
+  if ((p_A.array() < extent_min_.array()).any() || (p_A.array() > extent_max_.array()).any()) return false;
   // Each neighbour votes with the cosine between its outward normal and the
   // direction from it to the point: behind the surface is negative.
   double vote = 0.0;

@@ -9,7 +9,9 @@
 //     (and surface sample),
 //   - no shape origin lies inside the object, judged from the cloud's outward
 //     normals (a sparse cloud has gaps the hand could otherwise slip through
-//     into the object: this is what refuses a target inside the cloud),
+//     into the object: this is what refuses a target inside the cloud), and
+//     only within the cloud's extent: where nothing was explored the cloud
+//     says nothing, so a point beyond it is not called inside,
 //   - every shape keeps `safety_margin` above the ground plane.
 
 #include <Eigen/Core>
@@ -21,6 +23,7 @@
 #include "core/cloud.h"
 #include "core/json_io.h"
 #include "core/mesh.h"
+#include "geometry/pca.h"
 #include "plan/hand_shapes.h"
 #include "plan/point_index.h"
 
@@ -29,7 +32,8 @@ namespace tg {
 struct CollisionCheckOptions {
   // Smallest admitted distance between any hand shape and any cloud point (m).
   double safety_margin = 0.01;
-  // Refuse poses with a shape origin behind the cloud's outward normals.
+  // Refuse poses with a shape origin behind the cloud's outward normals and
+  // inside the cloud's extent (its bounding box in its principal axes).
   // Needs a cloud with normals; ignored (and recorded as such) without.
   bool inside_test = true;
   // Neighbours whose normals vote in the inside test.
@@ -89,6 +93,9 @@ class CloudCollisionChecker {
   PointIndex cloud_;          // cloud points only (inside test)
   std::vector<Eigen::Vector3d> normals_;
   PointIndex obstacles_;      // cloud points plus surface samples (distances)
+  // The cloud's extent: bounding box of the points in their principal axes.
+  PrincipalAxes extent_axes_;
+  Eigen::Vector3d extent_min_ = Eigen::Vector3d::Zero(), extent_max_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace tg

@@ -215,4 +215,19 @@ std::string data_directory() {
   return TOUCHGRASP_DEFAULT_DATA_DIR;
 }
 
+TriangleMesh posed_object_mesh(const TriangleMesh& mesh_M, const SceneObject& object) {
+  TriangleMesh mesh_W = mesh_M;
+  const Eigen::Matrix3d R_WM = object.orientation.normalized().toRotationMatrix();
+  for (Eigen::Vector3d& v : mesh_W.vertices) v = R_WM * (object.scale * v) + object.position;
+  return mesh_W;
+}
+
+OrientedCloud posed_object_cloud(const OrientedCloud& cloud_M, const SceneObject& object) {
+  OrientedCloud cloud_W = cloud_M;
+  const Eigen::Matrix3d R_WM = object.orientation.normalized().toRotationMatrix();
+  for (Eigen::Vector3d& p : cloud_W.positions) p = R_WM * (object.scale * p) + object.position;
+  for (Eigen::Vector3d& n : cloud_W.normals) n = R_WM * n;
+  return cloud_W;
+}
+
 }  // namespace tg

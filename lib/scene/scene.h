@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <string>
 
+#include "core/cloud.h"
 #include "core/json_io.h"
+#include "core/mesh.h"
 
 namespace tg {
 
@@ -63,6 +65,13 @@ Scene read_scene(const std::string& path);
 Scene parse_scene(const std::string& text, const std::string& source, const std::string& base_folder);
 // The scene as JSON, with every default filled in (written into logs and results).
 Json scene_to_json(const Scene& scene);
+
+// The object's mesh as the scene places it: scaled about its origin, then
+// rotated and moved to the scene's pose (p_W = R (s p_M) + t).
+TriangleMesh posed_object_mesh(const TriangleMesh& mesh_M, const SceneObject& object);
+// A cloud in the object's mesh frame (e.g. sample-surface's) moved the same
+// way: points as the mesh, normals rotated.
+OrientedCloud posed_object_cloud(const OrientedCloud& cloud_M, const SceneObject& object);
 
 // Folder that holds the bundled data (objects, robots, hands, scenes): the
 // TOUCHGRASP_DATA_DIR environment variable, or the source tree's data/.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "core/error.h"
@@ -72,6 +73,24 @@ Eigen::Vector3d rotation_error(const Eigen::Quaterniond& current, const Eigen::Q
   return angle_axis.angle() * angle_axis.axis();
 }
 
+// Generalised winding number of `mesh` at `p` (Jacobson et al. 2013): the sum
+// of the triangles' signed solid angles over 4 pi. About +-1 inside a closed
+// mesh (the sign is its orientation), 0 outside; for an open mesh a fraction.
+double winding_number(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  double solid_angle = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[t[0]] - p;
+    const Eigen::Vector3d b = mesh.vertices[t[1]] - p;
+    const Eigen::Vector3d c = mesh.vertices[t[2]] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    // Van Oosterom and Strackee: tan(omega / 2) = a.(b x c) / denominator.
+    const double numerator = a.dot(b.cross(c));
+    const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+    solid_angle += 2.0 * std::atan2(numerator, denominator);
+  }
+  return solid_angle / (4.0 * M_PI);
+}
+
 enum class GeomKind : std::uint8_t { robot, object, ground };
 
 struct GeomInfo {
@@ -93,6 +112,7 @@ void SimulationOptions::check() const {
   require_input(joint_position_gain > 0.0, source, "joint_position_gain must be > 0");
   require_input(joint_speed_limit_factor > 0.0, source, "joint_speed_limit_factor must be > 0");
   require_input(joint_armature >= 0.0, source, "joint_armature must be >= 0");
+  require_input(finger_inertia >= 0.0, source, "finger_inertia must be >= 0");
   require_input(joint_stop_erp > 0.0 && joint_stop_erp <= 1.0, source, "joint_stop_erp must be in (0, 1]");
   require_input(joint_stop_cfm >= 0.0 && joint_stop_cfm < 1.0, source, "joint_stop_cfm must be in [0, 1)");
   require_input(max_contacts_per_geom_pair >= 1 && max_contacts_per_geom_pair <= 64, source,
@@ -121,6 +141,7 @@ Json SimulationOptions::to_json() const {
       {"joint_position_gain", joint_position_gain},
       {"robot_gravity_compensation", robot_gravity_compensation},
       {"joint_armature", joint_armature},
+      {"finger_inertia", finger_inertia},
       {"joint_speed_limit_factor", joint_speed_limit_factor},
       {"joint_stop_erp", joint_stop_erp},
       {"joint_stop_cfm", joint_stop_cfm},
@@ -223,6 +244,7 @@ struct Simulation::World {
   void build_joints();
   void build_geoms();
   void build_object(const TriangleMesh& mesh);
+  void check_object_clear_of_robot();
 
   Eigen::Isometry3d body_pose(int body) const {
     return to_isometry(dBodyGetPosition(bodies[body]), dBodyGetRotation(bodies[body]));
@@ -329,6 +351,30 @@ void Simulation::World::build_bodies() {
     const Eigen::Vector3d axis_B = X_BodyLink[joint.child_link].linear() * joint.axis_J;
     inertia_B[body] += options.joint_armature * axis_B * axis_B.transpose();
   }
+  // Which bodies belong to the hand: the palm's and everything below it.
+  hand_body.assign(body_count, false);
+  const int palm = robot.palm_link();
+  for (int link = 0; link < link_count; ++link) {
+    for (int up = link; up >= 0;) {
+      if (up == palm) {
+        if (link_body[link] >= 0) hand_body[link_body[link]] = true;
+        break;
+      }
+      const int joint = links[up].parent_joint;
+      up = joint < 0 ? -1 : robot.joints()[joint].parent_link;
+    }
+  }
+  // Finger inertia: a 20 g distal link has ~4e-6 kg m^2 about its centre of
+  // mass (at the fingertip), two orders of magnitude less than the palm.
+  // Against the heavy arm such links make ODE's iterative solve converge
+  // badly (QuickStep has no warm start): the hinges twist off their axes and
+  // the stops are overrun. An inertia added about every axis of each finger
+  // body conditions the solve (docs/robot.md, "Joint stops").
+  for (int body = 0; body < body_count; ++body) {
+    if (hand_body[body] && body != link_body[palm]) {
+      inertia_B[body] += options.finger_inertia * Eigen::Matrix3d::Identity();
+    }
+  }
   for (int body = 0; body < body_count; ++body) {
     dBodyID id = dBodyCreate(world);
     dMass m;
@@ -346,19 +392,6 @@ void Simulation::World::build_bodies() {
     // Finite rotation mode keeps fast-spinning light fingers accurate.
     dBodySetFiniteRotationMode(id, 1);
     bodies[body] = id;
-  }
-  // Which bodies belong to the hand: the palm's and everything below it.
-  hand_body.assign(body_count, false);
-  const int palm = robot.palm_link();
-  for (int link = 0; link < link_count; ++link) {
-    for (int up = link; up >= 0;) {
-      if (up == palm) {
-        if (link_body[link] >= 0) hand_body[link_body[link]] = true;
-        break;
-      }
-      const int joint = links[up].parent_joint;
-      up = joint < 0 ? -1 : robot.joints()[joint].parent_link;
-    }
   }
 }
 
@@ -537,6 +570,38 @@ void Simulation::World::build_object(const TriangleMesh& mesh_in) {
   fixture = dJointCreateFixed(world, nullptr);
   dJointAttach(fixture, object_body, nullptr);
   dJointSetFixed(fixture);
+}
+
+// A scene whose object overlaps the robot at the start (a wrong position, or a
+// mesh in the wrong unit: 100 times too large it surrounds the arm) would run
+// without a single contact, or with the links stuck in the object: refused.
+void Simulation::World::check_object_clear_of_robot() {
+  const std::string source = scene.source.empty() ? scene.object.mesh : scene.source;
+  Eigen::Vector3d low_O, high_O;
+  bounding_box(object_mesh_O, low_O, high_O);
+  const Eigen::Vector3d size = high_O - low_O;
+  std::ostringstream size_text;
+  size_text << std::fixed << std::setprecision(2) << size.x() << " x " << size.y() << " x " << size.z() << " m";
+  // The mesh frame as the scene places it (also the fixture's pose at the start).
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = scene.object.orientation.toRotationMatrix();
+  X_WO.translation() = scene.object.position;
+  dContactGeom contact;
+  for (std::size_t g = 0; g < geoms.size(); ++g) {
+    const GeomInfo& info = geom_info[reinterpret_cast<std::uintptr_t>(dGeomGetData(geoms[g])) - 1];
+    const std::string link = "link " + robot.links()[info.link].name;
+    if (dCollide(object_geom, geoms[g], 1, &contact, sizeof(dContactGeom)) > 0) {
+      throw InputError(source + ": the object intersects the robot at its initial configuration (" + link +
+                       "; object " + size_text.str() + ")");
+    }
+    // A link wholly inside the object touches no triangle: test its centre.
+    const Eigen::Vector3d p_O = X_WO.inverse() * to_vector(dGeomGetPosition(geoms[g]));
+    const bool in_box = (p_O.array() >= low_O.array()).all() && (p_O.array() <= high_O.array()).all();
+    if (in_box && std::abs(winding_number(object_mesh_O, p_O)) > 0.5) {
+      throw InputError(source + ": the object encloses the robot at its initial configuration (" + link + "; object " +
+                       size_text.str() + ": a mesh in the wrong unit or scale?)");
+    }
+  }
 }
 
 void Simulation::World::set_configuration(const Eigen::VectorXd& q) {
@@ -773,6 +838,7 @@ Simulation::Simulation(const Scene& scene, const RobotModel& robot, const Triang
   w.build_geoms();
   w.build_object(object_mesh);
   w.set_configuration(robot.initial_configuration());
+  w.check_object_clear_of_robot();
 }
 
 Simulation::~Simulation() = default;

@@ -85,6 +85,11 @@ struct SimulationOptions {
   // each joint axis; it also conditions the light fingers against the arm in
   // the iterative solve (a finger link alone has ~1e-6 kg m^2).
   double joint_armature = 2e-5;
+  // Inertia (kg m^2) added about every axis of each finger body (not the
+  // palm): conditions ODE's iterative solve, in which a 20 g finger link
+  // (4e-6 kg m^2 about its centre of mass) against the kilogram arm lets the
+  // hinges twist and the stops be overrun by 0.1 rad (docs/robot.md).
+  double finger_inertia = 3e-5;
   // A joint never turns faster than this factor times its URDF <limit
   // velocity>: its motor brakes it (with the URDF effort) beyond that.
   double joint_speed_limit_factor = 2.0;
@@ -110,9 +115,13 @@ struct SimulationOptions {
 
   // --- object collision geometry ---
   // Object meshes with more triangles than this are collided as a simplified
-  // copy (vertex clustering); 0 keeps the original. The simplification's
-  // distance to the original is reported by object_simplification_error().
-  int max_object_triangles = 0;
+  // copy (lib/surface's edge collapse); 0 keeps the original. The
+  // simplification's distance to the original is reported by
+  // object_simplification_error(). Collision with a trimesh costs per
+  // triangle near the link: the hand on the 75k-triangle bunny runs at 10-11x
+  // real time, on its 10k copy at 24-26x (docs/robot.md, "Speed"). Every
+  // bundled object but the bunny has fewer triangles and is collided as it is.
+  int max_object_triangles = 10000;
 
   // Throws InputError naming the option when a value is out of range.
   void check() const;
@@ -174,7 +183,10 @@ class Simulation {
   // profile), the object mesh from scene.object (scaled, posed), gravity and
   // friction from scene.physics. The robot model must outlive the simulation.
   // InputError for an unreadable mesh, bad options, a robot link that moves
-  // but has no mass, or (fixture mode) a mesh that encloses no volume.
+  // but has no mass, (fixture mode) a mesh that encloses no volume, or an
+  // object that intersects or encloses a robot geometry at the initial
+  // configuration ("<scene>: the object intersects the robot at its initial
+  // configuration (link palm; object ...)").
   Simulation(const Scene& scene, const RobotModel& robot, const SimulationOptions& options);
   // Same with the object mesh given (in the object frame, before scale and pose).
   Simulation(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh,

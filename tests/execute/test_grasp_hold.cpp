@@ -1,9 +1,9 @@
 // The hold part of grasp execution in isolation: the hand is put (IK +
 // Simulation::set_configuration, no planning, no approach) at the TCP goal of
-// the box's best affordance, the used fingers close as execute-grasp's
-// `close` phase closes them (each to its closed angles, squeezing with its
-// joint effort bound), the fixture is released, and the object's motion in
-// the first control steps is measured. A grasp that is to lift the box must
+// the box's best affordance, the used fingers close and squeeze as
+// execute-grasp's `close` phase does (joint closing until the sensor touches,
+// then the RCP actuators along the pinch axis), the fixture is released, and
+// the object's motion in the first control steps is measured. A grasp that is to lift the box must
 // keep it: it neither drops nor turns in the hand right after the release.
 #include <gtest/gtest.h>
 
@@ -79,35 +79,40 @@ struct ScriptedPinch {
 };
 
 // execute-grasp's close and hold (docs/execution.md §4): index, middle
-// (and ring, pinkie) close with their joints; the thumb's RCP actuator
-// drives it past its target towards the fingers' face, pressing with its
-// force bound.
+// (and ring, pinkie) close with their joints until their sensor has touched,
+// then, like the thumb, their RCP actuator drives them past their target
+// along the pinch direction (the thumb towards the fingers' face, the
+// fingers towards the thumb's), pressing with its force bound.
 ControlCommand squeeze_command(const ScriptedPinch& pinch, const Simulation& sim, const ExecutionOptions& execution,
-                               const Eigen::Vector3d& tcp_target, double closure) {
+                               const Eigen::Vector3d& tcp_target, double closure, const std::vector<Sensor>& touched) {
   ControlCommand c;
   c.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = 5.0 * (tcp_target - sim.rcp_position_W(Rcp::tcp));
   c.palm_orientation_W = Eigen::Quaterniond(pinch.X_WH_goal.linear());
-  for (int f = 0; f < kFingerCount; ++f) {
-    const Sensor finger = static_cast<Sensor>(f);
+  const Eigen::Vector3d towards_fingers =
+      (0.5 * (pinch.grasp.index + pinch.grasp.middle) - pinch.grasp.thumb).normalized();
+  const std::vector<std::pair<Sensor, Eigen::Vector3d>> targets{
+      {Sensor::thumb, pinch.grasp.thumb + execution.squeeze_overshoot * towards_fingers},
+      {Sensor::index, pinch.grasp.index - execution.squeeze_overshoot * towards_fingers},
+      {Sensor::middle, pinch.grasp.middle - execution.squeeze_overshoot * towards_fingers},
+      {Sensor::ring, pinch.grasp.ring.value_or(Eigen::Vector3d::Zero()) - execution.squeeze_overshoot * towards_fingers},
+      {Sensor::pinkie,
+       pinch.grasp.pinkie.value_or(Eigen::Vector3d::Zero()) - execution.squeeze_overshoot * towards_fingers}};
+  for (const auto& [finger, aim_at_goal] : targets) {
+    const int f = static_cast<int>(finger);
     const bool in_use = std::find(pinch.used.begin(), pinch.used.end(), finger) != pinch.used.end();
-    if (finger != Sensor::thumb || !in_use) {
+    const bool squeezing = finger == Sensor::thumb ||
+                           (execution.squeeze_fingers && std::find(touched.begin(), touched.end(), finger) != touched.end());
+    if (!in_use || !squeezing) {
       c.finger_joint_targets[f] = finger_targets(pinch.robot, finger, in_use ? closure : 0.0);
       continue;
     }
-    const Eigen::Vector3d towards_fingers =
-        (0.5 * (pinch.grasp.index + pinch.grasp.middle) - pinch.grasp.thumb).normalized();
-    const Eigen::Vector3d aim = pinch.grasp.thumb + execution.squeeze_overshoot * towards_fingers +
-                                (tcp_target - pinch.X_WH_goal.translation());
-    c.rcp_velocity_W[f] = execution.squeeze_speed * (aim - sim.rcp_position_W(Rcp::thumb)).normalized();
+    const Eigen::Vector3d aim = aim_at_goal + (tcp_target - pinch.X_WH_goal.translation());
+    c.rcp_velocity_W[f] = execution.squeeze_speed * (aim - sim.rcp_position_W(fingertip_rcp(finger))).normalized();
   }
   return c;
 }
 
-// Disabled while it fails: the box no longer drops (< 0.6 mm) but turns
-// 0.19 rad in the hand right after the release, against the 0.1 rad asked
-// here. The assertion stays as it is; docs/execution.md section 5 has the
-// measurements. Run it with --gtest_also_run_disabled_tests.
-TEST(GraspHold, DISABLED_TheClosedHandKeepsTheReleasedBox) {
+TEST(GraspHold, TheClosedHandKeepsTheReleasedBox) {
   const ScriptedPinch pinch;
   ASSERT_GT(pinch.q_goal.size(), 0) << "no reachable affordance on the box";
   const ExecutionOptions execution;
@@ -119,16 +124,23 @@ TEST(GraspHold, DISABLED_TheClosedHandKeepsTheReleasedBox) {
   const Eigen::Vector3d tcp0 = sim.rcp_position_W(Rcp::tcp);
   // Close at 0.5 closure/s, then hold 0.5 s.
   double closure = 0.0;
+  std::vector<Sensor> touched;
+  const auto step = [&](double c) {
+    sim.step_control(squeeze_command(pinch, sim, execution, tcp0, c, touched));
+    for (Sensor finger : pinch.used)
+      if (sim.in_contact(finger) && std::find(touched.begin(), touched.end(), finger) == touched.end())
+        touched.push_back(finger);
+  };
   while (closure < 1.0) {
     closure = std::min(1.0, closure + 0.5 * sim.control_period());
-    sim.step_control(squeeze_command(pinch, sim, execution, tcp0, closure));
+    step(closure);
   }
-  for (int i = 0; i < 13; ++i) sim.step_control(squeeze_command(pinch, sim, execution, tcp0, 1.0));
+  for (int i = 0; i < 13; ++i) step(1.0);
   ASSERT_TRUE(sim.in_contact(Sensor::thumb)) << "the thumb does not touch the box before the release";
   const Eigen::Isometry3d X_WO_release = sim.object_pose_W();
   sim.release_fixture();
   // 0.12 s: a free fall drops 7 cm in that time.
-  for (int i = 0; i < 3; ++i) sim.step_control(squeeze_command(pinch, sim, execution, tcp0, 1.0));
+  for (int i = 0; i < 3; ++i) step(1.0);
   const Eigen::Isometry3d X_WO = sim.object_pose_W();
   const double drop = X_WO_release.translation().z() - X_WO.translation().z();
   const double turn = Eigen::AngleAxisd(X_WO_release.linear().transpose() * X_WO.linear()).angle();

@@ -50,6 +50,37 @@ TEST(ExplorationField, ReachedWithoutContactDeletesWithContactDoesNot) {
   EXPECT_EQ(field.field().deleted_count(SourceOrigin::estimate), 1u);
 }
 
+TEST(ExplorationField, GridSourcesAreReachedWithinAFractionOfTheirSpacing) {
+  SourcePlacementOptions placement;
+  placement.reach_radius = 0.01;
+  placement.estimate_reach_fraction = 0.5;
+  placement.isolated_charges = false;
+  ExplorationField field = make_field(placement);
+  // 5 x 5 x 5 over a 20 cm box: 5 cm spacing, so grid sources are reached within 2.5 cm.
+  field.seed_estimate(ObjectEstimate{Eigen::Vector3d::Zero(), 0.2});
+  EXPECT_NEAR(field.estimate_reach(), 0.025, 1e-12);
+  const Eigen::Vector3d corner(-0.1, -0.1, -0.1);
+  EXPECT_EQ(field.on_rcp(corner + Eigen::Vector3d(0.02, 0.02, 0), false), 0u);  // 2.8 cm from the nearest
+  EXPECT_EQ(field.on_rcp(corner + Eigen::Vector3d(0.02, 0, 0), false), 1u);
+  // Sources of other origins keep reach_radius.
+  placement.isolated_charges = true;
+  placement.isolated_charge_offset = 0.01;
+  ExplorationField charges = make_field(placement);
+  charges.seed_estimate(ObjectEstimate{Eigen::Vector3d::Zero(), 0.2});
+  charges.on_contact(Eigen::Vector3d(0.5, 0.5, 0.5), 0);
+  ASSERT_EQ(charges.field().live_count(SourceOrigin::isolated), 8u);
+  // 1.5 cm from the nearest charge: beyond reach_radius, within the grid's reach.
+  EXPECT_EQ(charges.on_rcp(Eigen::Vector3d(0.51, 0.51, 0.525), false), 0u);
+  EXPECT_EQ(charges.on_rcp(Eigen::Vector3d(0.51, 0.51, 0.515), false), 1u);
+
+  // Fraction 0: the grid too keeps reach_radius.
+  placement.estimate_reach_fraction = 0.0;
+  ExplorationField fixed = make_field(placement);
+  fixed.seed_estimate(ObjectEstimate{Eigen::Vector3d::Zero(), 0.2});
+  EXPECT_NEAR(fixed.estimate_reach(), 0.01, 1e-12);
+  EXPECT_EQ(fixed.on_rcp(corner + Eigen::Vector3d(0.02, 0, 0), false), 0u);
+}
+
 TEST(ExplorationField, ContactAddsRepulsiveSourceAndIsolatedChargesAroundIt) {
   SourcePlacementOptions placement;
   placement.isolated_charge_offset = 0.01;
@@ -154,6 +185,14 @@ TEST(ExplorationField, OptionsAreChecked) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("gap-interval"), std::string::npos);
+  }
+  placement = SourcePlacementOptions{};
+  placement.estimate_reach_fraction = 1.5;
+  try {
+    placement.check();
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("estimate-reach-fraction"), std::string::npos);
   }
 }
 

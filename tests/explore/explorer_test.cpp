@@ -107,12 +107,38 @@ TEST(Explorer, ObjectOutOfReachEndsEarlyWithAnEmptyCloud) {
   EXPECT_EQ(r.intervals.back().step, r.steps_done);
 }
 
+TactileContact contact_at(Sensor sensor, double x, long physics_step) {
+  return TactileContact{sensor, Eigen::Vector3d(x, 0.0, 0.2), Eigen::Vector3d::UnitZ(), physics_step};
+}
+
+TEST(Explorer, RepresentativeContactIsTheMedoidOfTheSensorsLastPhysicsStep) {
+  // Index: an older step far away, then a line contact of four points of
+  // which three agree (x = 0.400, 0.401, 0.402) and one lies 8 mm off, as
+  // ODE's capsule-trimesh points at a clipped segment's end do; it came last.
+  const std::vector<TactileContact> contacts = {
+      contact_at(Sensor::index, 0.300, 7),   contact_at(Sensor::index, 0.401, 8),
+      contact_at(Sensor::thumb, 0.500, 8),   contact_at(Sensor::index, 0.400, 8),
+      contact_at(Sensor::index, 0.402, 8),   contact_at(Sensor::index, 0.410, 8),
+  };
+  const auto chosen = representative_contacts(contacts);
+  ASSERT_TRUE(chosen[static_cast<std::size_t>(Sensor::index)].has_value());
+  EXPECT_NEAR(chosen[static_cast<std::size_t>(Sensor::index)]->p_W.x(), 0.401, 1e-12);
+  EXPECT_EQ(chosen[static_cast<std::size_t>(Sensor::index)]->physics_step, 8);
+  ASSERT_TRUE(chosen[static_cast<std::size_t>(Sensor::thumb)].has_value());
+  EXPECT_NEAR(chosen[static_cast<std::size_t>(Sensor::thumb)]->p_W.x(), 0.500, 1e-12);
+  EXPECT_FALSE(chosen[static_cast<std::size_t>(Sensor::middle)].has_value());
+  EXPECT_FALSE(chosen[static_cast<std::size_t>(Sensor::palm)].has_value());
+}
+
 TEST(Explorer, OptionsAreChecked) {
   ExplorerOptions o;
   o.fingertip_max_speed = 0.0;
   EXPECT_THROW(o.check(), InputError);
   o = ExplorerOptions{};
   o.placement.gap_count = -1;
+  EXPECT_THROW(o.check(), InputError);
+  o = ExplorerOptions{};
+  o.placement.estimate_reach_fraction = -0.1;
   EXPECT_THROW(o.check(), InputError);
   EXPECT_EQ(normal_source_from_name("pad"), NormalSource::pad);
   EXPECT_FALSE(normal_source_from_name("pads").has_value());

@@ -7,7 +7,7 @@ include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 set(faces ${PROJECT_SOURCE_DIR}/tests/extract-faces/golden)
 set(hand ${PROJECT_SOURCE_DIR}/data/hands/frh4.json)
 set(compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9 --ignore /source_faces --ignore /hand_profile)
-foreach(case box box-noisy cylinder receiver)
+foreach(case box box-noisy cylinder receiver sphere)
   touchgrasp_golden_test(NAME filter-grasps.${case}
     COMMAND filter-grasps ${faces}/${case}.faces.json --hand ${hand} -o grasps.json
     OUTPUT grasps.json GOLDEN golden/${case}.grasps.json COMPARE_ARGS ${compare})

@@ -1,6 +1,7 @@
 // Grasp affordances of clouds sampled from the bundled objects.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "core/mesh_io.h"
@@ -65,9 +66,30 @@ TEST(ObjectGrasps, ReceiverHasSeveralValidAffordances) {
   EXPECT_GE(grasps_of("receiver.off", 5000, 6, 0.001, 5.0).valid_count(), 3u);
 }
 
-TEST(ObjectGrasps, SphereHasAtMostAFew) {
-  EXPECT_LE(grasps_of("sphere.off", 3000, 5, 0.0, 0.0).valid_count(), 3u);
-  EXPECT_LE(grasps_of("sphere.off", 3000, 7, 0.001, 5.0).valid_count(), 3u);
+// A sphere has no planar faces, only caps within the face angle bound; the
+// pairs that pass all four filters must be pinches across a diameter: face
+// centres nearly antipodal (the pair's distance close to the 8 cm diameter,
+// the grasp centre near the sphere's centre: normals phi apart from
+// antipodal put the midpoint of their cap centres R sin(phi / 2) off it, plus
+// 2 mm for sampling and noise). The 1 cm^2 a_min of the FRH-4
+// profile admits such caps (a cap within 15 degrees of a 4 cm sphere has at
+// most 3.4 cm^2), so some exist.
+void expect_diametral_pinches(const GraspSet& grasps) {
+  constexpr double kRadius = 0.04;
+  EXPECT_GE(grasps.valid_count(), 1u);
+  for (const Affordance& a : grasps.affordances) {
+    if (!a.filters.valid) continue;
+    EXPECT_GT(a.filters.distance, 2.0 * kRadius * 0.9);
+    EXPECT_LE(a.filters.distance, 2.0 * kRadius + 0.002);
+    ASSERT_TRUE(a.grasp.has_value());
+    EXPECT_LT(a.grasp->centre.norm(), kRadius * std::sin(grasps.filters.phi_max / 2.0) + 0.002)
+        << "grasp centre off the sphere's centre";
+  }
+}
+
+TEST(ObjectGrasps, SphereAffordancesArePinchesAcrossADiameter) {
+  expect_diametral_pinches(grasps_of("sphere.off", 3000, 5, 0.0, 0.0));
+  expect_diametral_pinches(grasps_of("sphere.off", 3000, 7, 0.001, 5.0));
 }
 
 TEST(ObjectGrasps, GraspsLieBetweenTheirFacesAndApproachFromAboveOrLevel) {

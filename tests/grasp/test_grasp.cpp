@@ -30,7 +30,7 @@ const Eigen::Vector3d X = Eigen::Vector3d::UnitX();
 const Eigen::Vector3d Y = Eigen::Vector3d::UnitY();
 const Eigen::Vector3d Z = Eigen::Vector3d::UnitZ();
 
-GraspFilterParameters frh4() { return GraspFilterParameters{}; }  // phi_max 0.35, a_min 4e-4, k 0.02, d 0.01..0.10
+GraspFilterParameters frh4() { return GraspFilterParameters{}; }  // phi_max 0.35, a_min 1e-4, k 0.02, d 0.01..0.10
 
 TEST(Filters, Parallelism) {
   const GraspFilterParameters p = frh4();
@@ -45,17 +45,17 @@ TEST(Filters, FaceSize) {
   const GraspFilterParameters p = frh4();
   EXPECT_DOUBLE_EQ(face_size_filter(0.001, 0.0015, p), 1.05);  // min(0.05, 0.075)
   EXPECT_DOUBLE_EQ(face_size_filter(0.01, 0.01, p), 1.1);      // capped at 0.1
-  EXPECT_EQ(face_size_filter(3.9e-4, 0.01, p), 0.0);           // one face below a_min
-  EXPECT_EQ(face_size_filter(0.01, 3.9e-4, p), 0.0);
-  EXPECT_DOUBLE_EQ(face_size_filter(4e-4, 4e-4, p), 1.02);     // a_min itself is accepted
+  EXPECT_EQ(face_size_filter(0.99e-4, 0.01, p), 0.0);          // one face below a_min
+  EXPECT_EQ(face_size_filter(0.01, 0.99e-4, p), 0.0);
+  EXPECT_DOUBLE_EQ(face_size_filter(1e-4, 1e-4, p), 1.005);     // a_min itself is accepted
 }
 
 TEST(Filters, MutualVisibility) {
   const GraspFilterParameters p = frh4();
   EXPECT_DOUBLE_EQ(mutual_visibility_filter(0.001, p), 1.05);
   EXPECT_DOUBLE_EQ(mutual_visibility_filter(0.5, p), 1.1);
-  EXPECT_EQ(mutual_visibility_filter(3.9e-4, p), 0.0);
-  EXPECT_DOUBLE_EQ(mutual_visibility_filter(4e-4, p), 1.02);
+  EXPECT_EQ(mutual_visibility_filter(0.99e-4, p), 0.0);
+  EXPECT_DOUBLE_EQ(mutual_visibility_filter(1e-4, p), 1.005);
 }
 
 TEST(Filters, FaceDistance) {
@@ -105,7 +105,7 @@ TEST(Filters, EvaluatePairByHand) {
   EXPECT_NEAR(evaluate_pair(a, tilted, p).parallelism, 1.05, 1e-12);
 
   // One failing filter makes the pair invalid although the others pass.
-  const Face small = rectangle(3, {-0.02, 0, 0}, -X, Y, 0.009, Z, 0.01);  // 3.6 cm^2 < a_min
+  const Face small = rectangle(3, {-0.02, 0, 0}, -X, Y, 0.002, Z, 0.01);  // 0.8 cm^2 < a_min
   const FilterOutputs rejected = evaluate_pair(a, small, p);
   EXPECT_EQ(rejected.face_size, 0.0);
   EXPECT_LT(rejected.score, 4.0);

@@ -115,7 +115,9 @@ TEST_P(EachPlanner, FindsAValidPath) {
   const CloudCollisionChecker checker(problem.cloud, problem.hand, CollisionCheckOptions{});
   PlannerOptions options;
   options.planner = GetParam();
-  options.time_limit = 10.0;
+  // A bound, not a budget: every planner returns at its first solution (under
+  // a second in a Release build; RRT* needs over 10 s under AddressSanitizer).
+  options.time_limit = 60.0;
   const PlanResult result = plan_approach(checker, problem.start, problem.goal, options);
   expect_path_valid(problem, result, options, checker.options().safety_margin);
   EXPECT_EQ(result.statistics.planner, GetParam());

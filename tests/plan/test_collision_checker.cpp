@@ -109,6 +109,29 @@ TEST(CloudCollisionChecker, InsideTestRefusesAPoseInsideASparseCloud) {
   EXPECT_TRUE(without.is_valid(X));  // why the inside test exists
 }
 
+TEST(CloudCollisionChecker, BeyondTheExploredExtentNothingIsInside) {
+  // An explored cloud: a 5 x 7 x 15 cm box touched on its top and on its
+  // +x, -x and +y sides, never on -y. A point 2 cm beyond the last -y
+  // contacts, below the top, is behind the planes of every explored face, yet
+  // the cloud says nothing about it; the box's middle is still inside.
+  const Eigen::Vector3d centre(0.4, 0.0, 0.2), half(0.025, 0.035, 0.075);
+  const OrientedCloud box = test::box_cloud(centre, half, 0.005);
+  OrientedCloud explored;
+  for (std::size_t i = 0; i < box.positions.size(); ++i) {
+    const bool minus_y_side = box.normals[i].y() < -0.5;
+    const bool upper_part = box.positions[i].z() > centre.z();
+    if (minus_y_side || !upper_part || box.positions[i].y() < centre.y() - 0.03) continue;
+    explored.positions.push_back(box.positions[i]);
+    explored.normals.push_back(box.normals[i]);
+  }
+  HandCollisionModel hand;
+  hand.shapes.push_back(make_sphere(Eigen::Vector3d::Zero(), 0.005));
+  const CloudCollisionChecker checker(explored, hand, CollisionCheckOptions{});
+  EXPECT_TRUE(checker.inside_cloud(centre + Eigen::Vector3d(0.0, 0.0, 0.04)));
+  EXPECT_FALSE(checker.inside_cloud(Eigen::Vector3d(0.4, -0.05, 0.25)));
+  EXPECT_FALSE(checker.inside_cloud(centre + Eigen::Vector3d(0.0, 0.0, 0.1)));
+}
+
 TEST(CloudCollisionChecker, GroundIsAnObstacle) {
   OrientedCloud cloud;
   cloud.positions.push_back({1.0, 1.0, 1.0});

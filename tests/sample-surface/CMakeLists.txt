@@ -35,3 +35,13 @@ touchgrasp_exit_test(NAME sample-surface.missing-mesh EXIT_CODE 2 STDERR_MATCHES
 touchgrasp_unit_test(sample-surface_pcl_test SOURCES pcl_read_test.cpp DEPENDS touchgrasp_surface ${PCL_LIBRARIES})
 target_include_directories(sample-surface_pcl_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(sample-surface_pcl_test PRIVATE ${PCL_DEFINITIONS})
+
+# --scene: the cloud in the world frame at the scene's object pose (the
+# receiver turned 90 degrees about z and moved to (0.4, 0, 0.2)); the same
+# samples as receiver-noisy without noise, posed (tests/scene checks the map).
+touchgrasp_golden_test(NAME sample-surface.receiver-in-scene
+  COMMAND sample-surface ${objects}/receiver.off -o cloud.ply -n 400 --seed 11
+          --scene ${PROJECT_SOURCE_DIR}/data/scenes/receiver_yaw90.json
+  OUTPUT cloud.ply GOLDEN golden/receiver-in-scene.ply)
+touchgrasp_exit_test(NAME sample-surface.missing-scene EXIT_CODE 2 STDERR_MATCHES "no_such_scene\\.json" NO_FILES_CREATED
+  COMMAND sample-surface ${objects}/box.off -o cloud.ply --scene ${CMAKE_CURRENT_SOURCE_DIR}/no_such_scene.json)

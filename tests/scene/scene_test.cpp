@@ -172,3 +172,35 @@ TEST_F(SceneTest, DataDirectoryHoldsTheBundledRobot) {
 
 }  // namespace
 }  // namespace tg
+
+namespace tg {
+namespace {
+
+// The mesh-frame to world map p_W = R (s p_M) + t, the same for a mesh and a
+// cloud: a cloud sampled on a mesh and posed lies on the posed mesh.
+TEST(ObjectPose, CloudAndMeshArePosedAlike) {
+  SceneObject object;
+  object.position = Eigen::Vector3d(0.4, -0.1, 0.2);
+  object.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()));
+  object.scale = 2.0;
+  TriangleMesh mesh_M;
+  mesh_M.vertices = {{0.01, 0.0, 0.0}, {0.0, 0.02, 0.0}, {0.0, 0.0, 0.03}};
+  mesh_M.triangles = {{0, 1, 2}};
+  OrientedCloud cloud_M;
+  cloud_M.positions = mesh_M.vertices;
+  cloud_M.normals = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+
+  const TriangleMesh mesh_W = posed_object_mesh(mesh_M, object);
+  const OrientedCloud cloud_W = posed_object_cloud(cloud_M, object);
+  ASSERT_EQ(cloud_W.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR((cloud_W.positions[i] - mesh_W.vertices[i]).norm(), 0.0, 1e-15);
+  // Worked by hand: (0.01, 0, 0) scaled to (0.02, 0, 0), turned 90 deg about z
+  // to (0, 0.02, 0), moved by t.
+  EXPECT_NEAR((cloud_W.positions[0] - Eigen::Vector3d(0.4, -0.08, 0.2)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((cloud_W.normals[0] - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-15);  // rotated, not scaled
+  EXPECT_NEAR((cloud_W.normals[1] + Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((cloud_W.normals[2] - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace tg

@@ -37,10 +37,11 @@ double sphere_radius() {
   return (high - low).maxCoeff() / 2;
 }
 
-// The bundled sphere scene with the sphere at `centre`.
-Scene sphere_scene(const Eigen::Vector3d& centre) {
+// The bundled sphere scene with the sphere at `centre`, scaled by `scale`.
+Scene sphere_scene(const Eigen::Vector3d& centre, double scale = 1.0) {
   Scene scene = read_scene(data("scenes/sphere.json"));
   scene.object.position = centre;
+  scene.object.scale = scale;
   return scene;
 }
 
@@ -177,29 +178,31 @@ TEST(SimulationTest, DirectJointControlOpensAndClosesFingers) {
 TEST(SimulationTest, NoJointPassesItsStop) {
   // Every command pushes hard into the limits: RCPs at 0.5 m/s, fingers
   // driven far beyond their ranges, the palm turned at speed.
-  constexpr double kStopTolerance = 0.12;  // rad; stated in docs/robot.md
-  Simulation sim(sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20)), robot(), SimulationOptions{});
-  Random random(7);
-  double worst = 0.0;
-  for (int i = 0; i < 750; ++i) {
-    ControlCommand command;
-    const Eigen::Vector3d push = random.unit_vector();
-    for (int r = 0; r < kRcpCount; ++r) command.rcp_velocity_W[r] = 0.5 * (i % 50 < 25 ? push : random.unit_vector());
-    command.palm_angular_velocity_W = 1.5 * random.unit_vector();
-    if (i % 100 >= 50) {
-      for (int f = 0; f < kFingerCount; ++f) {
-        command.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), i % 2 ? 3.0 : -2.0);
+  constexpr double kStopTolerance = 0.06;  // rad; stated in docs/robot.md (worst over seeds 1-8: 0.053)
+  for (const int seed : {7, 1, 2}) {
+    Simulation sim(sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20)), robot(), SimulationOptions{});
+    Random random(seed);
+    double worst = 0.0;
+    for (int i = 0; i < 750; ++i) {
+      ControlCommand command;
+      const Eigen::Vector3d push = random.unit_vector();
+      for (int r = 0; r < kRcpCount; ++r) command.rcp_velocity_W[r] = 0.5 * (i % 50 < 25 ? push : random.unit_vector());
+      command.palm_angular_velocity_W = 1.5 * random.unit_vector();
+      if (i % 100 >= 50) {
+        for (int f = 0; f < kFingerCount; ++f) {
+          command.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), i % 2 ? 3.0 : -2.0);
+        }
       }
+      if (i % 150 == 149) {
+        Eigen::VectorXd beyond = robot().upper_limits().array() + 1.0;
+        command.joint_targets = beyond;
+      }
+      sim.step_control(command);
+      worst = std::max(worst, max_limit_violation(sim.joint_angles()));
     }
-    if (i % 150 == 149) {
-      Eigen::VectorXd beyond = robot().upper_limits().array() + 1.0;
-      command.joint_targets = beyond;
-    }
-    sim.step_control(command);
-    worst = std::max(worst, max_limit_violation(sim.joint_angles()));
+    RecordProperty("worst_stop_violation_seed_" + std::to_string(seed), std::to_string(worst));
+    EXPECT_LT(worst, kStopTolerance) << "seed " << seed << ": worst " << worst;
   }
-  RecordProperty("worst_stop_violation", std::to_string(worst));
-  EXPECT_LT(worst, kStopTolerance) << "worst " << worst;
 }
 
 struct PressResult {
@@ -209,14 +212,17 @@ struct PressResult {
   int other_sensors = 0;          // contacts reported by other sensors
 };
 
-// Presses `sensor` along its pad normal onto the sphere placed 3 mm in front
-// of the pad, for 5 control steps after the first touch.
+// Presses `sensor` along its pad normal onto a sphere placed 3 mm in front
+// of the pad, for 5 control steps after the first touch. Fingertips get the
+// sphere at half size (r 2 cm): the 4 cm one in front of the ring finger
+// would overlap the middle finger at the start, which the simulation refuses.
 PressResult press_onto_sphere(Sensor sensor) {
   Simulation probe(free_space(), robot(), SimulationOptions{});
   const Eigen::Vector3d pad = probe.sensor_center_W(sensor);
   const Eigen::Vector3d normal = probe.sensor_normal_W(sensor);
-  const Eigen::Vector3d centre = pad + normal * (sphere_radius() + 0.003);
-  Simulation sim(sphere_scene(centre), robot(), SimulationOptions{});
+  const double scale = sensor == Sensor::palm ? 1.0 : 0.5;
+  const Eigen::Vector3d centre = pad + normal * (scale * sphere_radius() + 0.003);
+  Simulation sim(sphere_scene(centre, scale), robot(), SimulationOptions{});
   const MeshDistance surface(sim.object_mesh_W());
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(sensor == Sensor::palm ? Rcp::tcp : fingertip_rcp(sensor))] = 0.05 * normal;
@@ -300,7 +306,8 @@ TEST(SimulationTest, StaysFiniteForOneHundredThousandStepsOfRandomCommands) {
   EXPECT_GT(sensed, 0);        // the fixture really exercised contacts
   RecordProperty("worst_stop_violation", std::to_string(worst));
   RecordProperty("sensed_contacts", std::to_string(sensed));
-  EXPECT_LT(worst, 0.12) << "worst stop violation " << worst;  // the tolerance of docs/robot.md
+  // The tolerance of docs/robot.md (worst over seeds 11, 1, 2, 3: 0.102 rad).
+  EXPECT_LT(worst, 0.11) << "worst stop violation " << worst;
 }
 
 TEST(SimulationTest, SameSeedGivesIdenticalTrajectories) {
@@ -366,10 +373,15 @@ TEST(SimulationTest, OptionsAreChecked) {
   options.solver_iterations = 0;
   EXPECT_THROW(options.check(), InputError);
   options = SimulationOptions{};
+  options.finger_inertia = -1e-5;
+  EXPECT_THROW(options.check(), InputError);
+  options = SimulationOptions{};
   options.contact_erp = 2.0;
   EXPECT_THROW(Simulation(free_space(), robot(), options), InputError);
   EXPECT_NO_THROW(SimulationOptions{}.check());
   EXPECT_EQ(SimulationOptions{}.to_json().at("max_contacts_per_geom_pair"), 3);
+  EXPECT_EQ(SimulationOptions{}.to_json().at("finger_inertia"), 3e-5);
+  EXPECT_EQ(SimulationOptions{}.to_json().at("max_object_triangles"), 10000);
 }
 
 TEST(SimulationTest, SimplifiedObjectCopyStaysCloseToTheOriginal) {
@@ -379,6 +391,56 @@ TEST(SimulationTest, SimplifiedObjectCopyStaysCloseToTheOriginal) {
   EXPECT_LE(sim.object_mesh_W().triangle_count(), 1000u);
   EXPECT_GT(sim.object_simplification_error(), 0.0);
   EXPECT_LT(sim.object_simplification_error(), 0.002);
+}
+
+// Physics faults (docs/reliability.md): a scene whose object overlaps the
+// robot at the start is refused with the scene file and the link named.
+std::string construction_error(const Scene& scene, const SimulationOptions& options = {}) {
+  try {
+    Simulation sim(scene, robot(), options);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(SimulationFaultTest, ObjectIntersectingTheRobotAtTheStartIsRefused) {
+  const Simulation probe(free_space(), robot(), SimulationOptions{});
+  // The sphere centred on the TCP, in the palm.
+  const Scene in_palm = sphere_scene(probe.palm_pose().p_W);
+  const std::string message = construction_error(in_palm);
+  EXPECT_EQ(message.rfind(in_palm.source + ": the object intersects the robot at its initial configuration (link ", 0), 0u)
+      << message;
+  // Grasp execution (fixture mode) refuses it too.
+  SimulationOptions fixture;
+  fixture.object_mode = ObjectMode::fixture;
+  EXPECT_NE(construction_error(in_palm, fixture).find("intersects the robot"), std::string::npos);
+  // A sphere around a fingertip pad.
+  const std::string at_thumb = construction_error(sphere_scene(probe.sensor_center_W(Sensor::thumb), 0.25));
+  EXPECT_NE(at_thumb.find("intersects the robot at its initial configuration (link thumb"), std::string::npos) << at_thumb;
+  // The sphere at the arm's base.
+  const std::string at_base = construction_error(sphere_scene(Eigen::Vector3d(0.0, 0.0, 0.05)));
+  EXPECT_NE(at_base.find("(link base"), std::string::npos) << at_base;
+  // Close but clear (1 cm below the lowest fingertip pad) is fine.
+  double lowest = 1e9;
+  for (const Sensor finger : {Sensor::thumb, Sensor::index, Sensor::middle, Sensor::ring, Sensor::pinkie}) {
+    lowest = std::min(lowest, probe.sensor_center_W(finger).z());
+  }
+  const Eigen::Vector3d below(probe.palm_pose().p_W.x(), 0.0, lowest - 0.02 - sphere_radius());
+  EXPECT_EQ(construction_error(sphere_scene(below)), "");
+}
+
+TEST(SimulationFaultTest, MeshHundredTimesTooLargeIsRefused) {
+  // The 4 cm sphere read as if in centimetres: r 4 m around the whole robot,
+  // no triangle near any link.
+  const Scene huge = sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20), 100.0);
+  const std::string message = construction_error(huge);
+  EXPECT_EQ(message.rfind(huge.source + ": the object encloses the robot at its initial configuration (link ", 0), 0u)
+      << message;
+  EXPECT_NE(message.find("8.00 x 8.00 x 8.00 m"), std::string::npos) << message;
+  // Ten times too large (r 40 cm at the default position) cuts through the arm.
+  const std::string ten = construction_error(sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20), 10.0));
+  EXPECT_NE(ten.find("the object intersects the robot"), std::string::npos) << ten;
 }
 
 TEST(ObjectMassTest, CubeOfUnitDensity) {

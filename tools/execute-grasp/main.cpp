@@ -85,11 +85,15 @@ int main(int argc, char** argv) {
   app.add_option("--preshape-time", o.preshape_time, "most time for the fingertips to reach their targets (s)")
       ->capture_default_str();
   app.add_option("--close-speed", o.close_speed, "finger closure per second while closing")->capture_default_str();
-  app.add_option("--squeeze-force", o.squeeze_force, "N, force bound of the thumb's squeeze (fingertip RCP actuators)")
+  app.add_option("--squeeze-force", o.squeeze_force, "N, force bound of the squeeze (fingertip RCP actuators)")
       ->capture_default_str();
-  app.add_option("--squeeze-speed", o.squeeze_speed, "m/s, commanded thumb RCP speed while squeezing")
+  app.add_option("--squeeze-speed", o.squeeze_speed, "m/s, commanded fingertip RCP speed while squeezing")
       ->capture_default_str();
-  app.add_option("--squeeze-overshoot", o.squeeze_overshoot, "m, thumb aim past its target towards the fingers")
+  app.add_option("--squeeze-overshoot", o.squeeze_overshoot,
+                 "m, squeeze aim past a finger's target along the pinch direction")
+      ->capture_default_str();
+  app.add_option("--squeeze-fingers", o.squeeze_fingers,
+                 "squeeze the touching opposing fingers by their RCP actuators too (false: by their joints)")
       ->capture_default_str();
   app.add_option("--grasp-depth", o.grasp_depth, "m, TCP moved from the planned goal towards the grasp centre")
       ->capture_default_str();

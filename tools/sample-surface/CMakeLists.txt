@@ -1,1 +1,1 @@
-touchgrasp_tool(sample-surface SOURCES main.cpp DEPENDS touchgrasp_surface)
+touchgrasp_tool(sample-surface SOURCES main.cpp DEPENDS touchgrasp_surface touchgrasp_scene)

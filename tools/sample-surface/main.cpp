@@ -1,12 +1,18 @@
-// sample-surface MESH -o CLOUD.ply -n N [--seed S] [--position-noise SIGMA] [--normal-noise DEG] [--ascii]
+// sample-surface MESH -o CLOUD.ply -n N [--seed S] [--position-noise SIGMA] [--normal-noise DEG] [--scene SCENE] [--ascii]
 // Area-weighted random points on a mesh with its true outward normals, as an
 // oriented PLY cloud: a stand-in for an exploration's contacts with known
 // ground truth (lib/surface/sampling.h says exactly how noise is applied).
+// With --scene the points are moved to the scene's object pose, the world
+// frame of an exploration, so the planning and execution stages can take the
+// cloud in place of explored contacts.
+
+#include <optional>
 
 #include "core/mesh_io.h"
 #include "core/ply_io.h"
 #include "core/random.h"
 #include "core/tool.h"
+#include "scene/scene.h"
 #include "surface/sampling.h"
 
 int main(int argc, char** argv) {
@@ -17,6 +23,7 @@ int main(int argc, char** argv) {
   std::string cloud_path;
   std::uint64_t seed = 1;
   bool ascii = false;
+  std::string scene_path;
   tg::SurfaceSamplingOptions options;
   tool.add_input(mesh_path, "MESH", "triangle mesh (OFF, PLY or STL)");
   tool.add_output(cloud_path, "oriented cloud (PLY; '-' for stdout)");
@@ -30,14 +37,20 @@ int main(int argc, char** argv) {
                  "standard deviation (degrees) of the normal tilt: rotated by |N(0, sigma^2)| about a random "
                  "tangent axis")
       ->capture_default_str();
+  app.add_option("--scene", scene_path,
+                 "write the points in the world frame at this scene's object pose (scale, orientation, position) "
+                 "instead of the mesh frame");
   app.add_flag("--ascii", ascii, "write ascii PLY instead of binary_little_endian");
 
   return tool.run(argc, argv, [&] {
     options.check();
+    std::optional<tg::Scene> scene;
+    if (!scene_path.empty()) scene = tg::read_scene(scene_path);
     const tg::TriangleMesh mesh = tg::read_mesh(mesh_path);
     tg::Random random(seed);
     const tg::SurfaceSamples samples = tg::sample_surface(mesh, options, random, mesh_path);
-    tg::write_cloud_ply(samples.cloud, cloud_path,
+    const tg::OrientedCloud cloud = scene ? tg::posed_object_cloud(samples.cloud, scene->object) : samples.cloud;
+    tg::write_cloud_ply(cloud, cloud_path,
                         ascii ? tg::PlyEncoding::ascii : tg::PlyEncoding::binary_little_endian);
     return 0;
   });

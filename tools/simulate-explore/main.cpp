@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
                  "a touching fingertip also moves away from the surface at this speed (m/s)");
   app.add_option("--palm-faces-estimate", o.palm_faces_estimate,
                  "turn the palm towards the centre of the rough estimate (true/false)");
+  app.add_option("--palm-faces-estimate-in-contact", o.palm_faces_estimate_in_contact,
+                 "keep turning the palm towards the estimate's centre while a sensor touches (true/false; "
+                 "false: only while none touches)");
   app.add_option("--normal-source", normal_source,
                  "sensor orientation averaged into contact normals: 'surface' (the touched part of the sensor "
                  "shape) or 'pad' (the profile's pad normal)");
@@ -98,6 +101,9 @@ int main(int argc, char** argv) {
                  "the grid spans this multiple of the estimate's edge");
   app.add_option("--reach-radius", o.placement.reach_radius,
                  "an RCP without contact this close to an attractive source deletes it (m)");
+  app.add_option("--estimate-reach-fraction", o.placement.estimate_reach_fraction,
+                 "the estimate grid's sources are reached within max(reach-radius, this fraction of the grid "
+                 "spacing) (0: reach-radius)");
   app.add_option("--delete-on-contact", o.placement.delete_on_contact,
                  "a contact this close (reach-radius) to an attractive source deletes it too (true/false)");
   app.add_option("--isolation-radius", o.placement.isolation_radius,
