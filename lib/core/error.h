@@ -29,6 +29,9 @@ inline void require_input(bool condition, const std::string& source, const std::
   if (!condition) throw InputError(source + ": " + what);
 }
 
+// A number as error messages print it (the stream's default: 6 significant digits).
+std::string number_text(double value);
+
 }  // namespace tg
 
 #define TG_DEMAND(condition)                                                            \

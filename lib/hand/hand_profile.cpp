@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <initializer_list>
 #include <set>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/json_fields.h"
@@ -20,12 +19,6 @@ constexpr const char* kFormat = "hand-profile";
 constexpr int kVersion = 1;
 // A "unit" vector in the file may be off by this much (hand-typed 0.866025).
 constexpr double kUnitTolerance = 1e-3;
-
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 void require_object(const JsonView& view) {
   if (!view.json().is_object()) view.fail("must be a JSON object");

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 #include <urdf_parser/urdf_parser.h>
 
 #include "core/error.h"
@@ -18,12 +17,6 @@ namespace {
 
 // Angles in the profile may sit on a limit up to rounding.
 constexpr double kLimitTolerance = 1e-9;
-
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 // Collects what urdfdom logs through console_bridge while it parses, so that
 // warnings end up in the model (and in tests) instead of on stderr.

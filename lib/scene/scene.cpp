@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -19,12 +18,6 @@ namespace {
 constexpr const char* kFormat = "scene";
 constexpr int kVersion = 1;
 constexpr double kUnitTolerance = 1e-3;
-
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 // A path in the scene, relative to the scene's folder; the file must exist.
 std::string resolved_path(const JsonView& view, const std::string& base_folder) {

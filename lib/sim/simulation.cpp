@@ -18,12 +18,6 @@ namespace tg {
 
 namespace {
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 // ODE needs one process-wide initialisation; a function-local static does it
 // once (thread-safe in C++11) and is no mutable global of ours.
 void ensure_ode_initialised() {

@@ -20,7 +20,7 @@ namespace tg {
 namespace {
 
 // The shortest text that reads back as the same double (4.0512, not 4.0511999999999997).
-std::string number_text(double value) {
+std::string exact_number_text(double value) {
   char buffer[40];
   for (int digits = 15; digits <= 17; ++digits) {
     std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
@@ -30,7 +30,7 @@ std::string number_text(double value) {
 }
 
 std::string vector_text(const Eigen::Vector3d& v) {
-  return "(" + number_text(v.x()) + ", " + number_text(v.y()) + ", " + number_text(v.z()) + ")";
+  return "(" + exact_number_text(v.x()) + ", " + exact_number_text(v.y()) + ", " + exact_number_text(v.z()) + ")";
 }
 
 // Collects differences: counts them all, keeps the first few.
@@ -125,7 +125,7 @@ std::string point_property_difference(const OrientedCloud& golden, std::size_t g
     const double d = (golden.normals[g] - actual.normals[a]).norm();
     if (!(d <= options.tolerance_normal))
       return "normal " + vector_text(golden.normals[g]) + " vs " + vector_text(actual.normals[a]) + " (distance " +
-             number_text(d) + " > " + number_text(options.tolerance_normal) + ")";
+             exact_number_text(d) + " > " + exact_number_text(options.tolerance_normal) + ")";
   }
   if (golden.has_sensors() && golden.sensors[g] != actual.sensors[a])
     return "sensor " + std::to_string(golden.sensors[g]) + " vs " + std::to_string(actual.sensors[a]);
@@ -234,8 +234,8 @@ class JsonComparer {
     const double a = actual.get<double>();
     const double allowed = options_.tolerance_absolute + options_.tolerance_relative * std::max(std::abs(g), std::abs(a));
     if (!(std::abs(g - a) <= allowed))
-      differences_.add(where, number_text(g) + " vs " + number_text(a) + " (difference " + number_text(std::abs(g - a)) +
-                                  " > " + number_text(allowed) + ")");
+      differences_.add(where, exact_number_text(g) + " vs " + exact_number_text(a) + " (difference " + exact_number_text(std::abs(g - a)) +
+                                  " > " + exact_number_text(allowed) + ")");
   }
 
   bool ignored(const std::vector<std::string>& path) const {
@@ -276,7 +276,7 @@ const char* compare_kind_name(CompareKind kind) {
 void CompareOptions::check() const {
   const auto check_tolerance = [](double value, const char* name) {
     if (!(std::isfinite(value) && value >= 0.0))
-      throw InputError(std::string(name) + " must be a finite number >= 0, got " + number_text(value));
+      throw InputError(std::string(name) + " must be a finite number >= 0, got " + exact_number_text(value));
   };
   check_tolerance(tolerance_position, "tolerance-position");
   check_tolerance(tolerance_normal, "tolerance-normal");
@@ -318,7 +318,7 @@ Comparison compare_clouds(const OrientedCloud& golden, const OrientedCloud& actu
       if (!(d <= options.tolerance_position)) {
         differences.add("point " + std::to_string(i),
                         "position " + vector_text(golden.positions[i]) + " vs " + vector_text(actual.positions[i]) +
-                            " (distance " + number_text(d) + " > " + number_text(options.tolerance_position) + ")");
+                            " (distance " + exact_number_text(d) + " > " + exact_number_text(options.tolerance_position) + ")");
         continue;
       }
       const std::string other = point_property_difference(golden, i, actual, i, options);
@@ -365,7 +365,7 @@ Comparison compare_clouds(const OrientedCloud& golden, const OrientedCloud& actu
     // Report how far the nearest actual point is: a brute-force search, done
     // only for the differences that are kept for the report.
     std::string what = "position " + vector_text(p) + " has no actual point within " +
-                       number_text(options.tolerance_position);
+                       exact_number_text(options.tolerance_position);
     if (!differences.full()) {
       std::size_t nearest = 0;
       double nearest_distance = std::numeric_limits<double>::infinity();
@@ -378,7 +378,7 @@ Comparison compare_clouds(const OrientedCloud& golden, const OrientedCloud& actu
       }
       if (!actual.empty())
         what += "; nearest is actual point " + std::to_string(nearest) + " " + vector_text(actual.positions[nearest]) +
-                " at " + number_text(nearest_distance);
+                " at " + exact_number_text(nearest_distance);
     }
     differences.add("point " + std::to_string(g), what);
   }
@@ -398,8 +398,8 @@ Comparison compare_meshes(const TriangleMesh& golden, const TriangleMesh& actual
     if (!(d <= options.tolerance_position))
       differences.add("vertex " + std::to_string(i), vector_text(golden.vertices[i]) + " vs " +
                                                          vector_text(actual.vertices[i]) + " (distance " +
-                                                         number_text(d) + " > " +
-                                                         number_text(options.tolerance_position) + ")");
+                                                         exact_number_text(d) + " > " +
+                                                         exact_number_text(options.tolerance_position) + ")");
   }
   for (std::size_t t = 0; t < golden.triangle_count(); ++t) {
     const auto& g = golden.triangles[t];
