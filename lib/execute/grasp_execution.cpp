@@ -249,8 +249,7 @@ class Controller {
     begin_phase("close");
     const Eigen::VectorXd q = sim_.joint_angles();
     std::vector<double> closure;
-    std::vector<bool>& touched = touched_;
-    touched.assign(targets_.size(), false);
+    touched_.assign(targets_.size(), false);
     for (const auto& [finger, target] : targets_) closure.push_back(closure_of(robot_, q, finger));
     const long limit = steps_for(1.0 / options_.close_speed + 1.0);
     for (long i = 0; i < limit; ++i) {
@@ -260,16 +259,10 @@ class Controller {
       command.palm_orientation_W = palm_hold_;
       bool done = true;
       for (std::size_t t = 0; t < targets_.size(); ++t) {
-        const Sensor finger = targets_[t].first;
-        touched[t] = touched[t] || touching(sim_, finger);
-        if (!touched[t]) closure[t] = std::min(1.0, closure[t] + options_.close_speed * dt());
-        if (finger == Sensor::thumb)
-          command.rcp_velocity_W[static_cast<int>(Rcp::thumb)] = squeeze_velocity(finger, tcp_hold_);
-        else if (touched[t])
-          squeeze_opposing(command, finger, tcp_hold_);
-        else
-          command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, closure[t]);
-        done = done && (touched[t] || closure[t] >= 1.0);
+        touched_[t] = touched_[t] || touching(sim_, targets_[t].first);
+        if (!touched_[t]) closure[t] = std::min(1.0, closure[t] + options_.close_speed * dt());
+        command_finger(command, t, tcp_hold_, closure[t]);
+        done = done && (touched_[t] || closure[t] >= 1.0);
       }
       open_unused(command, false);
       step(command);
@@ -308,13 +301,19 @@ class Controller {
     return distance < 1e-9 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(options_.squeeze_speed / distance * to_aim);
   }
 
-  // An opposing finger that touches: squeezed by its RCP actuator like the
-  // thumb (options.squeeze_fingers), or driven fully closed by its joints.
-  void squeeze_opposing(ControlCommand& command, Sensor finger, const Eigen::Vector3d& tcp_target) const {
-    if (options_.squeeze_fingers)
+  // The command of targets_[t] while closing and holding: the thumb is
+  // squeezed by its RCP actuator; an opposing finger that has touched is
+  // squeezed the same way (options.squeeze_fingers) or driven fully closed by
+  // its joints; one that has not touched yet is driven to `closure`.
+  void command_finger(ControlCommand& command, std::size_t t, const Eigen::Vector3d& tcp_target,
+                      double closure) const {
+    const Sensor finger = targets_[t].first;
+    const bool squeezed = finger == Sensor::thumb || (touched_[t] && options_.squeeze_fingers);
+    if (squeezed)
       command.rcp_velocity_W[static_cast<int>(fingertip_rcp(finger))] = squeeze_velocity(finger, tcp_target);
     else
-      command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, 1.0);
+      command.finger_joint_targets[static_cast<int>(finger)] =
+          finger_targets(robot_, finger, touched_[t] ? 1.0 : closure);
   }
 
   ControlCommand holding_command(const Eigen::Vector3d& tcp_target) {
@@ -323,14 +322,8 @@ class Controller {
         velocity(Rcp::tcp, tcp_target, 0.0, options_.tcp_max_speed);
     command.palm_orientation_W = palm_hold_;
     for (std::size_t t = 0; t < targets_.size(); ++t) {
-      const Sensor finger = targets_[t].first;
-      touched_[t] = touched_[t] || touching(sim_, finger);
-      if (finger == Sensor::thumb)
-        command.rcp_velocity_W[static_cast<int>(Rcp::thumb)] = squeeze_velocity(finger, tcp_target);
-      else if (touched_[t])
-        squeeze_opposing(command, finger, tcp_target);
-      else
-        command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, 1.0);
+      touched_[t] = touched_[t] || touching(sim_, targets_[t].first);
+      command_finger(command, t, tcp_target, 1.0);
     }
     open_unused(command, false);
     return command;
