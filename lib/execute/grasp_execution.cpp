@@ -211,7 +211,8 @@ class Controller {
   Eigen::Quaterniond palm_towards_centre() const {
     const Eigen::Vector3d p = sim_.rcp_position_W(Rcp::tcp) + attempt_.goal_W.linear() * attempt_.pinch_offset_H;
     const Eigen::Vector3d fingers = 0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb;
-    return Eigen::Quaterniond(tcp_rotation(robot_.palm_normal_in_tcp(), (grasp_.centre - p).normalized(), fingers));
+    return Eigen::Quaterniond(
+        tcp_rotation(robot_.palm_normal_in_tcp(), (grasp_.centre - p).normalized(), fingers, attempt_.pinch_direction_H));
   }
 
   // Near the goal: the fingertip RCPs in use move to their targets, the
@@ -261,7 +262,7 @@ class Controller {
       for (std::size_t t = 0; t < targets_.size(); ++t) {
         touched_[t] = touched_[t] || touching(sim_, targets_[t].first);
         if (!touched_[t]) closure[t] = std::min(1.0, closure[t] + options_.close_speed * dt());
-        command_finger(command, t, tcp_hold_, closure[t]);
+        command_finger(command, t, tcp_hold_, Eigen::Vector3d::Zero(), closure[t]);
         done = done && (touched_[t] || closure[t] >= 1.0);
       }
       open_unused(command, false);
@@ -288,9 +289,11 @@ class Controller {
   // The velocity of a finger's RCP while squeezing: towards a point
   // squeeze_overshoot past its target along the pinch direction (the thumb
   // towards the fingers' face, an opposing finger towards the thumb's face),
-  // moved with the TCP's target (so that it follows the lift). A blocked RCP
-  // presses with its actuator's force bound.
-  Eigen::Vector3d squeeze_velocity(Sensor finger, const Eigen::Vector3d& tcp_target) const {
+  // moved with the TCP's target, plus the velocity `carry_W` of that target
+  // (the lift), so that the squeeze speed is not spent on following the
+  // hand. A blocked RCP presses with its actuator's force bound.
+  Eigen::Vector3d squeeze_velocity(Sensor finger, const Eigen::Vector3d& tcp_target,
+                                   const Eigen::Vector3d& carry_W) const {
     const Eigen::Vector3d towards_fingers = (0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb).normalized();
     const auto target = std::find_if(targets_.begin(), targets_.end(), [&](const auto& t) { return t.first == finger; });
     const double sign = finger == Sensor::thumb ? 1.0 : -1.0;
@@ -298,7 +301,7 @@ class Controller {
         target->second + sign * options_.squeeze_overshoot * towards_fingers + (tcp_target - tcp_hold_);
     const Eigen::Vector3d to_aim = aim - sim_.rcp_position_W(fingertip_rcp(finger));
     const double distance = to_aim.norm();
-    return distance < 1e-9 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(options_.squeeze_speed / distance * to_aim);
+    return distance < 1e-9 ? carry_W : Eigen::Vector3d(carry_W + options_.squeeze_speed / distance * to_aim);
   }
 
   // The command of targets_[t] while closing and holding: the thumb is
@@ -306,24 +309,29 @@ class Controller {
   // squeezed the same way (options.squeeze_fingers) or driven fully closed by
   // its joints; one that has not touched yet is driven to `closure`.
   void command_finger(ControlCommand& command, std::size_t t, const Eigen::Vector3d& tcp_target,
-                      double closure) const {
+                      const Eigen::Vector3d& carry_W, double closure) const {
     const Sensor finger = targets_[t].first;
     const bool squeezed = finger == Sensor::thumb || (touched_[t] && options_.squeeze_fingers);
-    if (squeezed)
-      command.rcp_velocity_W[static_cast<int>(fingertip_rcp(finger))] = squeeze_velocity(finger, tcp_target);
-    else
+    if (squeezed) {
+      const Rcp rcp = fingertip_rcp(finger);
+      command.rcp_velocity_W[static_cast<int>(rcp)] = squeeze_velocity(finger, tcp_target, carry_W);
+      if (options_.balance_squeeze && finger != Sensor::thumb)
+        command.rcp_max_force[static_cast<int>(rcp)] = options_.squeeze_force / static_cast<double>(targets_.size() - 1);
+    } else {
       command.finger_joint_targets[static_cast<int>(finger)] =
           finger_targets(robot_, finger, touched_[t] ? 1.0 : closure);
+    }
   }
 
-  ControlCommand holding_command(const Eigen::Vector3d& tcp_target) {
+  // carry_W: the velocity of tcp_target (the lift).
+  ControlCommand holding_command(const Eigen::Vector3d& tcp_target, const Eigen::Vector3d& carry_W) {
     ControlCommand command;
     command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] =
         velocity(Rcp::tcp, tcp_target, 0.0, options_.tcp_max_speed);
     command.palm_orientation_W = palm_hold_;
     for (std::size_t t = 0; t < targets_.size(); ++t) {
       touched_[t] = touched_[t] || touching(sim_, targets_[t].first);
-      command_finger(command, t, tcp_target, 1.0);
+      command_finger(command, t, tcp_target, carry_W, 1.0);
     }
     open_unused(command, false);
     return command;
@@ -332,7 +340,7 @@ class Controller {
   // Hold, release the virtual fixture, lift, hold lifted, judge.
   void hold_and_lift() {
     begin_phase("hold");
-    for (long i = 0, n = steps_for(options_.hold_before_release); i < n; ++i) step(holding_command(tcp_hold_));
+    for (long i = 0, n = steps_for(options_.hold_before_release); i < n; ++i) step(holding_command(tcp_hold_, Eigen::Vector3d::Zero()));
     end_phase();
     const Eigen::VectorXd q = sim_.joint_angles();
     for (const auto& [finger, target] : targets_) attempt_.closure_at_release.push_back(closure_of(robot_, q, finger));
@@ -345,13 +353,13 @@ class Controller {
     double lifted = 0.0;
     while (lifted < options_.lift_height) {
       lifted = std::min(options_.lift_height, lifted + options_.lift_speed * dt());
-      step(holding_command(tcp0 + Eigen::Vector3d(0.0, 0.0, lifted)));
+      step(holding_command(tcp0 + Eigen::Vector3d(0.0, 0.0, lifted), Eigen::Vector3d(0.0, 0.0, options_.lift_speed)));
     }
     end_phase();
     begin_phase("hold_lifted");
     const Eigen::Vector3d top = tcp0 + Eigen::Vector3d(0.0, 0.0, options_.lift_height);
     const long hold_steps = steps_for(options_.hold_time);
-    for (long i = 0; i < hold_steps; ++i) step(holding_command(top));
+    for (long i = 0; i < hold_steps; ++i) step(holding_command(top, Eigen::Vector3d::Zero()));
     end_phase();
     attempt_.hold_time = hold_steps * dt();
     attempt_.object_rise = sim_.object_pose_W().translation().z() - object_z0;
@@ -405,7 +413,10 @@ void ExecutionOptions::check() const {
   require_input(affordance >= -1, where, "affordance must be a rank >= 0 (or -1 for the best valid one)");
   require_input(max_attempts >= 1, where, "max_attempts must be >= 1");
   ik.check();
-  require_input(pinch_closure >= 0.0 && pinch_closure <= 1.0, where, "pinch_closure must be in [0, 1]");
+  require_input(pinch_closure == -1.0 || (pinch_closure >= 0.0 && pinch_closure <= 1.0), where,
+                "pinch_closure must be in [0, 1] (or -1: from the grasp's width)");
+  require_input(std::isfinite(pinch_width_margin) && pinch_width_margin >= 0.0, where,
+                "pinch_width_margin must be >= 0 m");
   require_input(path_reachability_step > 0.0, where, "path_reachability_step must be > 0 m");
   collision.check();
   planner.check();
@@ -457,6 +468,7 @@ Json ExecutionOptions::to_json() const {
                 {"seed", ik.seed}};
   json["align_pinch"] = align_pinch;
   json["pinch_closure"] = pinch_closure;
+  json["pinch_width_margin"] = pinch_width_margin;
   json["check_path_reachability"] = check_path_reachability;
   json["path_reachability_step"] = path_reachability_step;
   json["collision"] = collision.to_json();
@@ -480,6 +492,7 @@ Json ExecutionOptions::to_json() const {
   json["squeeze_speed"] = squeeze_speed;
   json["squeeze_overshoot"] = squeeze_overshoot;
   json["squeeze_fingers"] = squeeze_fingers;
+  json["balance_squeeze"] = balance_squeeze;
   json["grasp_depth"] = grasp_depth;
   json["palm_shift"] = palm_shift;
   json["hold_before_release"] = hold_before_release;
@@ -499,17 +512,43 @@ Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const Or
   Attempt attempt;
   const Eigen::Isometry3d X_WB = base_pose(scene.robot.base_position, scene.robot.base_yaw);
   const Eigen::VectorXd q0 = robot.with_fingers(robot.initial_configuration(), 0.0);
-  if (options.align_pinch) attempt.pinch_offset_H = pinch_offset_in_tcp(robot, q0, options.pinch_closure);
-  const Eigen::Isometry3d X_WH_goal = grasp_tcp_pose(grasp, robot.palm_normal_in_tcp(), attempt.pinch_offset_H);
-  attempt.goal_W = X_WH_goal;
+  // The goal: with align_pinch the hand's own pinch (offset and direction)
+  // on the grasp; when the arm cannot reach that orientation, the paper's
+  // (TCP on the approach line, its x axis on the thumb-to-fingers line),
+  // which is reachable more often (the pinch direction is turned 28 degrees
+  // about the palm normal against it), with the pinch offset only.
+  struct GoalChoice {
+    Eigen::Vector3d offset_H = Eigen::Vector3d::Zero();
+    Eigen::Vector3d direction_H = Eigen::Vector3d::UnitX();
+  };
+  std::vector<GoalChoice> choices;
+  if (options.align_pinch) {
+    attempt.pinch_closure = options.pinch_closure >= 0.0
+                                ? options.pinch_closure
+                                : closure_for_width(robot, q0, grasp_width(grasp) + options.pinch_width_margin);
+    const HandPinch pinch = hand_pinch(robot, q0, attempt.pinch_closure);
+    choices.push_back(GoalChoice{pinch.offset_H, pinch.direction_H});
+    choices.push_back(GoalChoice{pinch.offset_H, Eigen::Vector3d::UnitX()});
+  } else {
+    choices.push_back(GoalChoice{});
+  }
 
   // Reachability of the goal by the arm.
   auto clock = Clock::now();
-  TcpTarget target;
-  target.p_W = X_WH_goal.translation();
-  target.palm_normal_W = X_WH_goal.linear() * robot.palm_normal_in_tcp().normalized();
-  target.finger_direction_W = X_WH_goal.linear().col(0);
-  const IkResult goal_ik = solve_tcp_ik(robot, X_WB, target, q0, options.ik);
+  Eigen::Isometry3d X_WH_goal = Eigen::Isometry3d::Identity();
+  IkResult goal_ik;
+  for (const GoalChoice& choice : choices) {
+    X_WH_goal = grasp_tcp_pose(grasp, robot.palm_normal_in_tcp(), choice.offset_H, choice.direction_H);
+    attempt.pinch_offset_H = choice.offset_H;
+    attempt.pinch_direction_H = choice.direction_H;
+    TcpTarget target;
+    target.p_W = X_WH_goal.translation();
+    target.palm_normal_W = X_WH_goal.linear() * robot.palm_normal_in_tcp().normalized();
+    target.finger_direction_W = X_WH_goal.linear().col(0);
+    goal_ik = solve_tcp_ik(robot, X_WB, target, q0, options.ik);
+    if (goal_ik.reached) break;
+  }
+  attempt.goal_W = X_WH_goal;
   attempt.goal_reach = ReachCheck{goal_ik.reached, goal_ik.position_error, goal_ik.angle_error};
   attempt.ik_time = seconds_since(clock);
   if (!goal_ik.reached) {

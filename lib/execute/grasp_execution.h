@@ -65,7 +65,14 @@ struct ExecutionOptions {
   // instead of the TCP (execute/hand_model.h explains why); false keeps the
   // paper's TCP target exactly.
   bool align_pinch = true;
-  double pinch_closure = 0.5;
+  // The closure at which the pinch is taken; -1: the closure at which the
+  // thumb RCP is the grasp's width plus pinch_width_margin from the fingers'
+  // middle (execute/hand_model.h, closure_for_width), i.e. where the hand
+  // would touch both faces.
+  double pinch_closure = -1.0;
+  // m added to the grasp's width for that (the RCPs lie on the pads, so 0
+  // is a touch of both faces; more takes the pinch of a wider hand).
+  double pinch_width_margin = 0.0;
 
   // --- planning ---
   CollisionCheckOptions collision;
@@ -95,7 +102,11 @@ struct ExecutionOptions {
   // Joint torque alone gives the FRH-4 thumb only 1-2 N in the pinch
   // posture, far less than index and middle push.
   double squeeze_force = 14.0;           // N, fingertip RCP force bound in the execution simulation
-  double squeeze_speed = 0.05;           // m/s, commanded fingertip RCP speed while squeezing
+  // m/s, commanded fingertip RCP speed while squeezing. It must exceed the
+  // jitter of the held object (2-4 cm/s measured on the sphere), or a
+  // fingertip that loses its push cannot catch up: on 8 clouds sampled from
+  // the sphere 0.05 lifted it in 1 run, 0.2 in 4 (docs/execution.md §6).
+  double squeeze_speed = 0.2;
   double squeeze_overshoot = 0.02;       // m past a squeezing finger's target along the pinch direction
   // Once an opposing finger (index, middle, ring, pinkie) touches, squeeze it
   // too by its RCP actuator, towards a point squeeze_overshoot past its
@@ -104,6 +115,11 @@ struct ExecutionOptions {
   // contacts sat 2-3 cm nearer the palm than the thumb's and the released
   // box turned); false: driven fully closed by their joints.
   bool squeeze_fingers = true;
+  // Each squeezed opposing finger presses with squeeze_force divided by the
+  // number of opposing fingers, so that together they push as hard as the
+  // thumb and the released object is not pushed towards the thumb (the
+  // sphere, docs/execution.md §6); false: every finger with squeeze_force.
+  bool balance_squeeze = true;
   // After the approach, the TCP moves from the planned goal by grasp_depth
   // along -approach (deeper, towards the grasp centre) and by palm_shift
   // along the TCP y axis, so that the contacts meet the faces near the
@@ -159,6 +175,10 @@ struct Attempt {
   std::string detail;                         // one line, human readable
   Eigen::Isometry3d goal_W = Eigen::Isometry3d::Identity();   // TCP goal pose
   Eigen::Vector3d pinch_offset_H = Eigen::Vector3d::Zero();   // applied goal shift (hand frame)
+  // Hand-frame direction turned onto the grasp's thumb-to-fingers line (the
+  // TCP's x axis without align_pinch).
+  Eigen::Vector3d pinch_direction_H = Eigen::Vector3d::UnitX();
+  double pinch_closure = 0.0;                                  // closure at which the pinch was taken
   ReachCheck goal_reach;
   int path_reach_checked = 0;                 // waypoints checked by IK
   int path_reach_failed = -1;                 // first failing waypoint, -1 when none

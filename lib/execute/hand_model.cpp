@@ -1,5 +1,6 @@
 #include "execute/hand_model.h"
 
+#include <cmath>
 #include <vector>
 
 #include "core/error.h"
@@ -24,29 +25,57 @@ Eigen::Matrix3d basis(const Eigen::Vector3d& first, const Eigen::Vector3d& secon
 }  // namespace
 
 Eigen::Matrix3d tcp_rotation(const Eigen::Vector3d& palm_normal_in_tcp, const Eigen::Vector3d& normal_W,
-                             const Eigen::Vector3d& finger_W) {
-  const Eigen::Matrix3d in_tcp = basis(palm_normal_in_tcp, Eigen::Vector3d::UnitX());
+                             const Eigen::Vector3d& finger_W, const Eigen::Vector3d& finger_H) {
+  const Eigen::Matrix3d in_tcp = basis(palm_normal_in_tcp, finger_H);
   const Eigen::Matrix3d in_world = basis(normal_W, finger_W);
   return in_world * in_tcp.transpose();
 }
 
-Eigen::Vector3d pinch_offset_in_tcp(const RobotModel& robot, const Eigen::VectorXd& q, double closure) {
+HandPinch hand_pinch(const RobotModel& robot, const Eigen::VectorXd& q, double closure) {
   const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot, Eigen::Isometry3d::Identity(), robot.with_fingers(q, closure));
   const Eigen::Isometry3d X_HW = tcp_pose(robot, X_WL).inverse();
   const Eigen::Vector3d thumb = X_HW * rcp_position(robot, X_WL, Rcp::thumb);
   const Eigen::Vector3d fingers =
       X_HW * (0.5 * (rcp_position(robot, X_WL, Rcp::index) + rcp_position(robot, X_WL, Rcp::middle)));
-  const Eigen::Vector3d centre = 0.5 * (thumb + fingers);
   const Eigen::Vector3d n = robot.palm_normal_in_tcp().normalized();
-  return centre - centre.dot(n) * n;
+  const auto in_palm_plane = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v - v.dot(n) * n); };
+  HandPinch pinch;
+  pinch.offset_H = in_palm_plane(0.5 * (thumb + fingers));
+  const Eigen::Vector3d direction = in_palm_plane(fingers - thumb);
+  pinch.direction_H = direction.norm() > 1e-9 ? Eigen::Vector3d(direction.normalized()) : Eigen::Vector3d::UnitX();
+  pinch.width = (fingers - thumb).norm();
+  return pinch;
+}
+
+Eigen::Vector3d pinch_offset_in_tcp(const RobotModel& robot, const Eigen::VectorXd& q, double closure) {
+  return hand_pinch(robot, q, closure).offset_H;
+}
+
+double grasp_width(const Grasp& grasp) {
+  return std::abs((grasp.thumb - 0.5 * (grasp.index + grasp.middle)).dot(grasp.plane_normal.normalized()));
+}
+
+double closure_for_width(const RobotModel& robot, const Eigen::VectorXd& q, double width) {
+  // The thumb-to-fingers distance falls from open to about 0.8 closed, then
+  // grows again as the fingertips pass each other: search the falling part.
+  constexpr int kSamples = 100;
+  double closure = 0.0;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double c = static_cast<double>(i) / kSamples;
+    const double w = hand_pinch(robot, q, c).width;
+    if (i > 0 && w > hand_pinch(robot, q, closure).width) break;
+    closure = c;
+    if (w <= width) break;
+  }
+  return closure;
 }
 
 Eigen::Isometry3d grasp_tcp_pose(const Grasp& grasp, const Eigen::Vector3d& palm_normal_in_tcp,
-                                 const Eigen::Vector3d& pinch_offset_H) {
+                                 const Eigen::Vector3d& pinch_offset_H, const Eigen::Vector3d& pinch_direction_H) {
   const Eigen::Vector3d normal_W = -grasp.approach.normalized();
   const Eigen::Vector3d fingers_W = 0.5 * (grasp.index + grasp.middle) - grasp.thumb;
   Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
-  X_WH.linear() = tcp_rotation(palm_normal_in_tcp, normal_W, fingers_W);
+  X_WH.linear() = tcp_rotation(palm_normal_in_tcp, normal_W, fingers_W, pinch_direction_H);
   const Eigen::Vector3d n_H = palm_normal_in_tcp.normalized();
   const Eigen::Vector3d in_plane_H = pinch_offset_H - pinch_offset_H.dot(n_H) * n_H;
   X_WH.translation() = grasp.tcp_target - X_WH.linear() * in_plane_H;

@@ -29,10 +29,30 @@ HandCollisionModel hand_collision_model(const RobotModel& robot, const Eigen::Ve
 // the pinkie, as the grasp's finger line does.
 //
 // pinch_offset_H: a point of the hand frame in the palm plane (see
-// pinch_offset_in_tcp) that is put on the approach line through the grasp
-// centre instead of the TCP; zero keeps the TCP there, as the paper does.
+// hand_pinch) that is put on the approach line through the grasp centre
+// instead of the TCP; zero keeps the TCP there, as the paper does.
+// pinch_direction_H: the direction of the hand frame, in the palm plane,
+// that is turned onto the grasp's thumb-to-fingers direction; the TCP's x
+// axis by default, as the paper does.
 Eigen::Isometry3d grasp_tcp_pose(const Grasp& grasp, const Eigen::Vector3d& palm_normal_in_tcp,
-                                 const Eigen::Vector3d& pinch_offset_H = Eigen::Vector3d::Zero());
+                                 const Eigen::Vector3d& pinch_offset_H = Eigen::Vector3d::Zero(),
+                                 const Eigen::Vector3d& pinch_direction_H = Eigen::Vector3d::UnitX());
+
+// How the hand pinches with every finger at `closure` (0 open .. 1
+// closed), in the TCP frame: the thumb RCP against the middle of the index
+// and middle RCPs.
+struct HandPinch {
+  // Midpoint of the two, projected into the palm plane.
+  Eigen::Vector3d offset_H = Eigen::Vector3d::Zero();
+  // Unit direction from the thumb to the fingers in the palm plane. For the
+  // FRH-4 it is 28 degrees off the TCP's x axis at half closure (the thumb
+  // sits 3-4 cm towards -y of the index and middle): a TCP whose x axis is
+  // put on the grasp's thumb-to-fingers line makes index and middle miss
+  // their targets sideways.
+  Eigen::Vector3d direction_H = Eigen::Vector3d::UnitX();
+  double width = 0.0;  // m, distance of the thumb RCP from the fingers' middle
+};
+HandPinch hand_pinch(const RobotModel& robot, const Eigen::VectorXd& q, double closure);
 
 // Where the hand pinches, in the TCP frame, projected into the palm plane:
 // the midpoint of the thumb RCP and the middle of the index and middle RCPs
@@ -44,9 +64,19 @@ Eigen::Isometry3d grasp_tcp_pose(const Grasp& grasp, const Eigen::Vector3d& palm
 // object between thumb and fingers.
 Eigen::Vector3d pinch_offset_in_tcp(const RobotModel& robot, const Eigen::VectorXd& q, double closure);
 
-// A rotation whose columns map the TCP frame's palm normal to normal_W and
-// its x axis (made perpendicular to the palm normal) to finger_W.
+// The grasp's width: the distance of the thumb target from the middle of the
+// index and middle targets along the grasp plane's normal (the faces' distance).
+double grasp_width(const Grasp& grasp);
+
+// The smallest closure at which the thumb RCP is at most `width` from the
+// fingers' middle (hand_pinch().width); the closure of the narrowest pinch
+// when the hand cannot close that far.
+double closure_for_width(const RobotModel& robot, const Eigen::VectorXd& q, double width);
+
+// A rotation that maps the TCP frame's palm normal to normal_W and its
+// direction finger_H (the x axis by default; made perpendicular to the palm
+// normal) to finger_W (made perpendicular to normal_W).
 Eigen::Matrix3d tcp_rotation(const Eigen::Vector3d& palm_normal_in_tcp, const Eigen::Vector3d& normal_W,
-                             const Eigen::Vector3d& finger_W);
+                             const Eigen::Vector3d& finger_W, const Eigen::Vector3d& finger_H = Eigen::Vector3d::UnitX());
 
 }  // namespace tg

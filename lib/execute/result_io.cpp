@@ -26,6 +26,8 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   json["detail"] = a.detail;
   json["goal"] = pose_json(a.goal_W);
   json["pinch_offset"] = to_json(a.pinch_offset_H);
+  json["pinch_direction"] = to_json(a.pinch_direction_H);
+  json["pinch_closure"] = a.pinch_closure;
   json["reachability"] = {{"goal_reached", a.goal_reach.reached},
                           {"goal_position_error", a.goal_reach.position_error},
                           {"goal_angle_error", a.goal_reach.angle_error},

@@ -1,7 +1,9 @@
 #include "explore/exploration_field.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "core/error.h"
@@ -26,6 +28,9 @@ void SourcePlacementOptions::check() const {
   require(gap_interval >= 1, "gap-interval", "must be >= 1");
   require(gap_count >= 0, "gap-count", "must be >= 0");
   require(gap_min_area >= 0.0 && std::isfinite(gap_min_area), "gap-min-area", "must be >= 0 (m^2)");
+  require(gap_offset >= 0.0 && std::isfinite(gap_offset), "gap-offset", "must be >= 0 (m)");
+  require(gap_max_normal_angle > 0.0 && gap_max_normal_angle <= 3.141592653589793, "gap-max-normal-angle",
+          "must be in (0, pi] (rad)");
   require(gap_min_contacts >= 4, "gap-min-contacts", "must be >= 4 (a triangulation needs 4 points)");
 }
 
@@ -38,10 +43,14 @@ Json SourcePlacementOptions::to_json() const {
               {"isolated_charges", isolated_charges},
               {"isolation_radius", isolation_radius},
               {"isolated_charge_offset", isolated_charge_offset},
+              {"isolated_charges_until_neighbour", isolated_charges_until_neighbour},
               {"gap_sources", gap_sources},
               {"gap_interval", gap_interval},
               {"gap_count", gap_count},
               {"gap_min_area", gap_min_area},
+              {"gap_offset", gap_offset},
+              {"gap_replace", gap_replace},
+              {"gap_max_normal_angle", gap_max_normal_angle},
               {"gap_min_contacts", gap_min_contacts}};
 }
 
@@ -74,12 +83,23 @@ void ExplorationField::seed_estimate(const ObjectEstimate& estimate) {
 void ExplorationField::on_contact(const Eigen::Vector3d& p_W, std::size_t others_nearby) {
   field_.add(SourceOrigin::contact, p_W);
   if (placement_.delete_on_contact) remove_reached(p_W);
+  if (placement_.isolated_charges_until_neighbour && others_nearby > 0) {
+    const double r = placement_.isolation_radius;
+    auto neighbour = [&](const ChargedContact& c) { return (c.p_W - p_W).norm() <= r; };
+    for (const ChargedContact& c : charged_) {
+      if (!neighbour(c)) continue;
+      for (const int id : c.charge_ids) field_.remove(id);
+    }
+    charged_.erase(std::remove_if(charged_.begin(), charged_.end(), neighbour), charged_.end());
+  }
   if (placement_.isolated_charges && others_nearby == 0) {
     const double a = placement_.isolated_charge_offset;
+    ChargedContact charged{p_W, {}};
     for (int corner = 0; corner < 8; ++corner) {
       const Eigen::Vector3d offset((corner & 1) ? a : -a, (corner & 2) ? a : -a, (corner & 4) ? a : -a);
-      field_.add(SourceOrigin::isolated, p_W + offset);
+      charged.charge_ids[static_cast<std::size_t>(corner)] = field_.add(SourceOrigin::isolated, p_W + offset);
     }
+    if (placement_.isolated_charges_until_neighbour) charged_.push_back(charged);
   }
 }
 
@@ -98,6 +118,17 @@ std::size_t ExplorationField::remove_reached(const Eigen::Vector3d& p_W) {
   return removed;
 }
 
+std::size_t ExplorationField::remove_nearest_attractive(const Eigen::Vector3d& p_W, int count) {
+  if (count <= 0) return 0;
+  std::vector<std::pair<double, int>> by_distance;
+  for (const int id : field_.attractive_ids()) by_distance.emplace_back((field_.source(id).p_W - p_W).norm(), id);
+  const std::size_t n = std::min(by_distance.size(), static_cast<std::size_t>(count));
+  std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<std::ptrdiff_t>(n), by_distance.end());
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < n; ++i) removed += field_.remove(by_distance[i].second) ? 1 : 0;
+  return removed;
+}
+
 GapUpdate ExplorationField::update_gaps(const OrientedCloud& cloud, std::uint32_t step) {
   GapUpdate update;
   update.step = step;
@@ -106,16 +137,45 @@ GapUpdate ExplorationField::update_gaps(const OrientedCloud& cloud, std::uint32_
   if (!placement_.gap_sources || cloud.size() < static_cast<std::size_t>(placement_.gap_min_contacts)) {
     return update;
   }
+  if (placement_.gap_replace) {
+    for (const int id : gap_ids_) field_.remove(id);
+    gap_ids_.clear();
+  }
   TriangulationInfo info;
   const TriangleMesh mesh = triangulate_cloud(cloud, triangulation_, &info);
   update.method = info.method;
   update.triangles = mesh.triangle_count();
-  const std::vector<TriangleCentre> largest =
-      largest_triangles(mesh, static_cast<std::size_t>(placement_.gap_count));
+  // The mesh's vertices are the cloud's distinct points, first occurrences
+  // in input order: their normals are the cloud's normals at those points.
+  std::map<std::array<double, 3>, std::size_t> cloud_index;
+  for (std::size_t i = cloud.size(); i-- > 0;) {
+    const Eigen::Vector3d& p = cloud.positions[i];
+    cloud_index[{p.x(), p.y(), p.z()}] = i;
+  }
+  const double min_cosine = std::cos(placement_.gap_max_normal_angle);
+  auto normals_agree = [&](const std::array<int, 3>& corners, const Eigen::Vector3d& n_t) {
+    if (!cloud.has_normals() || placement_.gap_max_normal_angle >= 3.141592653589793) return true;
+    for (const int v : corners) {
+      const Eigen::Vector3d& p = mesh.vertices[static_cast<std::size_t>(v)];
+      const auto it = cloud_index.find({p.x(), p.y(), p.z()});
+      if (it == cloud_index.end() || cloud.normals[it->second].dot(n_t) < min_cosine) return false;
+    }
+    return true;
+  };
+  const std::vector<TriangleCentre> largest = largest_triangles(mesh, mesh.triangle_count());
   if (!largest.empty()) update.largest_area = largest.front().area;
   for (const TriangleCentre& t : largest) {
-    if (t.area < placement_.gap_min_area) break;
-    field_.add(SourceOrigin::gap, t.centre);
+    if (update.sources_added >= static_cast<std::size_t>(placement_.gap_count) || t.area < placement_.gap_min_area) {
+      break;
+    }
+    // triangulate_cloud orients each triangle by its corners' normals.
+    const auto& corners = mesh.triangles[t.triangle];
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(corners[0])];
+    const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(corners[1])];
+    const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(corners[2])];
+    const Eigen::Vector3d outward = (b - a).cross(c - a).normalized();
+    if (!normals_agree(corners, outward)) continue;
+    gap_ids_.push_back(field_.add(SourceOrigin::gap, t.centre + placement_.gap_offset * outward));
     ++update.sources_added;
   }
   return update;

@@ -20,6 +20,7 @@
 //     switchable).
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -55,6 +56,10 @@ struct SourcePlacementOptions {
   double isolation_radius = 0.01;
   // Half-edge of the cube whose corners get the eight charges (m).
   double isolated_charge_offset = 0.01;
+  // An isolated contact's remaining charges are removed once another contact
+  // is recorded within isolation_radius of it: it is no longer isolated,
+  // its neighbourhood is being explored. false: they stay until reached.
+  bool isolated_charges_until_neighbour = true;
   // Attractive sources at the centres of the largest triangles, every gap_interval steps.
   bool gap_sources = true;
   // K: control steps between triangulations.
@@ -63,6 +68,22 @@ struct SourcePlacementOptions {
   int gap_count = 10;
   // Triangles smaller than this get none: the cloud is dense there (m^2).
   double gap_min_area = 1e-4;
+  // A gap source goes this far outside its triangle's centre, along the
+  // triangle's normal (oriented by its corners' contact normals) (m). The
+  // centre lies on a chord between contacts, i.e. inside a convex object,
+  // where an RCP without contact never comes within reach_radius of it.
+  double gap_offset = 0.01;
+  // Each triangulation's gap sources replace the previous one's still live
+  // gap sources: the latest triangulation says where the gaps are. false:
+  // they accumulate, and a large triangle that stays among the largest gets
+  // a new source at the same place every gap_interval steps.
+  bool gap_replace = true;
+  // A triangle gets a gap source only if its normal is within this angle
+  // (rad) of every corner's contact normal. A triangle of a sparse cloud
+  // may bridge the object (corners on opposite sides, normals opposed):
+  // its centre lies centimetres deep inside, where no RCP ever reaches it,
+  // and it marks no gap in the surface. pi: no such test.
+  double gap_max_normal_angle = 1.0;
   // Fewer contacts than this are not triangulated yet.
   int gap_min_contacts = 10;
 
@@ -97,8 +118,9 @@ class ExplorationField {
   void seed_estimate(const ObjectEstimate& estimate);
   // A new contact at p_W was added to the cloud; `others_nearby` is the
   // number of other cloud contacts within isolation_radius of it. Adds its
-  // repulsive source, deletes attractive sources it explored, and surrounds
-  // it with charges when isolated.
+  // repulsive source, deletes attractive sources it explored, surrounds it
+  // with charges when isolated, and (isolated_charges_until_neighbour)
+  // removes the charges of the isolated contacts it is a neighbour of.
   void on_contact(const Eigen::Vector3d& p_W, std::size_t others_nearby);
   // An RCP at p_W; in_contact: its sensor touches. Deletes the attractive
   // sources it reached without contact; returns how many.
@@ -106,6 +128,9 @@ class ExplorationField {
   // Every gap_interval steps (the caller checks the step): triangulates the
   // cloud and places the gap sources.
   GapUpdate update_gaps(const OrientedCloud& cloud, std::uint32_t step);
+  // Deletes the `count` live attractive sources nearest to p_W (ties by
+  // id); returns how many it deleted.
+  std::size_t remove_nearest_attractive(const Eigen::Vector3d& p_W, int count);
 
  private:
   // Deletes the attractive sources within their reach of p_W; returns how many.
@@ -115,6 +140,12 @@ class ExplorationField {
   TriangulationOptions triangulation_;
   PotentialField field_;
   double estimate_reach_ = 0.0;  // reach of the estimate grid's sources (m)
+  std::vector<int> gap_ids_;     // the last gap update's sources (gap_replace)
+  struct ChargedContact {
+    Eigen::Vector3d p_W;
+    std::array<int, 8> charge_ids;
+  };
+  std::vector<ChargedContact> charged_;  // isolated contacts whose charges may be live
 };
 
 }  // namespace tg

@@ -95,6 +95,9 @@ void ExplorerOptions::check() const {
   require(speed_window >= 1 && speed_window <= 10000, "speed-window", "must be in [1, 10000]");
   require(log_interval >= 1, "log-interval", "must be >= 1");
   require(unreachable_budget >= 1, "unreachable-budget", "must be >= 1");
+  require(trap_deletions_tcp >= 0 && trap_deletions_tcp <= 1000, "trap-deletions-tcp", "must be in [0, 1000]");
+  require(trap_deletions_fingertip >= 0 && trap_deletions_fingertip <= 1000, "trap-deletions-fingertip",
+          "must be in [0, 1000]");
   field.check();
   placement.check();
   contacts.check();
@@ -116,6 +119,8 @@ Json ExplorerOptions::to_json() const {
   j["tcp_attractive_weight"] = tcp_attractive_weight;
   j["tcp_fingertip_weight"] = tcp_fingertip_weight;
   j["tcp_tangential_to_fingertips"] = tcp_tangential_to_fingertips;
+  j["tcp_slides"] = tcp_slides;
+  j["fingertips_slide"] = fingertips_slide;
   j["contact_lift_speed"] = contact_lift_speed;
   j["palm_faces_estimate"] = palm_faces_estimate;
   j["palm_faces_estimate_in_contact"] = palm_faces_estimate_in_contact;
@@ -123,6 +128,8 @@ Json ExplorerOptions::to_json() const {
   j["speed_window"] = speed_window;
   j["log_interval"] = log_interval;
   j["unreachable_budget"] = unreachable_budget;
+  j["trap_deletions_tcp"] = trap_deletions_tcp;
+  j["trap_deletions_fingertip"] = trap_deletions_fingertip;
   j["field"] = Json{{"attractive_gain", field.attractive_gain},
                     {"attractive_softening", field.attractive_softening},
                     {"repulsive_min_distance", field.repulsive_min_distance},
@@ -240,7 +247,17 @@ class Explorer {
       mean_fingertip_speed /= kFingerCount;
       const auto tcp = static_cast<std::size_t>(Rcp::tcp);
       const double tcp_speed = (p_W[tcp] - before[tcp]).norm() / period;
+      const std::size_t events_before = observer_.events().size();
       mode = observer_.update(step - 1, tcp_speed, mean_fingertip_speed, palm.p_W);
+      if (observer_.events().size() > events_before && observer_.events().back().repeated) {
+        // A trap: the goals nearest the stalled RCPs hold it there and are
+        // out of reach from here.
+        std::size_t deleted = field_.remove_nearest_attractive(p_W[tcp], options_.trap_deletions_tcp);
+        for (int f = 0; f < kFingerCount; ++f) {
+          deleted += field_.remove_nearest_attractive(p_W[static_cast<std::size_t>(f)], options_.trap_deletions_fingertip);
+        }
+        observer_.last_event().sources_deleted = deleted;
+      }
     }
     history_.push_back(p_W);
     if (history_.size() > window) history_.pop_front();
@@ -341,21 +358,28 @@ class Explorer {
         force += options_.tcp_fingertip_weight * mean / kFingerCount;
       }
     }
-    Eigen::Vector3d v =
-        bounded_velocity(force, tcp ? options_.tcp_max_speed : options_.fingertip_max_speed, options_.saturation_force);
     const auto sensor = static_cast<std::size_t>(sensor_of(rcp));
-    if (touched_[sensor]) {
-      v = tangential_velocity(v, contact_normal_W_[sensor]);
-      // A slight lift keeps a resting sensor from pressing (and sinking) into the surface.
-      if (!tcp) v += options_.contact_lift_speed * contact_normal_W_[sensor];
-    }
+    // The contact constraints: the component into the touched sensor's
+    // surface is dropped, and the TCP's also into the surfaces its touching
+    // fingertips feel (the hand carries the fingers: moving it into such a
+    // surface would press that finger into the object).
+    std::vector<Eigen::Vector3d> n_out;
+    if (touched_[sensor]) n_out.push_back(contact_normal_W_[sensor]);
     if (tcp && options_.tcp_tangential_to_fingertips) {
-      // The hand carries the fingers: moving it into a surface a fingertip
-      // touches would press that finger into the object.
       for (int f = 0; f < kFingerCount; ++f) {
-        if (touched_[static_cast<std::size_t>(f)]) v = tangential_velocity(v, contact_normal_W_[static_cast<std::size_t>(f)]);
+        if (touched_[static_cast<std::size_t>(f)]) n_out.push_back(contact_normal_W_[static_cast<std::size_t>(f)]);
       }
     }
+    // Sliding (the constraints on the force, then the bound): a held RCP
+    // moves along the surface at full speed in the direction of the field's
+    // tangential part. Bound first, it crept at v_max |F_t| / |F|, near zero
+    // when the field pulls straight into the surface: the hand standing on
+    // its thumb on the receiver's handle, pulled down by the sources below.
+    Eigen::Vector3d v = constrained_velocity(force, n_out, tcp ? options_.tcp_max_speed : options_.fingertip_max_speed,
+                                             options_.saturation_force,
+                                             tcp ? options_.tcp_slides : options_.fingertips_slide);
+    // A slight lift keeps a resting sensor from pressing (and sinking) into the surface.
+    if (touched_[sensor] && !tcp) v += options_.contact_lift_speed * contact_normal_W_[sensor];
     return v;
   }
 
@@ -411,7 +435,9 @@ Json explore_log_to_json(const ExplorationResult& result, const ExplorerOptions&
                                     {"step", e.step},
                                     {"tcp_position", to_json(e.p_tcp_W)},
                                     {"tcp_speed", e.tcp_speed},
-                                    {"mean_rcp_speed", e.mean_rcp_speed}});
+                                    {"mean_rcp_speed", e.mean_rcp_speed},
+                                    {"repeated", e.repeated},
+                                    {"sources_deleted", e.sources_deleted}});
   }
   log["reconfigurations"] = reconfigurations;
 

@@ -10,8 +10,10 @@
 //   2. explore / small: every RCP gets v = bounded_velocity(F(p)) from the
 //      field (attractive sources inverted in a small reconfiguration); an RCP
 //      whose sensor touched the object in the last step moves tangentially
-//      (its component into the surface, along the sensor's pad normal, is
-//      dropped); while no sensor touches, the palm turns to face the
+//      (the field force's component into the surface is dropped before the
+//      speed bound: it slides at full speed); at a repeated stall the
+//      attractive sources nearest the TCP and fingertips are deleted (the
+//      trap's unreachable goals); while no sensor touches, the palm turns to face the
 //      centre of the rough estimate;
 //      large: the robot is driven back to its initial configuration by joint
 //      motors;
@@ -88,6 +90,14 @@ struct ExplorerOptions {
   // The TCP's motion is made tangential to the surface each touching
   // fingertip feels too (the hand would otherwise press that finger in).
   bool tcp_tangential_to_fingertips = true;
+  // The TCP's contact constraints (its own and its touching fingertips')
+  // act on the field force before the speed bound: held by a contact, it
+  // slides along the surface at up to tcp_max_speed in the direction of the
+  // field's tangential part (false: the bound first, then the constraint,
+  // which leaves v_max |F_t| / |F|).
+  bool tcp_slides = true;
+  // The same for a touching fingertip RCP.
+  bool fingertips_slide = true;
   // A touching fingertip also moves away from the surface at this speed
   // (m/s), so it slides instead of pressing into the object.
   double contact_lift_speed = 0.0;
@@ -96,6 +106,20 @@ struct ExplorerOptions {
   // ... also while a sensor touches the object (false: only on the way to it;
   // in contact the palm's orientation is left to the contacts and the RCPs).
   bool palm_faces_estimate_in_contact = false;
+  // At a repeated stall (one within the observer's escape_distance of the
+  // previous stall: the small reconfiguration in between did not free the
+  // robot), this many live attractive sources nearest to the TCP are
+  // deleted: the goals the hand stalls in front of are out of its reach from
+  // there (on the receiver: grid sources 3 cm under the palm while the thumb
+  // stands on the handle 9 cm below it), and left alive they pull it back
+  // into the same trap after every reconfiguration. An extension of the
+  // paper's rule (a source goes when its surroundings are reached); 0: none.
+  int trap_deletions_tcp = 5;
+  // ... and this many nearest to each fingertip RCP (on the receiver those
+  // hold the curled fingers above the handle: inside it or under it). 0:
+  // none (mean coverage about the same with the 2009 improvements on, but
+  // lower with them off: docs/exploration.md).
+  int trap_deletions_fingertip = 3;
   // The sensor orientation averaged into contact normals.
   NormalSource normal_source = NormalSource::surface;
   // The observer's speeds are net displacements over this many control

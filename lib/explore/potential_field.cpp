@@ -181,4 +181,14 @@ Eigen::Vector3d tangential_velocity(const Eigen::Vector3d& v, const Eigen::Vecto
   return into < 0.0 ? Eigen::Vector3d(v - into * n_out) : v;
 }
 
+Eigen::Vector3d constrained_velocity(const Eigen::Vector3d& force, const std::vector<Eigen::Vector3d>& n_out,
+                                     double max_speed, double saturation_force, bool slide) {
+  auto constrain = [&](Eigen::Vector3d u) {
+    for (const Eigen::Vector3d& n : n_out) u = tangential_velocity(u, n);
+    return u;
+  };
+  return slide ? bounded_velocity(constrain(force), max_speed, saturation_force)
+               : constrain(bounded_velocity(force, max_speed, saturation_force));
+}
+
 }  // namespace tg

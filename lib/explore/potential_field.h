@@ -141,4 +141,14 @@ Eigen::Vector3d bounded_velocity(const Eigen::Vector3d& force, double max_speed,
 // along it are kept.
 Eigen::Vector3d tangential_velocity(const Eigen::Vector3d& v, const Eigen::Vector3d& n_out);
 
+// The velocity of an RCP held by contacts (n_out: the outward normals of the
+// surfaces it may not move into, each unit). slide: the constraints act on
+// the force and the bound on what is left, so the RCP moves along the
+// surfaces at max_speed whenever the field has a tangential part of at least
+// saturation_force; otherwise the bound comes first and the constraints
+// after, which leaves max_speed |F_t| / |F| (near zero when the field pulls
+// almost straight into the surface).
+Eigen::Vector3d constrained_velocity(const Eigen::Vector3d& force, const std::vector<Eigen::Vector3d>& n_out,
+                                     double max_speed, double saturation_force, bool slide);
+
 }  // namespace tg

@@ -68,6 +68,7 @@ ControlMode ReconfigurationObserver::update(std::uint32_t step, double tcp_speed
   event.p_tcp_W = p_tcp_W;
   event.tcp_speed = tcp_speed;
   event.mean_rcp_speed = mean_rcp_speed;
+  event.repeated = same_place;
   if (ineffective_smalls_ >= options_.small_before_large) {
     event.kind = ReconfigurationKind::large;
     mode_ = ControlMode::large_reconfiguration;

@@ -57,6 +57,12 @@ struct ReconfigurationEvent {
   Eigen::Vector3d p_tcp_W = Eigen::Vector3d::Zero();  // TCP position at the stall
   double tcp_speed = 0.0;                  // measured speeds at the stall (m/s)
   double mean_rcp_speed = 0.0;
+  // The stall lies within escape_distance of the previous one: the small
+  // reconfiguration in between did not free the robot.
+  bool repeated = false;
+  // Attractive sources the explorer deleted at this stall as unreachable
+  // from the trap (ExplorerOptions::trap_deletions_*).
+  std::size_t sources_deleted = 0;
 };
 
 class ReconfigurationObserver {
@@ -69,6 +75,8 @@ class ReconfigurationObserver {
 
   ControlMode mode() const { return mode_; }
   const std::vector<ReconfigurationEvent>& events() const { return events_; }
+  // The latest event, for the caller to note what it did about it.
+  ReconfigurationEvent& last_event() { return events_.back(); }
   std::size_t count(ReconfigurationKind kind) const;
 
  private:

@@ -2,6 +2,7 @@
 // expensive). See geometry/triangulation.h for the choice of algorithm.
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
@@ -11,7 +12,9 @@
 #include <cmath>
 #include <exception>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
+#include <utility>
 
 #include "geometry/pca.h"
 #include "geometry/polygon.h"
@@ -67,15 +70,132 @@ DistinctPoints distinct_points(const OrientedCloud& cloud, double merge_distance
   return out;
 }
 
+// --- Advancing front without dependence on memory addresses ---------------
+//
+// CGAL's advancing front (5.5) gives different surfaces for the same points
+// depending on where the heap puts its objects (seen on the flat faces of the
+// box: the same 94 contacts gave 168 or 166 triangles depending on the tool's
+// command line). Two places compare addresses:
+//   1. Handles of the 3D Delaunay triangulation: its vertex and cell bases
+//      carry no time stamp, so CGAL orders and hashes handles by address
+//      (Compact_container's No_time_stamp), e.g. in the std::map of vertex
+//      triples with which Delaunay_triangulation_3::remove retriangulates the
+//      hole of a point the reconstruction's post-processing drops. With time
+//      stamps (creation order, the way CGAL's Mesh_3 is made deterministic)
+//      every handle comparison and hash follows the input instead.
+//   2. The front's priority queue, std::set<std::pair<double, IO_edge_type*>>
+//      (Radius_ptr_type): equal priorities fall back to comparing the
+//      pointers into the reconstruction's std::list of border elements.
+//      Equal priorities arise when two border edges propose the same
+//      candidate triangle (its priority -(1 + 1/r^2) depends on the
+//      candidate's Delaunay radius r only); on the box contacts (tests/
+//      explore/data) 32 distinct priorities tied so, r from 1.6 mm to 1.6 cm,
+//      and their order changed the surface (time stamps alone still left
+//      two different surfaces over 40 heap layouts). The queue's
+//      entries may outlive their border element (CGAL then reuses the slot
+//      for another edge), so no key can be read through the pointer; instead
+//      each pointer gets a serial number, the first time it is compared with
+//      an equal priority, from a table that lives for one reconstruction.
+//      The order of comparisons follows the (then address-free) algorithm, so
+//      the serials do too. The comparison is an operator< for exactly that
+//      pair type, found by argument-dependent lookup through the vertex base
+//      below (a type of this file), so it replaces std::pair's operator<
+//      inside std::less for this queue only; CGAL's source is unchanged.
+// Measured with tests/explore/triangulation_determinism_test.cpp: before, 2-4
+// different surfaces over 40 heap layouts on the box contacts; after, one.
+
+// Time stamps for the Delaunay triangulation's vertices and cells (CGAL's
+// Compact_container assigns them in creation order).
+class TimeStamp {
+ public:
+  using Has_timestamp = CGAL::Tag_true;
+  std::size_t time_stamp() const { return stamp_; }
+  void set_time_stamp(const std::size_t& stamp) { stamp_ = stamp; }
+
+ private:
+  std::size_t stamp_ = static_cast<std::size_t>(-1);
+};
+
+template <class Tds = void>
+class StampedVertexBase : public CGAL::Triangulation_ds_vertex_base_3<Tds>, public TimeStamp {
+ public:
+  template <class Tds2>
+  struct Rebind_TDS {
+    using Other = StampedVertexBase<Tds2>;
+  };
+  using CGAL::Triangulation_ds_vertex_base_3<Tds>::Triangulation_ds_vertex_base_3;
+};
+
+template <class Tds = void>
+class StampedCellBase : public CGAL::Triangulation_ds_cell_base_3<Tds>, public TimeStamp {
+ public:
+  template <class Tds2>
+  struct Rebind_TDS {
+    using Other = StampedCellBase<Tds2>;
+  };
+  using CGAL::Triangulation_ds_cell_base_3<Tds>::Triangulation_ds_cell_base_3;
+};
+
+using AfsrVertexBase = CGAL::Advancing_front_surface_reconstruction_vertex_base_3<
+    Kernel, CGAL::Triangulation_vertex_base_3<Kernel, StampedVertexBase<>>>;
+using AfsrCellBase = CGAL::Advancing_front_surface_reconstruction_cell_base_3<
+    Kernel, CGAL::Triangulation_cell_base_3<Kernel, StampedCellBase<>>>;
+using AfsrTds = CGAL::Triangulation_data_structure_3<AfsrVertexBase, AfsrCellBase>;
+using AfsrDelaunay = CGAL::Delaunay_triangulation_3<Kernel, AfsrTds>;
+using AfsrReconstruction = CGAL::Advancing_front_surface_reconstruction<AfsrDelaunay>;
+using FrontEntry = AfsrDelaunay::Vertex::Radius_ptr_type;  // (priority, border element)
+static_assert(std::is_same<FrontEntry, std::pair<double, AfsrDelaunay::Vertex::IO_edge_type*>>::value,
+              "CGAL's advancing-front queue entry changed: revisit the tie-break below");
+
+// Serial numbers of the border elements of the reconstruction running on this
+// thread (nullptr when none runs). Set only by FrontSerialsScope. The one
+// mutable global of the module, on purpose: std::set default-constructs its
+// std::less, so the queue's order cannot be handed any state; thread_local and
+// scoped to one run, it keeps triangulate_cloud reentrant and thread-safe.
+thread_local std::unordered_map<const void*, std::size_t>* t_front_serials = nullptr;
+
+class FrontSerialsScope {
+ public:
+  FrontSerialsScope() { t_front_serials = &serials_; }
+  ~FrontSerialsScope() { t_front_serials = nullptr; }
+  FrontSerialsScope(const FrontSerialsScope&) = delete;
+  FrontSerialsScope& operator=(const FrontSerialsScope&) = delete;
+
+ private:
+  std::unordered_map<const void*, std::size_t> serials_;
+};
+
+std::size_t front_serial(const void* element) {
+  return t_front_serials->emplace(element, t_front_serials->size()).first->second;
+}
+
+// The advancing front's queue order: by priority, equal priorities by serial.
+// Found by argument-dependent lookup (FrontEntry's types involve
+// StampedVertexBase) and preferred to std::pair's operator< template.
+bool operator<(const FrontEntry& a, const FrontEntry& b) {
+  if (a.first < b.first) return true;
+  if (b.first < a.first || a.second == b.second) return false;
+  if (t_front_serials == nullptr) return a.second < b.second;  // only inside advancing_front
+  return front_serial(a.second) < front_serial(b.second);
+}
+
 std::vector<std::array<int, 3>> advancing_front(const std::vector<Eigen::Vector3d>& points,
                                                 const TriangulationOptions& options) {
-  std::vector<Point3> cgal_points;
-  cgal_points.reserve(points.size());
-  for (const Eigen::Vector3d& p : points) cgal_points.emplace_back(p.x(), p.y(), p.z());
+  // Each point carries its index as the vertex id (what CGAL's function
+  // advancing_front_surface_reconstruction does), inserted in input order.
+  std::vector<std::pair<Point3, std::size_t>> indexed;
+  indexed.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    indexed.emplace_back(Point3(points[i].x(), points[i].y(), points[i].z()), i);
+  }
+  AfsrDelaunay delaunay(indexed.begin(), indexed.end());
   std::vector<std::array<std::size_t, 3>> facets;
-  CGAL::advancing_front_surface_reconstruction(cgal_points.begin(), cgal_points.end(),
-                                               std::back_inserter(facets), options.radius_ratio_bound,
-                                               options.beta);
+  {
+    const FrontSerialsScope serials;
+    AfsrReconstruction reconstruction(delaunay);
+    reconstruction.run(options.radius_ratio_bound, options.beta);
+    CGAL::write_triple_indices(std::back_inserter(facets), reconstruction);
+  }
   std::vector<std::array<int, 3>> triangles;
   triangles.reserve(facets.size());
   for (const auto& f : facets) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <iomanip>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "robot/kinematics.h"
 #include "sim/object_mass.h"
 #include "surface/deviation.h"
+#include "surface/mesh_topology.h"
 #include "surface/simplify.h"
 
 namespace tg {
@@ -107,6 +109,7 @@ void SimulationOptions::check() const {
   require_input(joint_speed_limit_factor > 0.0, source, "joint_speed_limit_factor must be > 0");
   require_input(joint_armature >= 0.0, source, "joint_armature must be >= 0");
   require_input(finger_inertia >= 0.0, source, "finger_inertia must be >= 0");
+  require_input(arm_inertia >= 0.0, source, "arm_inertia must be >= 0");
   require_input(joint_stop_erp > 0.0 && joint_stop_erp <= 1.0, source, "joint_stop_erp must be in (0, 1]");
   require_input(joint_stop_cfm >= 0.0 && joint_stop_cfm < 1.0, source, "joint_stop_cfm must be in [0, 1)");
   require_input(max_contacts_per_geom_pair >= 1 && max_contacts_per_geom_pair <= 64, source,
@@ -118,6 +121,12 @@ void SimulationOptions::check() const {
   require_input(solver_iterations >= 1 && solver_iterations <= 10000, source, "solver_iterations must be in [1, 10000]");
   require_input(solver_over_relaxation > 0.0 && solver_over_relaxation < 2.0, source,
                 "solver_over_relaxation must be in (0, 2)");
+  require_input(hinge_warm_start >= 0.0 && hinge_warm_start <= 1.0, source, "hinge_warm_start must be in [0, 1]");
+  require_input(stop_resolves >= 0 && stop_resolves <= 10, source, "stop_resolves must be in [0, 10]");
+  require_input(stop_resolve_threshold >= 0.0, source, "stop_resolve_threshold must be >= 0");
+  require_input(stop_resolve_iterations >= 1 && stop_resolve_iterations <= 10000, source,
+                "stop_resolve_iterations must be in [1, 10000]");
+  require_input(stop_impact_max_torque > 0.0, source, "stop_impact_max_torque must be > 0");
   require_input(max_linear_speed > 0.0, source, "max_linear_speed must be > 0");
   require_input(max_angular_speed > 0.0, source, "max_angular_speed must be > 0");
   require_input(max_object_triangles == 0 || max_object_triangles >= 4, source,
@@ -136,6 +145,7 @@ Json SimulationOptions::to_json() const {
       {"robot_gravity_compensation", robot_gravity_compensation},
       {"joint_armature", joint_armature},
       {"finger_inertia", finger_inertia},
+      {"arm_inertia", arm_inertia},
       {"joint_speed_limit_factor", joint_speed_limit_factor},
       {"joint_stop_erp", joint_stop_erp},
       {"joint_stop_cfm", joint_stop_cfm},
@@ -148,6 +158,11 @@ Json SimulationOptions::to_json() const {
       {"ground", ground},
       {"solver_iterations", solver_iterations},
       {"solver_over_relaxation", solver_over_relaxation},
+      {"hinge_warm_start", hinge_warm_start},
+      {"stop_resolves", stop_resolves},
+      {"stop_resolve_threshold", stop_resolve_threshold},
+      {"stop_resolve_iterations", stop_resolve_iterations},
+      {"stop_impact_max_torque", stop_impact_max_torque},
       {"max_linear_speed", max_linear_speed},
       {"max_angular_speed", max_angular_speed},
       {"max_object_triangles", max_object_triangles},
@@ -185,6 +200,12 @@ struct Simulation::World {
   std::vector<bool> hand_body;                     // body in the hand (palm and fingers)
   std::vector<std::vector<bool>> adjacent;         // bodies joined by a hinge
   std::vector<dJointID> hinges;                    // per DoF: the revolute joint and its stops
+  // Warm start of the hinges (SimulationOptions::hinge_warm_start), per DoF:
+  // ODE's feedback of the last step (the solver's share of the hinge force)
+  // and the force pair applied before it (the rest), on the child body.
+  std::vector<dJointFeedback> hinge_feedback;
+  std::vector<Eigen::Vector3d> preload_force_W;    // at the hinge anchor
+  std::vector<Eigen::Vector3d> preload_torque_W;   // perpendicular to the hinge axis
   // Per DoF: a one-axis angular motor along the hinge for joint friction and
   // direct joint control. Kept apart from the hinge's own motor because ODE
   // handles "at a stop and powered away from it" with a one-step raw torque
@@ -206,6 +227,10 @@ struct Simulation::World {
   std::vector<float> object_vertices;
   std::vector<dTriIndex> object_indices;
   TriangleMesh object_mesh_O;                      // as collided, object (mesh) frame, scaled
+  // Unit normal of each triangle of object_mesh_O (object frame), outward
+  // when object_normals_outward; see use_surface_normal().
+  std::vector<Eigen::Vector3d> object_triangle_normals_O;
+  bool object_normals_outward = false;
   double simplification_error = 0.0;
   dBodyID object_body = nullptr;
   dJointID fixture = nullptr;
@@ -217,6 +242,16 @@ struct Simulation::World {
   bool diverged = false;
   std::vector<TactileContact> contacts;
   std::vector<RobotObjectContact> object_contacts;
+  // ODE writes each robot-object contact joint's forces here during the step
+  // (a deque: ODE keeps the pointers); pending_forces[i] says which
+  // object_contacts entry contact_feedback[i] belongs to and in which of the
+  // feedback's slots the robot's body is.
+  std::deque<dJointFeedback> contact_feedback;
+  struct PendingForce {
+    std::size_t contact;
+    bool robot_is_first;
+  };
+  std::vector<PendingForce> pending_forces;
   std::array<bool, kSensorCount> touching{};
   int other_contacts = 0;
   std::vector<dContact> contact_buffer;
@@ -270,11 +305,14 @@ struct Simulation::World {
   void set_configuration(const Eigen::VectorXd& q);
   void apply_command(const ControlCommand& command);
   void limit_joint_speeds();
+  void warm_start_hinges();
+  void solve_step();
   void collide();
   void physics_step(const ControlCommand& command);
   void check_state();
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void handle_pair(dGeomID a, dGeomID b);
+  void use_surface_normal(dContact& contact, bool object_is_first) const;
 };
 
 void Simulation::World::build_bodies() {
@@ -368,6 +406,8 @@ void Simulation::World::build_bodies() {
     if (hand_body[body] && body != link_body[palm]) {
       inertia_B[body] += options.finger_inertia * Eigen::Matrix3d::Identity();
     }
+    // The light wrist links, likewise (SimulationOptions::arm_inertia).
+    if (!hand_body[body]) inertia_B[body] += options.arm_inertia * Eigen::Matrix3d::Identity();
   }
   for (int body = 0; body < body_count; ++body) {
     dBodyID id = dBodyCreate(world);
@@ -393,6 +433,9 @@ void Simulation::World::build_joints() {
   const int body_count = static_cast<int>(bodies.size());
   adjacent.assign(body_count, std::vector<bool>(body_count, false));
   hinges.assign(robot.dof_count(), nullptr);
+  hinge_feedback.assign(robot.dof_count(), dJointFeedback{});
+  preload_force_W.assign(robot.dof_count(), Eigen::Vector3d::Zero());
+  preload_torque_W.assign(robot.dof_count(), Eigen::Vector3d::Zero());
   joint_motors.assign(robot.dof_count(), nullptr);
   for (int dof = 0; dof < robot.dof_count(); ++dof) {
     const RobotJoint& joint = robot.dof_joint(dof);
@@ -412,6 +455,7 @@ void Simulation::World::build_joints() {
     dJointSetHingeParam(hinge, dParamStopCFM, options.joint_stop_cfm);
     dJointSetHingeParam(hinge, dParamBounce, 0.0);
     hinges[dof] = hinge;
+    dJointSetFeedback(hinge, &hinge_feedback[dof]);
     dJointID motor = dJointCreateAMotor(world, nullptr);
     dJointAttach(motor, bodies[child], parent < 0 ? nullptr : bodies[parent]);
     dJointSetAMotorMode(motor, dAMotorUser);
@@ -514,6 +558,17 @@ void Simulation::World::build_object(const TriangleMesh& mesh_in) {
     mesh = std::move(simplified);
   }
   object_mesh_O = mesh;
+  object_triangle_normals_O.clear();
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d n =
+        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    object_triangle_normals_O.push_back(n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero());
+  }
+  const MeshTopology topology = mesh_topology(mesh);
+  object_normals_outward = topology.closed();
+  if (topology.closed() && topology.signed_volume < 0.0) {
+    for (Eigen::Vector3d& n : object_triangle_normals_O) n = -n;
+  }
 
   const Eigen::Matrix3d R_WO = scene.object.orientation.toRotationMatrix();
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();   // vertex shift into the geom frame
@@ -614,6 +669,12 @@ void Simulation::World::set_configuration(const Eigen::VectorXd& q) {
     dBodySetLinearVel(bodies[body], 0, 0, 0);
     dBodySetAngularVel(bodies[body], 0, 0, 0);
   }
+  // At rest: no hinge force to carry over.
+  for (int dof = 0; dof < robot.dof_count(); ++dof) {
+    hinge_feedback[dof] = dJointFeedback{};
+    preload_force_W[dof].setZero();
+    preload_torque_W[dof].setZero();
+  }
 }
 
 void Simulation::World::apply_command(const ControlCommand& command) {
@@ -674,6 +735,12 @@ void Simulation::World::apply_command(const ControlCommand& command) {
     // spins the light fingers.)
     const Eigen::Vector3d& v_com = *velocity;
     dJointEnable(motor);
+    const double force = command.rcp_max_force[r].value_or(
+        r == static_cast<int>(Rcp::tcp) ? options.tcp_max_force : options.fingertip_max_force);
+    TG_DEMAND(force > 0.0);
+    dJointSetLMotorParam(motor, dParamFMax, force);
+    dJointSetLMotorParam(motor, dParamFMax2, force);
+    dJointSetLMotorParam(motor, dParamFMax3, force);
     dJointSetLMotorParam(motor, dParamVel, v_com.x());
     dJointSetLMotorParam(motor, dParamVel2, v_com.y());
     dJointSetLMotorParam(motor, dParamVel3, v_com.z());
@@ -700,14 +767,153 @@ void Simulation::World::limit_joint_speeds() {
   // finger that force folds the joints at tens of rad/s, and ODE engages a
   // stop only after the joint has passed it (0.08 rad per 4 ms step at
   // 20 rad/s). A joint faster than its drive's speed limit is braked by its
-  // motor, with the drive's torque bound.
+  // motor, with the drive's torque bound, to that limit, but never toward
+  // the stop ahead faster than reaches it in one step: braking "to the
+  // limit" at a stop pushed the joint into it with the full drive torque.
+  const double h = scene.physics.time_step;
   for (int dof = 0; dof < robot.dof_count(); ++dof) {
     const RobotJoint& joint = robot.dof_joint(dof);
     const double limit = options.joint_speed_limit_factor * joint.velocity;
     const double rate = dJointGetHingeAngleRate(hinges[dof]);
     if (std::abs(rate) <= limit) continue;
-    dJointSetAMotorParam(joint_motors[dof], dParamVel, rate > 0.0 ? limit : -limit);
+    const double q = joint_angle(dof);
+    const double target = rate > 0.0 ? std::min(limit, std::max(0.0, (joint.upper - q) / h))
+                                     : -std::min(limit, std::max(0.0, (q - joint.lower) / h));
+    dJointSetAMotorParam(joint_motors[dof], dParamVel, target);
     dJointSetAMotorParam(joint_motors[dof], dParamFMax, joint.effort);
+  }
+}
+
+// QuickStep starts every step's constraint forces from zero, and 40
+// iterations do not carry them through the arm and finger chains: the hinges
+// twisted off their axes. A hinge's five bilateral rows (anchor and axis
+// direction) take any force, so the force they carried in the last step can
+// be applied beforehand as an equal and opposite pair on the two bodies; the
+// solver then finds only the change, and the total is the same solution.
+// ODE's feedback reports the solver's share only, so the pair accumulates.
+void Simulation::World::warm_start_hinges() {
+  if (options.hinge_warm_start <= 0.0) return;
+  for (int dof = 0; dof < robot.dof_count(); ++dof) {
+    const dJointID hinge = hinges[dof];
+    const dBodyID child = dJointGetBody(hinge, 0);
+    const dBodyID parent = dJointGetBody(hinge, 1);
+    dVector3 anchor_child, anchor_parent, axis_ode;
+    dJointGetHingeAnchor(hinge, anchor_child);
+    dJointGetHingeAnchor2(hinge, anchor_parent);
+    dJointGetHingeAxis(hinge, axis_ode);
+    const Eigen::Vector3d p_child = to_vector(anchor_child), p_parent = to_vector(anchor_parent);
+    const Eigen::Vector3d axis = to_vector(axis_ode);
+    // The last step's force on the child: f at the anchor plus a torque t
+    // about the child's centre of mass. Without the moment of f, t is the
+    // angular rows' torque (perpendicular to the axis) plus the stop's (along
+    // it, one-sided: not carried over).
+    const dJointFeedback& feedback = hinge_feedback[dof];
+    const Eigen::Vector3d f = to_vector(feedback.f1);
+    const Eigen::Vector3d r = p_child - to_vector(dBodyGetPosition(child));
+    const Eigen::Vector3d t = to_vector(feedback.t1) - r.cross(f);
+    Eigen::Vector3d& F = preload_force_W[dof];
+    Eigen::Vector3d& T = preload_torque_W[dof];
+    F = options.hinge_warm_start * (F + f);
+    T = options.hinge_warm_start * (T + t);
+    T -= T.dot(axis) * axis;
+    dBodyAddForceAtPos(child, F.x(), F.y(), F.z(), p_child.x(), p_child.y(), p_child.z());
+    dBodyAddTorque(child, T.x(), T.y(), T.z());
+    if (parent != nullptr) {
+      dBodyAddForceAtPos(parent, -F.x(), -F.y(), -F.z(), p_parent.x(), p_parent.y(), p_parent.z());
+      dBodyAddTorque(parent, -T.x(), -T.y(), -T.z());
+    }
+  }
+}
+
+// One dWorldQuickStep, solved again when a joint stop was hit or did not
+// hold (SimulationOptions::stop_resolves). ODE's constraint reordering draws
+// from ODE's global dRand; each simulation keeps its own state so that runs
+// are reproducible, and a re-solve starts from the same state.
+void Simulation::World::solve_step() {
+  const double h = scene.physics.time_step;
+  const unsigned long seed = random_state;
+  if (options.stop_resolves == 0) {
+    dRandSetSeed(seed);
+    dWorldQuickStep(world, h);
+    random_state = dRandGetSeed();
+    return;
+  }
+  // The state a re-solve starts from: every body's pose, velocity and
+  // accumulated force (the hinge warm start); the contact joints stay.
+  struct BodyState {
+    dBodyID body;
+    std::array<dReal, 19> x;
+  };
+  std::vector<BodyState> saved;
+  saved.reserve(bodies.size() + 1);
+  for (dBodyID body : bodies) saved.push_back(BodyState{body, {}});
+  if (object_body != nullptr) saved.push_back(BodyState{object_body, {}});
+  for (BodyState& s : saved) {
+    const dReal* parts[6] = {dBodyGetPosition(s.body), dBodyGetQuaternion(s.body), dBodyGetLinearVel(s.body),
+                             dBodyGetAngularVel(s.body), dBodyGetForce(s.body), dBodyGetTorque(s.body)};
+    const int sizes[6] = {3, 4, 3, 3, 3, 3};
+    for (int part = 0, k = 0; part < 6; ++part) {
+      for (int i = 0; i < sizes[part]; ++i) s.x[k++] = parts[part][i];
+    }
+  }
+  const int dofs = robot.dof_count();
+  std::vector<double> q0(dofs);
+  for (int dof = 0; dof < dofs; ++dof) q0[dof] = joint_angle(dof);
+  const double t = options.stop_resolve_threshold;
+  std::vector<bool> driven(dofs, false);
+  bool resolved = false;
+  for (int solve = 0;; ++solve) {
+    dRandSetSeed(seed);
+    dWorldQuickStep(world, h);
+    random_state = dRandGetSeed();
+    if (solve == options.stop_resolves) break;
+    bool again = false;
+    bool not_held = false;  // a stop engaged at the start, or a driven joint, did not hold
+    for (int dof = 0; dof < dofs; ++dof) {
+      const RobotJoint& joint = robot.dof_joint(dof);
+      const double q = joint_angle(dof);
+      const bool below = q < joint.lower - t, above = q > joint.upper + t;
+      if (!below && !above) continue;
+      // Past the stop at the start (ODE's stop was engaged) and pushed deeper:
+      // the solve did not hold it.
+      if (q0[dof] <= joint.lower || q0[dof] >= joint.upper) {
+        if (std::abs(q - q0[dof]) > t && (below ? q < q0[dof] : q > q0[dof])) again = not_held = true;
+        continue;
+      }
+      again = true;
+      if (driven[dof]) {
+        not_held = true;
+        continue;
+      }
+      // Inside at the start: the joint hit the stop during the step. Solve
+      // again with its hinge's motor (unused otherwise; no stop is engaged
+      // inside the range) driving it to arrive at the stop, half the
+      // threshold past it so that ODE's stop is engaged in the next step (a
+      // joint left exactly at its stop hit it again in every step).
+      driven[dof] = true;
+      const double arrival = below ? joint.lower - 0.5 * t : joint.upper + 0.5 * t;
+      dJointSetHingeParam(hinges[dof], dParamVel, (arrival - q0[dof]) / h);
+      dJointSetHingeParam(hinges[dof], dParamFMax, options.stop_impact_max_torque);
+    }
+    if (!again) break;
+    // A joint newly driven to its stop needs no more iterations than the
+    // step; a stop or a drive that did not hold gets stop_resolve_iterations.
+    if (not_held) dWorldSetQuickStepNumIterations(world, options.stop_resolve_iterations);
+    resolved = true;
+    for (const BodyState& s : saved) {
+      const dReal* x = s.x.data();
+      dBodySetPosition(s.body, x[0], x[1], x[2]);
+      const dQuaternion quaternion = {x[3], x[4], x[5], x[6]};
+      dBodySetQuaternion(s.body, quaternion);
+      dBodySetLinearVel(s.body, x[7], x[8], x[9]);
+      dBodySetAngularVel(s.body, x[10], x[11], x[12]);
+      dBodySetForce(s.body, x[13], x[14], x[15]);
+      dBodySetTorque(s.body, x[16], x[17], x[18]);
+    }
+  }
+  if (resolved) dWorldSetQuickStepNumIterations(world, options.solver_iterations);
+  for (int dof = 0; dof < dofs; ++dof) {
+    if (driven[dof]) dJointSetHingeParam(hinges[dof], dParamFMax, 0.0);
   }
 }
 
@@ -736,6 +942,7 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
   const GeomInfo& robot_info = info_a.kind == GeomKind::robot ? info_a : info_b;
   for (int i = 0; i < n; ++i) {
     dContact& contact = contact_buffer[i];
+    if (robot_object) use_surface_normal(contact, info_a.kind == GeomKind::object);
     contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
     contact.surface.mu = scene.physics.friction;
     contact.surface.soft_erp = options.contact_erp;
@@ -745,6 +952,12 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
     const Eigen::Vector3d p_W = to_vector(contact.geom.pos);
     if (robot_object) {
       object_contacts.push_back(RobotObjectContact{robot_info.link, robot_info.sensor, p_W, physics_steps});
+      dJointSetFeedback(joint, &contact_feedback.emplace_back());
+      // ODE reports forces per internal body slot: a joint with one body
+      // (the static object) always has it in the first slot.
+      const dBodyID object_body_here = info_a.kind == GeomKind::object ? body_a : body_b;
+      const bool robot_is_first = object_body_here == nullptr || info_a.kind == GeomKind::robot;
+      pending_forces.push_back(PendingForce{object_contacts.size() - 1, robot_is_first});
       if (robot_info.sensor) {
         contacts.push_back(TactileContact{*robot_info.sensor, p_W, sensor_normal(*robot_info.sensor), physics_steps});
         touching[static_cast<int>(*robot_info.sensor)] = true;
@@ -755,8 +968,37 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
   }
 }
 
+// ODE's capsule-trimesh collider returns contact normals that can be tens of
+// degrees off the touched surface (measured on the 5120-triangle sphere: 30-70
+// degrees at the fingertips while grasping), so a pressing fingertip pushed
+// the object sideways and a pinched sphere squirted out of the hand. A
+// fingertip (convex) on the object's surface touches a triangle: that
+// triangle's normal is the contact normal. ODE's convention: the normal points
+// out of the second geom into the first.
+void Simulation::World::use_surface_normal(dContact& contact, bool object_is_first) const {
+  const int triangle = object_is_first ? contact.geom.side1 : contact.geom.side2;
+  if (triangle < 0 || triangle >= static_cast<int>(object_triangle_normals_O.size())) return;
+  const Eigen::Vector3d& n_O = object_triangle_normals_O[triangle];
+  if (n_O.squaredNorm() == 0.0) return;
+  const dReal* R = dGeomGetRotation(object_geom);
+  const Eigen::Vector3d n_W(R[0] * n_O.x() + R[1] * n_O.y() + R[2] * n_O.z(),
+                            R[4] * n_O.x() + R[5] * n_O.y() + R[6] * n_O.z(),
+                            R[8] * n_O.x() + R[9] * n_O.y() + R[10] * n_O.z());
+  // Out of the object into the robot.
+  Eigen::Vector3d out_of_object_W = n_W;
+  // An open or inconsistently wound mesh has no outside: take the side ODE chose.
+  if (!object_normals_outward) {
+    const Eigen::Vector3d ode_out_of_object_W = (object_is_first ? -1.0 : 1.0) * to_vector(contact.geom.normal);
+    if (n_W.dot(ode_out_of_object_W) < 0.0) out_of_object_W = -n_W;
+  }
+  const Eigen::Vector3d normal_W = object_is_first ? Eigen::Vector3d(-out_of_object_W) : out_of_object_W;
+  for (int k = 0; k < 3; ++k) contact.geom.normal[k] = normal_W[k];
+}
+
 void Simulation::World::collide() {
   dJointGroupEmpty(contact_group);
+  contact_feedback.clear();
+  pending_forces.clear();
   touching.fill(false);
   dSpaceCollide(robot_space, this, &World::near_callback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), object_geom, this, &World::near_callback);
@@ -769,12 +1011,16 @@ void Simulation::World::collide() {
 void Simulation::World::physics_step(const ControlCommand& command) {
   apply_command(command);
   limit_joint_speeds();
+  warm_start_hinges();
   collide();
-  // ODE's QuickStep reorders constraints with its global dRand; each
-  // simulation keeps its own state so that runs are reproducible.
-  dRandSetSeed(random_state);
-  dWorldQuickStep(world, scene.physics.time_step);
-  random_state = dRandGetSeed();
+  solve_step();
+  for (std::size_t i = 0; i < pending_forces.size(); ++i) {
+    const dJointFeedback& feedback = contact_feedback[i];
+    // The force on the robot's body, reversed; with a static object the
+    // object has no body, so its side of the feedback is not set.
+    const dReal* on_robot = pending_forces[i].robot_is_first ? feedback.f1 : feedback.f2;
+    object_contacts[pending_forces[i].contact].force_on_object_W = -to_vector(on_robot);
+  }
   ++physics_steps;
   check_state();
 }

@@ -90,6 +90,13 @@ struct SimulationOptions {
   // (4e-6 kg m^2 about its centre of mass) against the kilogram arm lets the
   // hinges twist and the stops be overrun by 0.1 rad (docs/robot.md).
   double finger_inertia = 3e-5;
+  // Inertia (kg m^2) added about every axis of each arm body (not the hand).
+  // It matters for the two 0.2 kg wrist links only (8.8e-5 kg m^2 in the
+  // URDF, 3.9e-4 with it: 0.2 kg at a 4 cm radius, a wrist housing with its
+  // drives): between the 0.8 kg forearm and the hand they let the wrist
+  // hinges twist off their axes by up to 0.13 rad; with it 0.03 rad
+  // (docs/robot.md, "Joint stops"). The heavier links gain < 3 %.
+  double arm_inertia = 3e-4;
   // A joint never turns faster than this factor times its URDF <limit
   // velocity>: its motor brakes it (with the URDF effort) beyond that.
   double joint_speed_limit_factor = 2.0;
@@ -108,6 +115,25 @@ struct SimulationOptions {
   // --- solver ---
   int solver_iterations = 40;          // dWorldQuickStep iterations
   double solver_over_relaxation = 1.3; // SOR factor of dWorldQuickStep
+  // Warm start of the hinges' five bilateral rows: this fraction of their
+  // last constraint force is applied as a force pair before the step, so the
+  // solver only finds the change (QuickStep itself starts from zero). The
+  // stops, motors and contacts are one-sided or bounded and start from zero.
+  double hinge_warm_start = 1.0;
+  // Joint stops hit during a step: ODE engages a stop only once a joint has
+  // passed it, one step too late (a finger at 16 rad/s overran by 0.064 rad).
+  // When a joint ends a step more than stop_resolve_threshold beyond a stop
+  // it was inside of at the start, the step is solved again from the same
+  // state with the joint driven to arrive at the stop (half the threshold
+  // past it, so that ODE's stop takes over; its hinge's motor, torque bound
+  // stop_impact_max_torque). When a joint already past its stop is pushed
+  // more than stop_resolve_threshold deeper, or a driven joint still ends
+  // beyond, the step is solved again with stop_resolve_iterations. At most
+  // stop_resolves re-solves per step (0: ODE's stops alone).
+  int stop_resolves = 3;
+  double stop_resolve_threshold = 0.002;  // rad
+  int stop_resolve_iterations = 160;      // dWorldQuickStep iterations of a re-solve
+  double stop_impact_max_torque = 100.0;  // Nm
 
   // --- stability watchdog (checked after every physics step) ---
   double max_linear_speed = 5.0;       // m/s: any body faster means the run diverged
@@ -133,6 +159,9 @@ struct SimulationOptions {
 struct ControlCommand {
   // Desired linear velocity (world, m/s) of each RCP (index with tg::Rcp).
   std::array<std::optional<Eigen::Vector3d>, kRcpCount> rcp_velocity_W;
+  // Force bound (N) of an RCP's virtual actuator for this command; unset:
+  // SimulationOptions::fingertip_max_force / tcp_max_force.
+  std::array<std::optional<double>, kRcpCount> rcp_max_force;
   // Palm (TCP frame) orientation target, or a desired angular velocity (world,
   // rad/s); not both.
   std::optional<Eigen::Quaterniond> palm_orientation_W;
@@ -168,6 +197,11 @@ struct RobotObjectContact {
   std::optional<Sensor> sensor;     // set when the geometry was a sensor
   Eigen::Vector3d p_W;
   long physics_step = 0;
+  // Force the link exerted on the object through this contact in that
+  // physics step (world, N): what a force sensor in the link would feel,
+  // reversed. Not part of the tactile reading (the paper's sensors report
+  // no force); for judging and debugging grasps.
+  Eigen::Vector3d force_on_object_W = Eigen::Vector3d::Zero();
 };
 
 // Pose of the palm: the TCP frame.

@@ -6,6 +6,7 @@
 #include "core/mesh_io.h"
 #include "core/random.h"
 #include "execute/grasp_execution.h"
+#include "execute/hand_model.h"
 #include "faces/faces.h"
 #include "grasp/grasp.h"
 #include "surface/sampling.h"
@@ -13,20 +14,23 @@
 namespace tg {
 namespace {
 
-// The box scene (5 x 7 x 15 cm, standing at (0.4, 0, 0.2)) and a cloud
-// sampled from its surface, turned into faces and affordances by the
-// planning stages: a scripted grasp that needs no exploration.
-struct BoxCase {
-  Scene scene = read_scene(data_directory() + "/scenes/box.json");
-  RobotModel robot = RobotModel::load(scene.robot.urdf, read_hand_profile(scene.robot.hand_profile));
+// A scene and a cloud sampled from its object's surface (as `sample-surface
+// MESH -n COUNT --seed SEED --scene SCENE` makes it), turned into faces and
+// affordances by the planning stages: a scripted grasp that needs no
+// exploration.
+struct SampledCase {
+  Scene scene;
+  RobotModel robot;
   OrientedCloud cloud;
   GraspSet grasps;
 
-  BoxCase() {
+  SampledCase(const std::string& scene_name, std::size_t count, std::uint64_t seed)
+      : scene(read_scene(data_directory() + "/scenes/" + scene_name + ".json")),
+        robot(RobotModel::load(scene.robot.urdf, read_hand_profile(scene.robot.hand_profile))) {
     const TriangleMesh mesh = read_mesh(scene.object.mesh);
-    Random random(17);
+    Random random(seed);
     SurfaceSamplingOptions sampling;
-    sampling.count = 1500;
+    sampling.count = count;
     cloud = sample_surface(mesh, sampling, random).cloud;
     const Eigen::Matrix3d R = scene.object.orientation.toRotationMatrix();
     for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -36,6 +40,11 @@ struct BoxCase {
     const HandProfile& hand = robot.hand();
     grasps = plan_grasps(extract_faces(cloud, FaceExtractionOptions{}), hand.filters, hand.geometry);
   }
+};
+
+// The box scene (5 x 7 x 15 cm, standing at (0.4, 0, 0.2)).
+struct BoxCase : SampledCase {
+  BoxCase() : SampledCase("box", 1500, 17) {}
 };
 
 TEST(ExecuteGrasp, ScriptedGraspOnABoxLiftsIt) {
@@ -60,6 +69,26 @@ TEST(ExecuteGrasp, ScriptedGraspOnABoxLiftsIt) {
   EXPECT_GE(rise, 0.8 * options.lift_height);
   EXPECT_EQ(a.plan.status, PlanStatus::solved);
   EXPECT_GE(a.plan.path.size(), 2u);
+}
+
+// The sphere (r 4 cm) held by a three-finger pinch: it needs the hand's own
+// pinch direction on the grasp and the balanced squeeze (docs/execution.md
+// §6). Of 8 sampled clouds (seeds 1-8, 3000 points) 5 lift with --fallback;
+// this is seed 4, whose best-ranked affordance the arm cannot reach.
+TEST(ExecuteGrasp, ScriptedGraspOnTheSphereLiftsIt) {
+  seed_planner(1);
+  const SampledCase sphere("sphere", 3000, 4);
+  ASSERT_GT(sphere.grasps.valid_count(), 1u);
+  ExecutionOptions options;
+  options.fallback = true;
+  const ExecutionResult result = execute_grasp(sphere.scene, sphere.robot, sphere.cloud, sphere.grasps, options);
+  EXPECT_TRUE(result.success) << result.reason << ": " << result.detail;
+  const Attempt& a = result.attempts[result.chosen];
+  EXPECT_GE(a.object_rise, 0.8 * options.lift_height);
+  EXPECT_NE(std::find(a.fingers_in_contact.begin(), a.fingers_in_contact.end(), Sensor::thumb),
+            a.fingers_in_contact.end());
+  EXPECT_TRUE(a.pinch_direction_H.isApprox(hand_pinch(sphere.robot, sphere.robot.initial_configuration(), a.pinch_closure).direction_H) ||
+              a.pinch_direction_H.isApprox(Eigen::Vector3d::UnitX()));
 }
 
 TEST(ExecuteGrasp, TheSameGraspWithoutFrictionSlips) {

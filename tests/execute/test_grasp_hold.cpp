@@ -47,7 +47,9 @@ struct ScriptedPinch {
     if (best == grasps.affordances.end()) return;
     grasp = *best->grasp;
     const Eigen::VectorXd q0 = robot.with_fingers(robot.initial_configuration(), 0.0);
-    X_WH_goal = grasp_tcp_pose(grasp, robot.palm_normal_in_tcp(), pinch_offset_in_tcp(robot, q0, 0.5));
+    // execute-grasp's goal (align_pinch): the hand's pinch where it spans the grasp's width.
+    const HandPinch hand = hand_pinch(robot, q0, closure_for_width(robot, q0, grasp_width(grasp)));
+    X_WH_goal = grasp_tcp_pose(grasp, robot.palm_normal_in_tcp(), hand.offset_H, hand.direction_H);
     // execute-grasp's grasp_depth and palm_shift (defaults) after the approach.
     const ExecutionOptions defaults;
     X_WH_goal.translation() += -defaults.grasp_depth * grasp.approach.normalized() +
@@ -108,6 +110,8 @@ ControlCommand squeeze_command(const ScriptedPinch& pinch, const Simulation& sim
     }
     const Eigen::Vector3d aim = aim_at_goal + (tcp_target - pinch.X_WH_goal.translation());
     c.rcp_velocity_W[f] = execution.squeeze_speed * (aim - sim.rcp_position_W(fingertip_rcp(finger))).normalized();
+    if (execution.balance_squeeze && finger != Sensor::thumb)
+      c.rcp_max_force[f] = execution.squeeze_force / static_cast<double>(pinch.used.size() - 1);
   }
   return c;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/random.h"
 #include "explore/estimate.h"
 
 namespace tg {
@@ -81,6 +82,33 @@ TEST(ExplorationField, GridSourcesAreReachedWithinAFractionOfTheirSpacing) {
   EXPECT_EQ(fixed.on_rcp(corner + Eigen::Vector3d(0.02, 0, 0), false), 0u);
 }
 
+TEST(ExplorationField, TrapDeletesTheNearestAttractiveSourcesOnly) {
+  SourcePlacementOptions placement;
+  placement.estimate_grid = 3;
+  ExplorationField field = make_field(placement);
+  ObjectEstimate estimate;
+  estimate.center_W = Eigen::Vector3d(0.4, 0.0, 0.2);
+  estimate.size = 0.2;  // grid spacing 0.1
+  field.seed_estimate(estimate);
+  // A repulsive source (at a cell centre, out of the grid sources' reach): never deleted by a trap.
+  field.on_contact(Eigen::Vector3d(0.35, 0.05, 0.15), 1);
+  const PotentialField& f = field.field();
+  // Above the top face's centre: its source (3 cm) is nearest, then the four
+  // edge midpoints of the top face (about 10.4 cm).
+  const Eigen::Vector3d p_W(0.4, 0.0, 0.33);
+  EXPECT_EQ(field.remove_nearest_attractive(p_W, 0), 0u);
+  EXPECT_EQ(field.remove_nearest_attractive(p_W, 1), 1u);
+  EXPECT_EQ(f.live_count(SourceKind::attractive), 26u);
+  for (const int id : f.attractive_ids()) EXPECT_GT((f.source(id).p_W - p_W).norm(), 0.1);
+  EXPECT_EQ(field.remove_nearest_attractive(p_W, 4), 4u);
+  for (const int id : f.attractive_ids()) EXPECT_GT((f.source(id).p_W - p_W).norm(), 0.11);
+  EXPECT_EQ(f.deleted_count(SourceOrigin::estimate), 5u);
+  EXPECT_EQ(field.remove_nearest_attractive(p_W, 100), 22u);
+  EXPECT_EQ(f.live_count(SourceKind::attractive), 0u);
+  EXPECT_EQ(f.live_count(SourceKind::repulsive), 1u);
+  EXPECT_EQ(field.remove_nearest_attractive(p_W, 1), 0u);
+}
+
 TEST(ExplorationField, ContactAddsRepulsiveSourceAndIsolatedChargesAroundIt) {
   SourcePlacementOptions placement;
   placement.isolated_charge_offset = 0.01;
@@ -95,10 +123,34 @@ TEST(ExplorationField, ContactAddsRepulsiveSourceAndIsolatedChargesAroundIt) {
     const Eigen::Vector3d d = f.source(id).p_W - c;
     for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(std::abs(d[axis]), 0.01, 1e-12);
   }
-  // A contact with a neighbour is not isolated.
+  // A contact with a neighbour is not isolated and gets no charges; the
+  // isolated contact it neighbours is no longer isolated: its charges go.
   field.on_contact(c + Eigen::Vector3d(0.003, 0, 0), 1);
-  EXPECT_EQ(f.live_count(SourceOrigin::isolated), 8u);
+  EXPECT_EQ(f.live_count(SourceOrigin::isolated), 0u);
+  EXPECT_EQ(f.deleted_count(SourceOrigin::isolated), 8u);
   EXPECT_EQ(f.live_count(SourceKind::repulsive), 2u);
+
+  // Without isolated_charges_until_neighbour they stay (the neighbour is
+  // beyond reach_radius of every charge: 1.5 cm and more).
+  placement.isolated_charges_until_neighbour = false;
+  ExplorationField kept = make_field(placement);
+  kept.on_contact(c, 0);
+  kept.on_contact(c + Eigen::Vector3d(0.003, 0, 0), 1);
+  EXPECT_EQ(kept.field().live_count(SourceOrigin::isolated), 8u);
+}
+
+TEST(ExplorationField, OnlyTheNeighbouredContactsChargesGo) {
+  SourcePlacementOptions placement;
+  ExplorationField field = make_field(placement);
+  const Eigen::Vector3d a(0.4, 0.0, 0.25);
+  const Eigen::Vector3d b(0.4, 0.05, 0.25);
+  field.on_contact(a, 0);
+  field.on_contact(b, 0);
+  ASSERT_EQ(field.field().live_count(SourceOrigin::isolated), 16u);
+  field.on_contact(b + Eigen::Vector3d(0, 0, 0.004), 1);
+  const PotentialField& f = field.field();
+  ASSERT_EQ(f.live_count(SourceOrigin::isolated), 8u);
+  for (const int id : f.attractive_ids()) EXPECT_LT((f.source(id).p_W - a).norm(), 0.02);
 }
 
 TEST(ExplorationField, IsolatedChargesCanBeSwitchedOff) {
@@ -163,11 +215,69 @@ TEST(ExplorationField, GapSourcesGoToTheCentresOfTheLargestTriangles) {
   for (const int id : f.attractive_ids()) EXPECT_GT(f.source(id).p_W.z(), 0.5 * r);
   EXPECT_GT(update.largest_area, 1e-4);
 
+  // Each lies gap_offset outside its triangle (its normal agrees with the
+  // contacts' normals): farther from the sphere's centre than the chord.
+  for (const int id : f.attractive_ids()) EXPECT_GT(f.source(id).p_W.norm(), r + 0.5 * placement.gap_offset);
+
   // Switched off: nothing.
   placement.gap_sources = false;
   ExplorationField off = make_field(placement);
   EXPECT_EQ(off.update_gaps(cloud, 100).sources_added, 0u);
   EXPECT_EQ(off.field().live_count(SourceKind::attractive), 0u);
+}
+
+TEST(ExplorationField, EachTriangulationReplacesThePreviousGapSources) {
+  SourcePlacementOptions placement;
+  placement.gap_min_area = 0.0;
+  const OrientedCloud cloud = sphere_with_sparse_cap(0.04);
+  ExplorationField field = make_field(placement);
+  field.update_gaps(cloud, 100);
+  field.update_gaps(cloud, 200);
+  EXPECT_EQ(field.field().live_count(SourceOrigin::gap), 10u);
+  EXPECT_EQ(field.field().deleted_count(SourceOrigin::gap), 10u);
+
+  // Accumulating instead: the same ten triangles get a second source each.
+  placement.gap_replace = false;
+  ExplorationField piling = make_field(placement);
+  piling.update_gaps(cloud, 100);
+  piling.update_gaps(cloud, 200);
+  EXPECT_EQ(piling.field().live_count(SourceOrigin::gap), 20u);
+}
+
+// Contacts on the top and bottom faces of a thin slab (z = +-h, normals
+// +-z), sparse: the triangulation also bridges the slab.
+OrientedCloud slab_faces(double h) {
+  OrientedCloud cloud;
+  Random random(5);
+  for (int i = 0; i < 60; ++i) {
+    const double side = (i % 2 == 0) ? 1.0 : -1.0;
+    cloud.positions.push_back(Eigen::Vector3d(random.uniform(-0.05, 0.05), random.uniform(-0.05, 0.05), side * h));
+    cloud.normals.push_back(Eigen::Vector3d(0, 0, side));
+  }
+  return cloud;
+}
+
+TEST(ExplorationField, TrianglesBridgingTheObjectGetNoGapSource) {
+  const double h = 0.01;
+  const OrientedCloud cloud = slab_faces(h);
+  SourcePlacementOptions placement;
+  placement.gap_min_area = 0.0;
+  placement.gap_offset = 0.0;
+  // Without the normal test some of the largest triangles bridge the slab:
+  // their centres lie inside it.
+  placement.gap_max_normal_angle = 3.141592653589793;
+  ExplorationField any = make_field(placement);
+  ASSERT_EQ(any.update_gaps(cloud, 100).sources_added, 10u);
+  int inside = 0;
+  for (const int id : any.field().attractive_ids()) inside += std::abs(any.field().source(id).p_W.z()) < 0.9 * h;
+  ASSERT_GT(inside, 0);
+  // With it, every gap source lies on a face, in a gap between its contacts.
+  placement.gap_max_normal_angle = 1.0;
+  ExplorationField faces = make_field(placement);
+  EXPECT_EQ(faces.update_gaps(cloud, 100).sources_added, 10u);
+  for (const int id : faces.field().attractive_ids()) {
+    EXPECT_NEAR(std::abs(faces.field().source(id).p_W.z()), h, 1e-9);
+  }
 }
 
 TEST(ExplorationField, TooFewContactsAreNotTriangulated) {

@@ -140,6 +140,12 @@ TEST(Explorer, OptionsAreChecked) {
   o = ExplorerOptions{};
   o.placement.estimate_reach_fraction = -0.1;
   EXPECT_THROW(o.check(), InputError);
+  o = ExplorerOptions{};
+  o.trap_deletions_tcp = -1;
+  EXPECT_THROW(o.check(), InputError);
+  o = ExplorerOptions{};
+  o.trap_deletions_fingertip = -1;
+  EXPECT_THROW(o.check(), InputError);
   EXPECT_EQ(normal_source_from_name("pad"), NormalSource::pad);
   EXPECT_FALSE(normal_source_from_name("pads").has_value());
 }

@@ -194,5 +194,26 @@ TEST(Velocity, TangentialMotionDropsOnlyTheComponentIntoTheSurface) {
   EXPECT_TRUE(tangential_velocity(Eigen::Vector3d(0.01, 0.0, 0.03), n).isApprox(Eigen::Vector3d(0.01, 0.0, 0.03)));
 }
 
+TEST(Velocity, ASlidingRcpMovesAlongTheSurfaceAtFullSpeed) {
+  // Pulled almost straight into a floor (the hand on its thumb, pulled down):
+  // bound first, the tangential rest is 1 % of the bound; sliding, all of it.
+  const Eigen::Vector3d force(40.0, 0.0, -4000.0);
+  const std::vector<Eigen::Vector3d> floor{Eigen::Vector3d(0.0, 0.0, 1.0)};
+  const Eigen::Vector3d creep = constrained_velocity(force, floor, 0.04, 10.0, false);
+  const Eigen::Vector3d slide = constrained_velocity(force, floor, 0.04, 10.0, true);
+  EXPECT_NEAR(creep.norm(), 0.04 * 40.0 / force.norm(), 1e-12);
+  EXPECT_NEAR(slide.norm(), 0.04, 1e-12);
+  EXPECT_TRUE(slide.normalized().isApprox(Eigen::Vector3d::UnitX()));
+  // A weak tangential part slows it down as near any equilibrium.
+  EXPECT_NEAR(constrained_velocity(Eigen::Vector3d(5.0, 0.0, -4000.0), floor, 0.04, 10.0, true).norm(), 0.02, 1e-12);
+  // Two constraints: the motion is along their common edge only.
+  const std::vector<Eigen::Vector3d> corner{Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(1.0, 0.0, 0.0)};
+  const Eigen::Vector3d edge = constrained_velocity(Eigen::Vector3d(-100.0, 30.0, -100.0), corner, 0.04, 10.0, true);
+  EXPECT_TRUE(edge.isApprox(Eigen::Vector3d(0.0, 0.04, 0.0)));
+  // Without contacts both are the bounded velocity.
+  EXPECT_TRUE(constrained_velocity(force, {}, 0.04, 10.0, true).isApprox(bounded_velocity(force, 0.04, 10.0)));
+  EXPECT_TRUE(constrained_velocity(force, {}, 0.04, 10.0, false).isApprox(bounded_velocity(force, 0.04, 10.0)));
+}
+
 }  // namespace
 }  // namespace tg

@@ -67,6 +67,10 @@ TEST(ReconfigurationObserver, StallGivesSmallThenRepeatedStallsGiveLarge) {
   EXPECT_EQ(modes.back(), ControlMode::large_reconfiguration);
   ASSERT_EQ(observer.events().size(), 3u);
   EXPECT_EQ(observer.events()[2].kind, ReconfigurationKind::large);
+  // The stalls after the first were at the same place: repeated.
+  EXPECT_FALSE(observer.events()[0].repeated);
+  EXPECT_TRUE(observer.events()[1].repeated);
+  EXPECT_TRUE(observer.events()[2].repeated);
   modes = run(observer, step, o.large_steps, 0.0, 0.0, here);
   EXPECT_EQ(modes[static_cast<std::size_t>(o.large_steps - 2)], ControlMode::large_reconfiguration);
   EXPECT_EQ(modes.back(), ControlMode::explore);
@@ -86,6 +90,7 @@ TEST(ReconfigurationObserver, AStallElsewhereMeansTheSmallOneWorked) {
   }
   EXPECT_EQ(observer.count(ReconfigurationKind::small), 6u);
   EXPECT_EQ(observer.count(ReconfigurationKind::large), 0u);
+  for (const ReconfigurationEvent& e : observer.events()) EXPECT_FALSE(e.repeated);
 }
 
 TEST(ReconfigurationObserver, OptionsAreChecked) {

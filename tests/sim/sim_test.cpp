@@ -54,6 +54,45 @@ double max_limit_violation(const Eigen::VectorXd& q) {
   return std::max({0.0, below.maxCoeff(), above.maxCoeff()});
 }
 
+// How far no joint may pass its stop (rad), over every physics step; stated
+// in docs/robot.md (worst over push seeds 1-8 and random seeds 11, 1, 2, 3:
+// 0.012 rad).
+constexpr double kStopTolerance = 0.02;
+
+// The scene with one physics step per control step, so that a test sees
+// every physics step: the trajectory is the same as with 10 (a command
+// applies to each of its physics steps alike), stepped 10 times per command.
+Scene per_physics_step(Scene scene) {
+  scene.physics.steps_per_control_step = 1;
+  return scene;
+}
+constexpr int kPhysicsStepsPerCommand = 10;
+
+// Steps one control period under `command` and returns the worst stop
+// violation over its physics steps.
+double step_and_measure_stops(Simulation& sim, const ControlCommand& command) {
+  double worst = 0.0;
+  for (int k = 0; k < kPhysicsStepsPerCommand; ++k) {
+    sim.step_control(command);
+    worst = std::max(worst, max_limit_violation(sim.joint_angles()));
+  }
+  return worst;
+}
+
+// Largest angle (rad) between a hinge's axis in the parent and in the child
+// link, over all joints: how far the solver lets the hinges twist.
+double max_axis_misalignment(const Simulation& sim) {
+  const std::vector<Eigen::Isometry3d> X_WL = sim.link_poses_W();
+  double worst = 0.0;
+  for (int dof = 0; dof < robot().dof_count(); ++dof) {
+    const RobotJoint& joint = robot().dof_joint(dof);
+    const Eigen::Vector3d in_parent = (X_WL[joint.parent_link] * joint.X_PJ).linear() * joint.axis_J;
+    const Eigen::Vector3d in_child = X_WL[joint.child_link].linear() * joint.axis_J;
+    worst = std::max(worst, std::acos(std::clamp(in_parent.dot(in_child), -1.0, 1.0)));
+  }
+  return worst;
+}
+
 // Random bounded commands as a controller might give them: RCP velocities
 // up to 0.15 m/s, palm angular velocities up to 1 rad/s, fingers opened or
 // closed past their limits, now and then a drive back to the initial configuration.
@@ -121,17 +160,27 @@ TEST(SimulationTest, FingertipTracksFiveCentimetresPerSecondInFreeSpace) {
   for (const Sensor finger : {Sensor::index, Sensor::middle, Sensor::ring, Sensor::pinkie, Sensor::thumb}) {
     Simulation sim(free_space(), robot(), SimulationOptions{});
     // A direction the finger can move on its own (an arm-free motion): the
-    // fingertip's path when its last joint flexes.
+    // fingertip's path when its last joint flexes, taken anew every control
+    // step (a fixed straight line would need the arm to give way, which its
+    // 2 Nm joint friction does not against a 2 N fingertip actuator).
     const RobotJoint& last = robot().dof_joint(robot().finger(finger).dofs.back());
-    const Eigen::Isometry3d X_WC = sim.link_poses_W()[last.child_link];
-    const Eigen::Vector3d direction =
-        (X_WC.linear() * last.axis_J).cross(sim.rcp_position_W(fingertip_rcp(finger)) - X_WC.translation()).normalized();
-    ControlCommand command;
-    command.rcp_velocity_W[static_cast<int>(finger)] = 0.05 * direction;
-    const Eigen::Vector3d v = measured_velocity(sim, fingertip_rcp(finger), command);
-    RecordProperty(std::string(sensor_name(finger)) + "_speed_along_command", std::to_string(v.dot(direction)));
-    EXPECT_NEAR(v.dot(direction), 0.05, 0.005) << sensor_name(finger) << " " << v.transpose();
-    EXPECT_LT((v - v.dot(direction) * direction).norm(), 0.005) << sensor_name(finger) << " " << v.transpose();
+    double along = 0.0;
+    int measured = 0;
+    for (int i = 0; i < 15; ++i) {
+      const Eigen::Isometry3d X_WC = sim.link_poses_W()[last.child_link];
+      const Eigen::Vector3d start = sim.rcp_position_W(fingertip_rcp(finger));
+      const Eigen::Vector3d direction = (X_WC.linear() * last.axis_J).cross(start - X_WC.translation()).normalized();
+      ControlCommand command;
+      command.rcp_velocity_W[static_cast<int>(finger)] = 0.05 * direction;
+      sim.step_control(command);
+      if (i < 5) continue;  // 0.2 s of settling
+      const Eigen::Vector3d v = (sim.rcp_position_W(fingertip_rcp(finger)) - start) / sim.control_period();
+      EXPECT_NEAR(v.dot(direction), 0.05, 0.005) << sensor_name(finger) << " control step " << i << ": " << v.transpose();
+      EXPECT_LT((v - v.dot(direction) * direction).norm(), 0.005) << sensor_name(finger) << " control step " << i;
+      along += v.dot(direction);
+      ++measured;
+    }
+    RecordProperty(std::string(sensor_name(finger)) + "_speed_along_command", std::to_string(along / measured));
   }
 }
 
@@ -156,7 +205,13 @@ TEST(SimulationTest, TcpTracksItsVelocityAndThePalmItsOrientation) {
 }
 
 TEST(SimulationTest, DirectJointControlOpensAndClosesFingers) {
-  Simulation sim(free_space(), robot(), SimulationOptions{});
+  // Without hand self-collision: closed, the index and the thumb press on
+  // each other (10-20 contact points) and stop 0.06-0.09 rad short of their
+  // targets, now that their hinges hold (they used to slide past each other
+  // with the hinges twisted by 0.02 rad).
+  SimulationOptions options;
+  options.hand_self_collision = false;
+  Simulation sim(free_space(), robot(), options);
   ControlCommand close;
   for (int f = 0; f < kFingerCount; ++f) close.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), 1.0);
   // It overrides an RCP velocity of the same finger.
@@ -178,11 +233,11 @@ TEST(SimulationTest, DirectJointControlOpensAndClosesFingers) {
 TEST(SimulationTest, NoJointPassesItsStop) {
   // Every command pushes hard into the limits: RCPs at 0.5 m/s, fingers
   // driven far beyond their ranges, the palm turned at speed.
-  constexpr double kStopTolerance = 0.06;  // rad; stated in docs/robot.md (worst over seeds 1-8: 0.053)
   for (const int seed : {7, 1, 2}) {
-    Simulation sim(sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20)), robot(), SimulationOptions{});
+    Simulation sim(per_physics_step(sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20))), robot(), SimulationOptions{});
     Random random(seed);
     double worst = 0.0;
+    double twist = 0.0;
     for (int i = 0; i < 750; ++i) {
       ControlCommand command;
       const Eigen::Vector3d push = random.unit_vector();
@@ -197,11 +252,15 @@ TEST(SimulationTest, NoJointPassesItsStop) {
         Eigen::VectorXd beyond = robot().upper_limits().array() + 1.0;
         command.joint_targets = beyond;
       }
-      sim.step_control(command);
-      worst = std::max(worst, max_limit_violation(sim.joint_angles()));
+      worst = std::max(worst, step_and_measure_stops(sim, command));
+      twist = std::max(twist, max_axis_misalignment(sim));
     }
     RecordProperty("worst_stop_violation_seed_" + std::to_string(seed), std::to_string(worst));
+    RecordProperty("worst_axis_misalignment_seed_" + std::to_string(seed), std::to_string(twist));
     EXPECT_LT(worst, kStopTolerance) << "seed " << seed << ": worst " << worst;
+    // The hinges stay on their axes (docs/robot.md: up to 0.47 rad before the
+    // warm start and the wrist inertia; worst over seeds 1-8 now 0.03).
+    EXPECT_LT(twist, 0.06) << "seed " << seed;
   }
 }
 
@@ -210,13 +269,19 @@ struct PressResult {
   double max_distance = 0.0;      // of a contact from the true surface (m)
   double max_angle = 0.0;         // between the reported pad normal and the surface's inward normal (rad)
   int other_sensors = 0;          // contacts reported by other sensors
+  // Contact forces on the object through the pressing link (sum over the
+  // contacts of the last physics step), and the largest angle of a single
+  // contact's force to the surface's inward normal there (rad).
+  Eigen::Vector3d last_force_on_object = Eigen::Vector3d::Zero();
+  double max_force_angle = 0.0;
+  int forces = 0;
 };
 
 // Presses `sensor` along its pad normal onto a sphere placed 3 mm in front
 // of the pad, for 5 control steps after the first touch. Fingertips get the
 // sphere at half size (r 2 cm): the 4 cm one in front of the ring finger
 // would overlap the middle finger at the start, which the simulation refuses.
-PressResult press_onto_sphere(Sensor sensor) {
+PressResult press_onto_sphere(Sensor sensor, std::optional<double> max_force = std::nullopt) {
   Simulation probe(free_space(), robot(), SimulationOptions{});
   const Eigen::Vector3d pad = probe.sensor_center_W(sensor);
   const Eigen::Vector3d normal = probe.sensor_normal_W(sensor);
@@ -227,6 +292,7 @@ PressResult press_onto_sphere(Sensor sensor) {
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(sensor == Sensor::palm ? Rcp::tcp : fingertip_rcp(sensor))] = 0.05 * normal;
   if (sensor == Sensor::palm) command.palm_orientation_W = sim.palm_pose().orientation_W;
+  if (max_force) command.rcp_max_force[static_cast<int>(sensor == Sensor::palm ? Rcp::tcp : fingertip_rcp(sensor))] = *max_force;
   PressResult result;
   int first = -1;
   for (int i = 0; i < 40 && (first < 0 || i <= first + 5); ++i) {
@@ -246,6 +312,16 @@ PressResult press_onto_sphere(Sensor sensor) {
       EXPECT_GT(contact.physics_step, 0);
       EXPECT_LE(contact.physics_step, sim.physics_step_index());
     }
+    result.last_force_on_object.setZero();
+    for (const RobotObjectContact& contact : sim.robot_object_contacts()) {
+      // Contacts that carry (almost) nothing have no meaningful direction.
+      if (contact.physics_step != sim.physics_step_index() - 1 || contact.force_on_object_W.norm() < 0.05) continue;
+      const Eigen::Vector3d inward = (centre - contact.p_W).normalized();
+      const double cosine = contact.force_on_object_W.normalized().dot(inward);
+      result.max_force_angle = std::max(result.max_force_angle, std::acos(std::clamp(cosine, -1.0, 1.0)));
+      result.last_force_on_object += contact.force_on_object_W;
+      ++result.forces;
+    }
   }
   return result;
 }
@@ -259,6 +335,33 @@ TEST(SimulationTest, FingertipContactsLieOnTheSurfaceWithThePadNormal) {
     EXPECT_LT(result.max_distance, 0.001) << sensor_name(finger);
     EXPECT_LT(result.max_angle, 10.0 * M_PI / 180) << sensor_name(finger);
   }
+}
+
+// The contact force readout: a fingertip pressed onto the sphere pushes it
+// into the surface (each contact carrying at least 0.05 N of the 2 N push),
+// inside the friction pyramid around the true normal (mu = 0.5, ODE's
+// Approx1: |tangential| up to mu sqrt(2) times the normal force).
+TEST(SimulationTest, ContactForcesPushIntoTheSurfaceWithinTheFrictionPyramid) {
+  const double pyramid = std::atan(0.5 * std::sqrt(2.0));
+  for (const Sensor finger : {Sensor::thumb, Sensor::index, Sensor::middle, Sensor::ring, Sensor::pinkie}) {
+    const PressResult result = press_onto_sphere(finger);
+    RecordProperty(std::string(sensor_name(finger)) + "_max_force_angle_deg", std::to_string(result.max_force_angle * 180 / M_PI));
+    EXPECT_GT(result.forces, 0) << sensor_name(finger);
+    EXPECT_LT(result.max_force_angle, pyramid) << sensor_name(finger);
+  }
+}
+
+// A command's force bound replaces the default one: a blocked fingertip
+// pushes harder with a larger bound, never beyond the bound on each motor axis.
+TEST(SimulationTest, CommandedForceBoundLimitsThePush) {
+  const PressResult weak = press_onto_sphere(Sensor::index, 0.5);
+  const PressResult strong = press_onto_sphere(Sensor::index, 4.0);
+  ASSERT_GT(weak.forces, 0);
+  ASSERT_GT(strong.forces, 0);
+  RecordProperty("weak_push_N", std::to_string(weak.last_force_on_object.norm()));
+  RecordProperty("strong_push_N", std::to_string(strong.last_force_on_object.norm()));
+  EXPECT_GT(strong.last_force_on_object.norm(), 3.0 * weak.last_force_on_object.norm());
+  EXPECT_LT(weak.last_force_on_object.norm(), 0.5 * std::sqrt(3.0) + 0.3);  // + the finger joints' share
 }
 
 TEST(SimulationTest, PalmContactIsReportedAsThePalm) {
@@ -289,14 +392,14 @@ TEST(SimulationTest, ContactsWithAnythingButTheObjectAreNotSensed) {
 
 TEST(SimulationTest, StaysFiniteForOneHundredThousandStepsOfRandomCommands) {
   const Eigen::Vector3d centre(0.40, 0.0, 0.20);
-  Simulation sim(sphere_scene(centre), robot(), SimulationOptions{});
+  Simulation sim(per_physics_step(sphere_scene(centre)), robot(), SimulationOptions{});
   Random random(11);
   ControlCommand command;
   long sensed = 0;
   double worst = 0.0;
-  for (int i = 0; i < 10000; ++i) {
-    if (i % 5 == 0) command = random_command(random, centre, sim);
-    ASSERT_NO_THROW(sim.step_control(command)) << "control step " << i;
+  for (int i = 0; i < 10000 * kPhysicsStepsPerCommand; ++i) {
+    if (i % (5 * kPhysicsStepsPerCommand) == 0) command = random_command(random, centre, sim);
+    ASSERT_NO_THROW(sim.step_control(command)) << "physics step " << i;
     sensed += static_cast<long>(sim.contacts().size());
     worst = std::max(worst, max_limit_violation(sim.joint_angles()));
   }
@@ -306,8 +409,7 @@ TEST(SimulationTest, StaysFiniteForOneHundredThousandStepsOfRandomCommands) {
   EXPECT_GT(sensed, 0);        // the fixture really exercised contacts
   RecordProperty("worst_stop_violation", std::to_string(worst));
   RecordProperty("sensed_contacts", std::to_string(sensed));
-  // The tolerance of docs/robot.md (worst over seeds 11, 1, 2, 3: 0.102 rad).
-  EXPECT_LT(worst, 0.11) << "worst stop violation " << worst;
+  EXPECT_LT(worst, kStopTolerance) << "worst stop violation " << worst;
 }
 
 TEST(SimulationTest, SameSeedGivesIdenticalTrajectories) {
@@ -376,11 +478,18 @@ TEST(SimulationTest, OptionsAreChecked) {
   options.finger_inertia = -1e-5;
   EXPECT_THROW(options.check(), InputError);
   options = SimulationOptions{};
+  options.hinge_warm_start = 1.5;
+  EXPECT_THROW(options.check(), InputError);
+  options = SimulationOptions{};
+  options.stop_resolves = -1;
+  EXPECT_THROW(options.check(), InputError);
+  options = SimulationOptions{};
   options.contact_erp = 2.0;
   EXPECT_THROW(Simulation(free_space(), robot(), options), InputError);
   EXPECT_NO_THROW(SimulationOptions{}.check());
   EXPECT_EQ(SimulationOptions{}.to_json().at("max_contacts_per_geom_pair"), 3);
   EXPECT_EQ(SimulationOptions{}.to_json().at("finger_inertia"), 3e-5);
+  EXPECT_EQ(SimulationOptions{}.to_json().at("stop_resolves"), 3);
   EXPECT_EQ(SimulationOptions{}.to_json().at("max_object_triangles"), 10000);
 }
 

@@ -35,3 +35,14 @@ touchgrasp_exit_test(NAME simulate-explore.bad-option EXIT_CODE 2 NO_FILES_CREAT
 touchgrasp_exit_test(NAME simulate-explore.bad-normal-source EXIT_CODE 2 NO_FILES_CREATED
   COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --normal-source normals
   STDERR_MATCHES "normal-source")
+# The same scene and seed give the same cloud whatever the output name and
+# whether --log is given (the gap sources' triangulation on the flat faces of
+# the box and the cylinder used to depend on the heap layout; 2000 steps: the
+# runs first differed at step 600).
+foreach(scene box cylinder)
+  add_test(NAME simulate-explore.same-cloud-any-command-line-${scene}
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:simulate-explore> -DSCENE=${scenes}/${scene}.json -DSEED=1
+            -DWORK_DIR=${PROJECT_BINARY_DIR}/golden/simulate-explore.same-cloud-any-command-line-${scene}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_cloud_any_command_line.cmake)
+  set_tests_properties(simulate-explore.same-cloud-any-command-line-${scene} PROPERTIES LABELS determinism)
+endforeach()

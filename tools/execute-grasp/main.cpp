@@ -55,7 +55,11 @@ int main(int argc, char** argv) {
   app.add_option("--align-pinch", o.align_pinch,
                  "shift the TCP goal so the hand's pinch point, not the TCP, is on the approach line")
       ->capture_default_str();
-  app.add_option("--pinch-closure", o.pinch_closure, "finger closure at which the pinch point is taken")
+  app.add_option("--pinch-closure", o.pinch_closure,
+                 "finger closure at which the pinch point and direction are taken (-1: where the hand spans the grasp's width)")
+      ->capture_default_str();
+  app.add_option("--pinch-width-margin", o.pinch_width_margin,
+                 "m added to the grasp's width for --pinch-closure -1")
       ->capture_default_str();
   app.add_option("--check-path-reachability", o.check_path_reachability, "IK along the planned path too")
       ->capture_default_str();
@@ -94,6 +98,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--squeeze-fingers", o.squeeze_fingers,
                  "squeeze the touching opposing fingers by their RCP actuators too (false: by their joints)")
+      ->capture_default_str();
+  app.add_option("--balance-squeeze", o.balance_squeeze,
+                 "opposing fingers share the thumb's squeeze force (false: each presses with --squeeze-force)")
       ->capture_default_str();
   app.add_option("--grasp-depth", o.grasp_depth, "m, TCP moved from the planned goal towards the grasp centre")
       ->capture_default_str();

@@ -70,6 +70,11 @@ int main(int argc, char** argv) {
                  "the TCP is also pulled by the mean of the fingertips' field forces, scaled by this");
   app.add_option("--tcp-tangential-to-fingertips", o.tcp_tangential_to_fingertips,
                  "make the TCP's motion tangential to the surfaces the touching fingertips feel (true/false)");
+  app.add_option("--tcp-slides", o.tcp_slides,
+                 "apply the TCP's contact constraints to the field force before the speed bound, so a held "
+                 "TCP slides along the surface at full speed (true/false)");
+  app.add_option("--fingertips-slide", o.fingertips_slide,
+                 "the same for touching fingertip RCPs (true/false)");
   app.add_option("--contact-lift-speed", o.contact_lift_speed,
                  "a touching fingertip also moves away from the surface at this speed (m/s)");
   app.add_option("--palm-faces-estimate", o.palm_faces_estimate,
@@ -86,6 +91,11 @@ int main(int argc, char** argv) {
   app.add_option("--unreachable-budget", o.unreachable_budget,
                  "control steps without contact and without reaching an attractive source after which the "
                  "object is declared out of reach");
+  app.add_option("--trap-deletions-tcp", o.trap_deletions_tcp,
+                 "at a repeated stall (within --escape-distance of the previous one), delete this many live "
+                 "attractive sources nearest to the TCP (unreachable from the trap); 0: none");
+  app.add_option("--trap-deletions-fingertip", o.trap_deletions_fingertip,
+                 "... and this many nearest to each fingertip RCP; 0: none");
   // Field.
   app.add_option("--attractive-gain", o.field.attractive_gain, "k_a of each attractive source");
   app.add_option("--attractive-softening", o.field.attractive_softening,
@@ -110,9 +120,20 @@ int main(int argc, char** argv) {
                  "a contact with no other contact this close is isolated (m)");
   app.add_option("--isolated-charge-offset", o.placement.isolated_charge_offset,
                  "half-edge of the cube of eight charges around an isolated contact (m)");
+  app.add_option("--isolated-charges-until-neighbour", o.placement.isolated_charges_until_neighbour,
+                 "an isolated contact's charges go once another contact is recorded within isolation-radius "
+                 "of it (true/false)");
   app.add_option("--gap-interval", o.placement.gap_interval, "K: control steps between triangulations for gap sources");
   app.add_option("--gap-count", o.placement.gap_count, "largest triangles that get a gap source");
   app.add_option("--gap-min-area", o.placement.gap_min_area, "smaller triangles get no gap source (m^2)");
+  app.add_option("--gap-offset", o.placement.gap_offset,
+                 "a gap source goes this far outside its triangle's centre, along the normal given by the "
+                 "contacts (m)");
+  app.add_option("--gap-replace", o.placement.gap_replace,
+                 "each triangulation's gap sources replace the previous one's (true/false)");
+  app.add_option("--gap-max-normal-angle", o.placement.gap_max_normal_angle,
+                 "a triangle gets a gap source only if its normal is within this angle of each corner's "
+                 "contact normal (rad; pi: no test)");
   app.add_option("--gap-min-contacts", o.placement.gap_min_contacts, "contacts needed before the first triangulation");
   // Contacts.
   app.add_option("--min-spacing", o.contacts.min_spacing,
