@@ -13,6 +13,7 @@
 #include "robot/kinematics.h"
 #include "sim/object_mass.h"
 #include "surface/deviation.h"
+#include "surface/mesh_distance.h"
 #include "surface/mesh_topology.h"
 #include "surface/simplify.h"
 
@@ -313,6 +314,7 @@ struct Simulation::World {
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void handle_pair(dGeomID a, dGeomID b);
   void use_surface_normal(dContact& contact, bool object_is_first) const;
+  Eigen::Vector3d on_touched_triangle(const dContact& contact, bool object_is_first) const;
 };
 
 void Simulation::World::build_bodies() {
@@ -949,8 +951,8 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
     contact.surface.soft_cfm = options.contact_cfm;
     dJointID joint = dJointCreateContact(world, contact_group, &contact);
     dJointAttach(joint, body_a, body_b);
-    const Eigen::Vector3d p_W = to_vector(contact.geom.pos);
     if (robot_object) {
+      const Eigen::Vector3d p_W = on_touched_triangle(contact, info_a.kind == GeomKind::object);
       object_contacts.push_back(RobotObjectContact{robot_info.link, robot_info.sensor, p_W, physics_steps});
       dJointSetFeedback(joint, &contact_feedback.emplace_back());
       // ODE reports forces per internal body slot: a joint with one body
@@ -975,6 +977,28 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
 // fingertip (convex) on the object's surface touches a triangle: that
 // triangle's normal is the contact normal. ODE's convention: the normal points
 // out of the second geom into the first.
+// Where a contact touches the object's surface: ODE's contact point lies
+// inside the object by up to the penetration (measured: 2-5 mm for 0.4-2 %
+// of the contacts on the receiver and the bunny, at fast impacts), which a
+// tactile sensor would not report; the point is moved to the nearest point of
+// the touched triangle (the physics keeps ODE's point).
+Eigen::Vector3d Simulation::World::on_touched_triangle(const dContact& contact, bool object_is_first) const {
+  const Eigen::Vector3d p_W = to_vector(contact.geom.pos);
+  const int triangle = object_is_first ? contact.geom.side1 : contact.geom.side2;
+  if (triangle < 0 || 3 * static_cast<std::size_t>(triangle) + 2 >= object_indices.size()) return p_W;
+  const dReal* R = dGeomGetRotation(object_geom);
+  const dReal* t = dGeomGetPosition(object_geom);
+  Eigen::Vector3d corners_W[3];
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t v = object_indices[3 * static_cast<std::size_t>(triangle) + k];
+    const Eigen::Vector3d c(object_vertices[3 * v], object_vertices[3 * v + 1], object_vertices[3 * v + 2]);
+    corners_W[k] = Eigen::Vector3d(R[0] * c.x() + R[1] * c.y() + R[2] * c.z() + t[0],
+                                   R[4] * c.x() + R[5] * c.y() + R[6] * c.z() + t[1],
+                                   R[8] * c.x() + R[9] * c.y() + R[10] * c.z() + t[2]);
+  }
+  return closest_point_on_triangle(p_W, corners_W[0], corners_W[1], corners_W[2]);
+}
+
 void Simulation::World::use_surface_normal(dContact& contact, bool object_is_first) const {
   const int triangle = object_is_first ? contact.geom.side1 : contact.geom.side2;
   if (triangle < 0 || triangle >= static_cast<int>(object_triangle_normals_O.size())) return;
