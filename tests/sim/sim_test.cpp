@@ -268,6 +268,7 @@ struct PressResult {
   int contacts = 0;
   double max_distance = 0.0;      // of a contact from the true surface (m)
   double max_angle = 0.0;         // between the reported pad normal and the surface's inward normal (rad)
+  double max_from_pad = 0.0;      // of a contact from the sensor's pad centre at that moment (m)
   int other_sensors = 0;          // contacts reported by other sensors
   // Contact forces on the object through the pressing link (sum over the
   // contacts of the last physics step), and the largest angle of a single
@@ -306,6 +307,7 @@ PressResult press_onto_sphere(Sensor sensor, std::optional<double> max_force = s
       ++result.contacts;
       const ClosestPoint closest = surface.closest(contact.p_W);
       result.max_distance = std::max(result.max_distance, closest.distance);
+      result.max_from_pad = std::max(result.max_from_pad, (contact.p_W - sim.sensor_center_W(sensor)).norm());
       const Eigen::Vector3d outward = (contact.p_W - centre).normalized();
       result.max_angle = std::max(result.max_angle, std::acos(std::clamp(-contact.pad_normal_W.dot(outward), -1.0, 1.0)));
       EXPECT_NEAR(contact.pad_normal_W.norm(), 1.0, 1e-9);
@@ -331,7 +333,11 @@ TEST(SimulationTest, FingertipContactsLieOnTheSurfaceWithThePadNormal) {
     const PressResult result = press_onto_sphere(finger);
     RecordProperty(std::string(sensor_name(finger)) + "_max_distance_mm", std::to_string(1000 * result.max_distance));
     RecordProperty(std::string(sensor_name(finger)) + "_max_angle_deg", std::to_string(result.max_angle * 180 / M_PI));
+    RecordProperty(std::string(sensor_name(finger)) + "_max_from_pad_mm", std::to_string(1000 * result.max_from_pad));
     EXPECT_GT(result.contacts, 0) << sensor_name(finger);
+    // Where the pad touches (the reported point is on the surface by
+    // construction, lib/sim moves it there; this checks it is the pad's).
+    EXPECT_LT(result.max_from_pad, 0.005) << sensor_name(finger);
     EXPECT_LT(result.max_distance, 0.001) << sensor_name(finger);
     EXPECT_LT(result.max_angle, 10.0 * M_PI / 180) << sensor_name(finger);
   }
