@@ -315,6 +315,7 @@ struct Simulation::World {
   void handle_pair(dGeomID a, dGeomID b);
   void use_surface_normal(dContact& contact, bool object_is_first) const;
   Eigen::Vector3d on_touched_triangle(const dContact& contact, bool object_is_first) const;
+  int touched_triangle(const dContact& contact, bool object_is_first) const;
 };
 
 void Simulation::World::build_bodies() {
@@ -970,13 +971,13 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
   }
 }
 
-// ODE's capsule-trimesh collider returns contact normals that can be tens of
-// degrees off the touched surface (measured on the 5120-triangle sphere: 30-70
-// degrees at the fingertips while grasping), so a pressing fingertip pushed
-// the object sideways and a pinched sphere squirted out of the hand. A
-// fingertip (convex) on the object's surface touches a triangle: that
-// triangle's normal is the contact normal. ODE's convention: the normal points
-// out of the second geom into the first.
+// The object triangle a robot-object contact touches (ODE's
+// dContactGeom::side1/2 for the trimesh), or -1 when ODE names none.
+int Simulation::World::touched_triangle(const dContact& contact, bool object_is_first) const {
+  const int triangle = object_is_first ? contact.geom.side1 : contact.geom.side2;
+  return triangle >= 0 && triangle < static_cast<int>(object_triangle_normals_O.size()) ? triangle : -1;
+}
+
 // Where a contact touches the object's surface: ODE's contact point lies
 // inside the object by up to the penetration (measured: 2-5 mm for 0.4-2 %
 // of the contacts on the receiver and the bunny, at fast impacts), which a
@@ -984,30 +985,31 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
 // the touched triangle (the physics keeps ODE's point).
 Eigen::Vector3d Simulation::World::on_touched_triangle(const dContact& contact, bool object_is_first) const {
   const Eigen::Vector3d p_W = to_vector(contact.geom.pos);
-  const int triangle = object_is_first ? contact.geom.side1 : contact.geom.side2;
-  if (triangle < 0 || 3 * static_cast<std::size_t>(triangle) + 2 >= object_indices.size()) return p_W;
-  const dReal* R = dGeomGetRotation(object_geom);
-  const dReal* t = dGeomGetPosition(object_geom);
+  const int triangle = touched_triangle(contact, object_is_first);
+  if (triangle < 0) return p_W;
+  // The trimesh's vertices are in the geom frame G (the COM frame for a dynamic object).
+  const Eigen::Isometry3d X_WG = to_isometry(dGeomGetPosition(object_geom), dGeomGetRotation(object_geom));
   Eigen::Vector3d corners_W[3];
   for (int k = 0; k < 3; ++k) {
     const std::size_t v = object_indices[3 * static_cast<std::size_t>(triangle) + k];
-    const Eigen::Vector3d c(object_vertices[3 * v], object_vertices[3 * v + 1], object_vertices[3 * v + 2]);
-    corners_W[k] = Eigen::Vector3d(R[0] * c.x() + R[1] * c.y() + R[2] * c.z() + t[0],
-                                   R[4] * c.x() + R[5] * c.y() + R[6] * c.z() + t[1],
-                                   R[8] * c.x() + R[9] * c.y() + R[10] * c.z() + t[2]);
+    corners_W[k] = X_WG * Eigen::Vector3d(object_vertices[3 * v], object_vertices[3 * v + 1], object_vertices[3 * v + 2]);
   }
   return closest_point_on_triangle(p_W, corners_W[0], corners_W[1], corners_W[2]);
 }
 
+// ODE's capsule-trimesh collider returns contact normals that can be tens of
+// degrees off the touched surface (measured on the 5120-triangle sphere: 30-70
+// degrees at the fingertips while grasping), so a pressing fingertip pushed
+// the object sideways and a pinched sphere squirted out of the hand. A
+// fingertip (convex) on the object's surface touches a triangle: that
+// triangle's normal is the contact normal. ODE's convention: the normal points
+// out of the second geom into the first.
 void Simulation::World::use_surface_normal(dContact& contact, bool object_is_first) const {
-  const int triangle = object_is_first ? contact.geom.side1 : contact.geom.side2;
-  if (triangle < 0 || triangle >= static_cast<int>(object_triangle_normals_O.size())) return;
+  const int triangle = touched_triangle(contact, object_is_first);
+  if (triangle < 0) return;
   const Eigen::Vector3d& n_O = object_triangle_normals_O[triangle];
   if (n_O.squaredNorm() == 0.0) return;
-  const dReal* R = dGeomGetRotation(object_geom);
-  const Eigen::Vector3d n_W(R[0] * n_O.x() + R[1] * n_O.y() + R[2] * n_O.z(),
-                            R[4] * n_O.x() + R[5] * n_O.y() + R[6] * n_O.z(),
-                            R[8] * n_O.x() + R[9] * n_O.y() + R[10] * n_O.z());
+  const Eigen::Vector3d n_W = to_isometry(dGeomGetPosition(object_geom), dGeomGetRotation(object_geom)).linear() * n_O;
   // Out of the object into the robot.
   Eigen::Vector3d out_of_object_W = n_W;
   // An open or inconsistently wound mesh has no outside: take the side ODE chose.
