@@ -1,5 +1,6 @@
 #include "explore/contact_recorder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,6 +16,10 @@ void ContactRecorderOptions::check() const {
   if (!(normal_radius > 0.0) || !std::isfinite(normal_radius)) {
     throw InputError("contact option normal-radius: must be a finite number > 0, got " +
                      std::to_string(normal_radius));
+  }
+  if (!(normal_outlier_angle > 0.0 && normal_outlier_angle <= 3.14159265358979324)) {
+    throw InputError("contact option normal-outlier-angle: must lie in (0, pi] rad, got " +
+                     std::to_string(normal_outlier_angle));
   }
 }
 
@@ -60,25 +65,69 @@ std::size_t ContactRecorder::points_within(const Eigen::Vector3d& p_W, double ra
 }
 
 Eigen::Vector3d ContactRecorder::normal_at(const Eigen::Vector3d& p_W) const {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int nearest = -1;
-  double nearest_squared = std::numeric_limits<double>::infinity();
+  struct Observed {
+    Eigen::Vector3d orientation;
+    double distance_squared;
+  };
+  std::vector<Observed> around;
   observation_index_.for_each_within(p_W, options_.normal_radius, [&](int id, const Eigen::Vector3d& q) {
-    const SensedContact& o = observations_[static_cast<std::size_t>(id)];
-    sum += o.orientation_W.normalized();
-    const double d = (q - p_W).squaredNorm();
-    if (d < nearest_squared) {
-      nearest_squared = d;
-      nearest = id;
-    }
+    around.push_back({observations_[static_cast<std::size_t>(id)].orientation_W.normalized(), (q - p_W).squaredNorm()});
   });
+  if (around.empty()) return Eigen::Vector3d::UnitZ();
+  const double min_cosine = std::cos(options_.normal_outlier_angle);
+  const auto sum_within = [&](const Eigen::Vector3d& direction, std::size_t* count) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    *count = 0;
+    for (const Observed& o : around) {
+      if (o.orientation.dot(direction) >= min_cosine) {
+        sum += o.orientation;
+        ++*count;
+      }
+    }
+    return sum;
+  };
+  // Start from the direction that most orientations lie within the outlier
+  // angle of: the plain mean, or one of the sensed orientations when more
+  // agree with it (a resting sensor that reports a rim orientation every
+  // control step can drag the plain mean away from all the others). Ties go
+  // to the plain mean, then to the nearest contact; opposite pads (a thin
+  // part touched from both sides) cancel in the mean and tie, and the
+  // nearest contact's side decides. At most 32 sampled orientations keep
+  // this linear in the neighbourhood's size.
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  std::size_t best_count = 0;
+  double best_distance_squared = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d plain_sum = Eigen::Vector3d::Zero();
+  for (const Observed& o : around) plain_sum += o.orientation;
+  if (plain_sum.norm() > 1e-6) {
+    direction = plain_sum.normalized();
+    sum_within(direction, &best_count);
+    best_distance_squared = -1.0;  // the plain mean wins ties
+  }
+  const std::size_t stride = std::max<std::size_t>(1, around.size() / 32);
+  for (std::size_t i = 0; i < around.size(); i += stride) {
+    std::size_t count = 0;
+    sum_within(around[i].orientation, &count);
+    if (count > best_count || (count == best_count && around[i].distance_squared < best_distance_squared)) {
+      direction = around[i].orientation;
+      best_count = count;
+      best_distance_squared = around[i].distance_squared;
+    }
+  }
+  // Then the mean of the orientations within the outlier angle of the
+  // direction, taken again until the set kept stops changing; the bound
+  // only guards against cycling between two sets.
+  std::size_t kept_before = 0;
+  for (int pass = 0; pass < 10; ++pass) {
+    std::size_t kept = 0;
+    const Eigen::Vector3d sum = sum_within(direction, &kept);
+    if (!(sum.norm() > 1e-6)) break;
+    direction = sum.normalized();
+    if (kept == kept_before) break;
+    kept_before = kept;
+  }
   // The pad faces the object: the outward surface normal is its opposite.
-  const double length = sum.norm();
-  if (length > 1e-6) return -sum / length;
-  // Pads of opposite orientations cancel (a thin part touched from both
-  // sides): the nearest contact's own pad decides.
-  if (nearest >= 0) return -observations_[static_cast<std::size_t>(nearest)].orientation_W.normalized();
-  return Eigen::Vector3d::UnitZ();
+  return -direction;
 }
 
 OrientedCloud ContactRecorder::cloud() const {

@@ -16,6 +16,15 @@
 //   orientation of a sensed contact is the pad normal or the normal of the
 //   touched part of the sensor (explore/sensor_normal.h), as the explorer
 //   is told.
+// - The average is robust: it starts from the sensed orientation most
+//   others in the neighbourhood lie within normal_outlier_angle of, and
+//   averages only those within that angle of the mean, until the set kept no
+//   longer changes. A sensor
+//   that touches with an edge of its shape (the palm box's rim, a capsule
+//   end) reports an orientation tens of degrees off the surface, and a
+//   resting sensor reports it every control step: on the sphere such
+//   outliers, averaged into every point within normal_radius, doubled the
+//   mean normal error (5.5 to 9.8 degrees, seed 1).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -32,6 +41,9 @@ struct ContactRecorderOptions {
   // Radius of the spherical neighbourhood whose pad orientations are
   // averaged into a point's normal (m).
   double normal_radius = 0.01;
+  // Sensed orientations farther than this from the neighbourhood's mean
+  // direction do not count for the normal (rad; pi: the plain mean).
+  double normal_outlier_angle = 0.5;
 
   // Throws InputError naming the bad field.
   void check() const;

@@ -136,7 +136,8 @@ Json ExplorerOptions::to_json() const {
                     {"repulsive_cell_size", field.repulsive_cell_size},
                     {"attractive_cell_size", field.attractive_cell_size}};
   j["placement"] = placement.to_json();
-  j["contacts"] = Json{{"min_spacing", contacts.min_spacing}, {"normal_radius", contacts.normal_radius}};
+  j["contacts"] = Json{{"min_spacing", contacts.min_spacing}, {"normal_radius", contacts.normal_radius},
+                            {"normal_outlier_angle", contacts.normal_outlier_angle}};
   j["reconfiguration"] = Json{{"tcp_speed_min", reconfiguration.tcp_speed_min},
                               {"rcp_speed_min", reconfiguration.rcp_speed_min},
                               {"stall_steps", reconfiguration.stall_steps},

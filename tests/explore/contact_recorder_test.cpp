@@ -61,9 +61,12 @@ TEST(ContactRecorder, SkippedContactsStillCountForNormals) {
   options.min_spacing = 0.002;
   options.normal_radius = 0.01;
   ContactRecorder recorder(options);
-  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, -1).normalized()), 1);
+  // Pads tilted by +-15 degrees about x (within the outlier angle of each other).
+  const double tilt = 15.0 * 3.14159265358979 / 180.0;
+  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, std::sin(tilt), -std::cos(tilt))), 1);
   // Skipped for spacing, but its pad orientation averages in.
-  EXPECT_EQ(recorder.record(contact(Sensor::index, Eigen::Vector3d(0.0005, 0, 0), Eigen::Vector3d(0, -1, -1).normalized()), 2), -1);
+  EXPECT_EQ(recorder.record(contact(Sensor::index, Eigen::Vector3d(0.0005, 0, 0),
+                                    Eigen::Vector3d(0, -std::sin(tilt), -std::cos(tilt))), 2), -1);
   const OrientedCloud cloud = recorder.cloud();
   ASSERT_EQ(cloud.size(), 1u);
   EXPECT_TRUE(cloud.normals[0].isApprox(Eigen::Vector3d(0, 0, 1), 1e-12));
@@ -80,12 +83,42 @@ TEST(ContactRecorder, OppositePadsFallBackToTheNearestContact) {
   EXPECT_TRUE(cloud.normals[1].isApprox(Eigen::Vector3d(0, 0, -1)));
 }
 
+TEST(ContactRecorder, AnOrientationFarFromTheOthersDoesNotCountForTheNormal) {
+  ContactRecorderOptions options;
+  options.min_spacing = 0.0;
+  options.normal_radius = 0.01;
+  options.normal_outlier_angle = 0.5;
+  ContactRecorder recorder(options);
+  // Four pads press down onto the plane z = 0, a fifth touches with its
+  // rim and reports an orientation 70 degrees off; resting, it is sensed
+  // in three control steps.
+  const double rim = 70.0 * 3.14159265358979 / 180.0;
+  const Eigen::Vector3d down(0, 0, -1);
+  const Eigen::Vector3d rim_orientation(std::sin(rim), 0, -std::cos(rim));
+  for (int i = 0; i < 4; ++i) recorder.record(contact(Sensor::index, Eigen::Vector3d(0.002 * i, 0, 0), down), 1);
+  for (int step = 2; step <= 4; ++step) recorder.record(contact(Sensor::palm, Eigen::Vector3d(0.003, 0.001, 0), rim_orientation), step);
+  const OrientedCloud cloud = recorder.cloud();
+  for (const Eigen::Vector3d& n : cloud.normals) EXPECT_TRUE(n.isApprox(Eigen::Vector3d(0, 0, 1), 1e-12)) << n.transpose();
+
+  // With the plain mean (outlier angle pi), the rim pulls every normal over.
+  options.normal_outlier_angle = 3.14159265358979324;
+  ContactRecorder plain(options);
+  for (int i = 0; i < 4; ++i) plain.record(contact(Sensor::index, Eigen::Vector3d(0.002 * i, 0, 0), down), 1);
+  for (int step = 2; step <= 4; ++step) plain.record(contact(Sensor::palm, Eigen::Vector3d(0.003, 0.001, 0), rim_orientation), step);
+  EXPECT_GT(std::acos(plain.cloud().normals[0].z()), 20.0 * 3.14159265358979 / 180.0);
+}
+
 TEST(ContactRecorder, OptionsAreChecked) {
   ContactRecorderOptions options;
   options.normal_radius = -1.0;
   EXPECT_THROW(options.check(), InputError);
   options.normal_radius = 0.01;
   options.min_spacing = std::nan("");
+  EXPECT_THROW(options.check(), InputError);
+  options.min_spacing = 0.002;
+  options.normal_outlier_angle = 0.0;
+  EXPECT_THROW(options.check(), InputError);
+  options.normal_outlier_angle = 4.0;
   EXPECT_THROW(options.check(), InputError);
 }
 

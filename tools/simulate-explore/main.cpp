@@ -140,6 +140,9 @@ int main(int argc, char** argv) {
                  "a contact closer than this to a contact of the cloud adds no point (m)");
   app.add_option("--normal-radius", o.contacts.normal_radius,
                  "radius of the neighbourhood whose pad orientations give a contact's normal (m)");
+  app.add_option("--normal-outlier-angle", o.contacts.normal_outlier_angle,
+                 "orientations farther than this from the neighbourhood's mean direction do not count for a "
+                 "contact's normal (rad; pi: the plain mean)");
   // Reconfiguration observer.
   app.add_option("--tcp-speed-min", o.reconfiguration.tcp_speed_min, "TCP speed below which the robot may be stuck (m/s)");
   app.add_option("--rcp-speed-min", o.reconfiguration.rcp_speed_min,
