@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -251,6 +252,7 @@ class Controller {
     const Eigen::VectorXd q = sim_.joint_angles();
     std::vector<double> closure;
     touched_.assign(targets_.size(), false);
+    touch_anchor_.assign(targets_.size(), Eigen::Vector3d::Zero());
     for (const auto& [finger, target] : targets_) closure.push_back(closure_of(robot_, q, finger));
     const long limit = steps_for(1.0 / options_.close_speed + 1.0);
     for (long i = 0; i < limit; ++i) {
@@ -260,7 +262,7 @@ class Controller {
       command.palm_orientation_W = palm_hold_;
       bool done = true;
       for (std::size_t t = 0; t < targets_.size(); ++t) {
-        touched_[t] = touched_[t] || touching(sim_, targets_[t].first);
+        note_touch(t, tcp_hold_);
         if (!touched_[t]) closure[t] = std::min(1.0, closure[t] + options_.close_speed * dt());
         command_finger(command, t, tcp_hold_, Eigen::Vector3d::Zero(), closure[t]);
         done = done && (touched_[t] || closure[t] >= 1.0);
@@ -281,24 +283,34 @@ class Controller {
     return true;
   }
 
+  // Marks targets_[t] as touched once its sensor touches, and keeps where its
+  // RCP was then, relative to the TCP's target (so that it rises with the lift).
+  void note_touch(std::size_t t, const Eigen::Vector3d& tcp_target) {
+    if (touched_[t] || !touching(sim_, targets_[t].first)) return;
+    touched_[t] = true;
+    touch_anchor_[t] = sim_.rcp_position_W(fingertip_rcp(targets_[t].first)) - (tcp_target - tcp_hold_);
+  }
+
   static bool thumb_and_opposing(const std::vector<Sensor>& in_contact) {
     const auto has = [&](Sensor s) { return std::find(in_contact.begin(), in_contact.end(), s) != in_contact.end(); };
     return has(Sensor::thumb) && std::any_of(std::begin(kOpposing), std::end(kOpposing), has);
   }
 
-  // The velocity of a finger's RCP while squeezing: towards a point
-  // squeeze_overshoot past its target along the pinch direction (the thumb
-  // towards the fingers' face, an opposing finger towards the thumb's face),
-  // moved with the TCP's target, plus the velocity `carry_W` of that target
-  // (the lift), so that the squeeze speed is not spent on following the
-  // hand. A blocked RCP presses with its actuator's force bound.
-  Eigen::Vector3d squeeze_velocity(Sensor finger, const Eigen::Vector3d& tcp_target,
+  // The velocity of targets_[t]'s RCP while squeezing: towards a point
+  // squeeze_overshoot along the pinch direction (the thumb towards the
+  // fingers' face, an opposing finger towards the thumb's face) past where
+  // the RCP touched (squeeze_from_touch; before its touch, and without it,
+  // past its target), moved with the TCP's target, plus the velocity
+  // `carry_W` of that target (the lift), so that the squeeze speed is not
+  // spent on following the hand. A blocked RCP presses with its actuator's
+  // force bound.
+  Eigen::Vector3d squeeze_velocity(std::size_t t, const Eigen::Vector3d& tcp_target,
                                    const Eigen::Vector3d& carry_W) const {
+    const Sensor finger = targets_[t].first;
     const Eigen::Vector3d towards_fingers = (0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb).normalized();
-    const auto target = std::find_if(targets_.begin(), targets_.end(), [&](const auto& t) { return t.first == finger; });
     const double sign = finger == Sensor::thumb ? 1.0 : -1.0;
-    const Eigen::Vector3d aim =
-        target->second + sign * options_.squeeze_overshoot * towards_fingers + (tcp_target - tcp_hold_);
+    const Eigen::Vector3d& base = options_.squeeze_from_touch && touched_[t] ? touch_anchor_[t] : targets_[t].second;
+    const Eigen::Vector3d aim = base + sign * options_.squeeze_overshoot * towards_fingers + (tcp_target - tcp_hold_);
     const Eigen::Vector3d to_aim = aim - sim_.rcp_position_W(fingertip_rcp(finger));
     const double distance = to_aim.norm();
     return distance < 1e-9 ? carry_W : Eigen::Vector3d(carry_W + options_.squeeze_speed / distance * to_aim);
@@ -314,7 +326,7 @@ class Controller {
     const bool squeezed = finger == Sensor::thumb || (touched_[t] && options_.squeeze_fingers);
     if (squeezed) {
       const Rcp rcp = fingertip_rcp(finger);
-      command.rcp_velocity_W[static_cast<int>(rcp)] = squeeze_velocity(finger, tcp_target, carry_W);
+      command.rcp_velocity_W[static_cast<int>(rcp)] = squeeze_velocity(t, tcp_target, carry_W);
       if (options_.balance_squeeze && finger != Sensor::thumb)
         command.rcp_max_force[static_cast<int>(rcp)] = options_.squeeze_force / static_cast<double>(targets_.size() - 1);
     } else {
@@ -330,7 +342,7 @@ class Controller {
         velocity(Rcp::tcp, tcp_target, 0.0, options_.tcp_max_speed);
     command.palm_orientation_W = palm_hold_;
     for (std::size_t t = 0; t < targets_.size(); ++t) {
-      touched_[t] = touched_[t] || touching(sim_, targets_[t].first);
+      note_touch(t, tcp_target);
       command_finger(command, t, tcp_target, carry_W, 1.0);
     }
     open_unused(command, false);
@@ -394,6 +406,7 @@ class Controller {
   std::vector<AttractiveSource> attractive_;
   std::vector<std::pair<Sensor, Eigen::Vector3d>> targets_;
   std::vector<bool> touched_;  // per targets_ entry: its sensor has touched since `close` began
+  std::vector<Eigen::Vector3d> touch_anchor_;  // per targets_ entry: its RCP at the touch, relative to the TCP target
   Eigen::Quaterniond palm_hold_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d tcp_hold_ = Eigen::Vector3d::Zero();
 };
@@ -417,6 +430,8 @@ void ExecutionOptions::check() const {
                 "pinch_closure must be in [0, 1] (or -1: from the grasp's width)");
   require_input(std::isfinite(pinch_width_margin) && pinch_width_margin >= 0.0, where,
                 "pinch_width_margin must be >= 0 m");
+  require_input(std::isfinite(roll_step) && roll_step > 0.0, where, "roll_step must be > 0 rad");
+  require_input(std::isfinite(max_roll) && max_roll >= 0.0 && max_roll <= EIGEN_PI, where, "max_roll must be in [0, pi] rad");
   require_input(path_reachability_step > 0.0, where, "path_reachability_step must be > 0 m");
   collision.check();
   planner.check();
@@ -469,6 +484,10 @@ Json ExecutionOptions::to_json() const {
   json["align_pinch"] = align_pinch;
   json["pinch_closure"] = pinch_closure;
   json["pinch_width_margin"] = pinch_width_margin;
+  json["swap_thumb"] = swap_thumb;
+  json["swap_before_unturned"] = swap_before_unturned;
+  json["max_roll"] = max_roll;
+  json["roll_step"] = roll_step;
   json["check_path_reachability"] = check_path_reachability;
   json["path_reachability_step"] = path_reachability_step;
   json["collision"] = collision.to_json();
@@ -493,6 +512,7 @@ Json ExecutionOptions::to_json() const {
   json["squeeze_overshoot"] = squeeze_overshoot;
   json["squeeze_fingers"] = squeeze_fingers;
   json["balance_squeeze"] = balance_squeeze;
+  json["squeeze_from_touch"] = squeeze_from_touch;
   json["grasp_depth"] = grasp_depth;
   json["palm_shift"] = palm_shift;
   json["hold_before_release"] = hold_before_release;
@@ -506,72 +526,64 @@ Json ExecutionOptions::to_json() const {
   return json;
 }
 
-Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
-                           const Grasp& grasp, const ExecutionOptions& options) {
-  options.check();
-  Attempt attempt;
-  const Eigen::Isometry3d X_WB = base_pose(scene.robot.base_position, scene.robot.base_yaw);
-  const Eigen::VectorXd q0 = robot.with_fingers(robot.initial_configuration(), 0.0);
-  // The goal: with align_pinch the hand's own pinch (offset and direction)
-  // on the grasp; when the arm cannot reach that orientation, the paper's
-  // (TCP on the approach line, its x axis on the thumb-to-fingers line),
-  // which is reachable more often (the pinch direction is turned 28 degrees
-  // about the palm normal against it), with the pinch offset only.
-  struct GoalChoice {
-    Eigen::Vector3d offset_H = Eigen::Vector3d::Zero();
-    Eigen::Vector3d direction_H = Eigen::Vector3d::UnitX();
-  };
-  std::vector<GoalChoice> choices;
-  if (options.align_pinch) {
-    attempt.pinch_closure = options.pinch_closure >= 0.0
-                                ? options.pinch_closure
-                                : closure_for_width(robot, q0, grasp_width(grasp) + options.pinch_width_margin);
-    const HandPinch pinch = hand_pinch(robot, q0, attempt.pinch_closure);
-    choices.push_back(GoalChoice{pinch.offset_H, pinch.direction_H});
-    choices.push_back(GoalChoice{pinch.offset_H, Eigen::Vector3d::UnitX()});
-  } else {
-    choices.push_back(GoalChoice{});
-  }
+namespace {
 
-  // Reachability of the goal by the arm.
+// One goal of an affordance: which face gets the thumb, and which hand
+// direction is turned onto the grasp's thumb-to-fingers line.
+struct GoalVariant {
+  bool thumb_swapped = false;
+  bool pinch_turned = false;
+  Eigen::Vector3d offset_H = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction_H = Eigen::Vector3d::UnitX();
+  double roll = 0.0;  // rad, direction_H turned by this about the palm normal
+};
+
+// How far a goal variant got before the simulation.
+enum class GoalStage { goal_unreachable = 0, not_planned = 1, path_unreachable = 2, ready = 3 };
+
+// The goal of one variant: IK at the goal, the approach plan, IK along the
+// path. Fills the attempt's goal, reachability, plan, reason and timings.
+GoalStage prepare_goal(const RobotModel& robot, const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q0,
+                       const CloudCollisionChecker& checker, const Grasp& grasp, const GoalVariant& variant,
+                       const ExecutionOptions& options, Attempt& attempt) {
   auto clock = Clock::now();
-  Eigen::Isometry3d X_WH_goal = Eigen::Isometry3d::Identity();
-  IkResult goal_ik;
-  for (const GoalChoice& choice : choices) {
-    X_WH_goal = grasp_tcp_pose(grasp, robot.palm_normal_in_tcp(), choice.offset_H, choice.direction_H);
-    attempt.pinch_offset_H = choice.offset_H;
-    attempt.pinch_direction_H = choice.direction_H;
-    TcpTarget target;
-    target.p_W = X_WH_goal.translation();
-    target.palm_normal_W = X_WH_goal.linear() * robot.palm_normal_in_tcp().normalized();
-    target.finger_direction_W = X_WH_goal.linear().col(0);
-    goal_ik = solve_tcp_ik(robot, X_WB, target, q0, options.ik);
-    if (goal_ik.reached) break;
-  }
+  const Eigen::Vector3d direction_H =
+      Eigen::AngleAxisd(variant.roll, robot.palm_normal_in_tcp().normalized()) * variant.direction_H;
+  const Eigen::Isometry3d X_WH_goal = grasp_tcp_pose(grasp, robot.palm_normal_in_tcp(), variant.offset_H, direction_H);
   attempt.goal_W = X_WH_goal;
+  attempt.pinch_offset_H = variant.offset_H;
+  attempt.pinch_direction_H = direction_H;
+  attempt.thumb_swapped = variant.thumb_swapped;
+  attempt.pinch_turned = variant.pinch_turned;
+  attempt.goal_roll = variant.roll;
+  attempt.finger_targets = finger_targets_of(grasp);
+  TcpTarget target;
+  target.p_W = X_WH_goal.translation();
+  target.palm_normal_W = X_WH_goal.linear() * robot.palm_normal_in_tcp().normalized();
+  target.finger_direction_W = X_WH_goal.linear().col(0);
+  const IkResult goal_ik = solve_tcp_ik(robot, X_WB, target, q0, options.ik);
   attempt.goal_reach = ReachCheck{goal_ik.reached, goal_ik.position_error, goal_ik.angle_error};
-  attempt.ik_time = seconds_since(clock);
+  attempt.ik_time += seconds_since(clock);
   if (!goal_ik.reached) {
     std::ostringstream detail;
     detail << "no IK solution for the TCP goal within the joint limits (best: " << goal_ik.position_error << " m, "
            << goal_ik.angle_error << " rad off)";
     attempt.reason = "unreachable";
     attempt.detail = detail.str();
-    return attempt;
+    return GoalStage::goal_unreachable;
   }
 
   // The approach against the cloud, hand open.
   clock = Clock::now();
-  const CloudCollisionChecker checker(cloud, hand_collision_model(robot, q0), options.collision);
   const Eigen::Isometry3d X_WH_start = tcp_pose(robot, link_poses(robot, X_WB, q0));
   attempt.plan = plan_approach(checker, X_WH_start, X_WH_goal, options.planner);
   attempt.planned = true;
-  attempt.planning_time = seconds_since(clock);
+  attempt.planning_time += seconds_since(clock);
   if (attempt.plan.status != PlanStatus::solved) {
     attempt.reason = plan_reason(attempt.plan.status);
     attempt.detail = std::string("planner: ") + plan_status_name(attempt.plan.status) + " (" +
                      attempt.plan.statistics.ompl_status + ")";
-    return attempt;
+    return GoalStage::not_planned;
   }
 
   // The arm along the path, warm-started waypoint by waypoint.
@@ -597,13 +609,100 @@ Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const Or
       attempt.reason = "unreachable";
       attempt.detail = "no IK solution at path waypoint " + std::to_string(attempt.path_reach_failed) + " of " +
                        std::to_string(waypoints.size());
-      return attempt;
+      return GoalStage::path_unreachable;
     }
   }
+  return GoalStage::ready;
+}
+
+}  // namespace
+
+Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
+                           const Grasp& grasp, const ExecutionOptions& options) {
+  options.check();
+  const Eigen::Isometry3d X_WB = base_pose(scene.robot.base_position, scene.robot.base_yaw);
+  const Eigen::VectorXd q0 = robot.with_fingers(robot.initial_configuration(), 0.0);
+  // The goal variants, in the order tried. With align_pinch the hand's own
+  // pinch (offset and direction) on the grasp; when the arm cannot reach that
+  // orientation, the paper's (TCP x axis on the thumb-to-fingers line),
+  // which is reachable more often (the pinch direction is turned 28 degrees
+  // about the palm normal against it), with the pinch offset only. With
+  // swap_thumb the same with the thumb on the other face.
+  double pinch_closure = 0.0;
+  std::vector<GoalVariant> variants;
+  if (options.align_pinch) {
+    pinch_closure = options.pinch_closure >= 0.0
+                        ? options.pinch_closure
+                        : closure_for_width(robot, q0, grasp_width(grasp) + options.pinch_width_margin);
+    const HandPinch pinch = hand_pinch(robot, q0, pinch_closure);
+    const GoalVariant turned{false, true, pinch.offset_H, pinch.direction_H};
+    const GoalVariant unturned{false, false, pinch.offset_H, Eigen::Vector3d::UnitX()};
+    const auto swapped = [](GoalVariant v) {
+      v.thumb_swapped = true;
+      return v;
+    };
+    if (!options.swap_thumb) {
+      variants = {turned, unturned};
+    } else if (options.swap_before_unturned) {
+      variants = {turned, swapped(turned), unturned, swapped(unturned)};
+    } else {
+      variants = {turned, unturned, swapped(turned), swapped(unturned)};
+    }
+  } else {
+    variants.push_back(GoalVariant{});
+    if (options.swap_thumb) variants.push_back(GoalVariant{true, false, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()});
+  }
+  // Then each of them rolled about the palm normal, smallest rolls first:
+  // the arm reaches some rolls of the hand about the approach and not
+  // others (docs/execution.md §7).
+  const std::size_t unrolled = variants.size();
+  const int roll_steps = static_cast<int>(std::floor(options.max_roll / options.roll_step + 1e-9));
+  for (int k = 1; k <= roll_steps; ++k)
+    for (std::size_t v = 0; v < unrolled; ++v)
+      for (const double sign : {1.0, -1.0}) {
+        GoalVariant rolled = variants[v];
+        rolled.roll = sign * k * options.roll_step;
+        variants.push_back(rolled);
+      }
+
+  auto clock = Clock::now();
+  const CloudCollisionChecker checker(cloud, hand_collision_model(robot, q0), options.collision);
+  const double checker_time = seconds_since(clock);
+  const Grasp swapped_grasp = thumb_swapped(grasp);
+  std::optional<Attempt> best;
+  GoalStage best_stage = GoalStage::goal_unreachable;
+  std::vector<Attempt::GoalTrial> trials;
+  double ik_time = 0.0, planning_time = checker_time;
+  for (const GoalVariant& variant : variants) {
+    Attempt candidate;
+    candidate.pinch_closure = pinch_closure;
+    const Grasp& g = variant.thumb_swapped ? swapped_grasp : grasp;
+    const GoalStage stage = prepare_goal(robot, X_WB, q0, checker, g, variant, options, candidate);
+    trials.push_back(Attempt::GoalTrial{variant.thumb_swapped, variant.pinch_turned, variant.roll,
+                                        stage == GoalStage::ready ? "none" : candidate.reason, candidate.goal_reach});
+    ik_time += candidate.ik_time;
+    planning_time += candidate.planning_time;
+    const bool better = !best || stage > best_stage ||
+                        (stage == best_stage && stage == GoalStage::goal_unreachable &&
+                         candidate.goal_reach.position_error < best->goal_reach.position_error);
+    if (better) {
+      best = std::move(candidate);
+      best_stage = stage;
+    }
+    if (stage == GoalStage::ready) break;
+  }
+  Attempt attempt = std::move(*best);
+  attempt.goal_trials = std::move(trials);
+  attempt.ik_time = ik_time;
+  attempt.planning_time = planning_time;
+  if (best_stage != GoalStage::ready) return attempt;
 
   clock = Clock::now();
-  Controller controller(scene, robot, cloud, grasp, options, attempt);
-  controller.run(attempt.plan.path, X_WH_goal);
+  const Grasp& executed = attempt.thumb_swapped ? swapped_grasp : grasp;
+  const Eigen::Isometry3d X_WH_goal = attempt.goal_W;
+  const std::vector<Eigen::Isometry3d> path = attempt.plan.path;
+  Controller controller(scene, robot, cloud, executed, options, attempt);
+  controller.run(path, X_WH_goal);
   controller.finish();
   attempt.simulation_time = seconds_since(clock);
   return attempt;

@@ -73,6 +73,25 @@ struct ExecutionOptions {
   // m added to the grasp's width for that (the RCPs lie on the pads, so 0
   // is a touch of both faces; more takes the pinch of a wider hand).
   double pinch_width_margin = 0.0;
+  // Which face of the pair gets the thumb is the executor's choice: when the
+  // grasp's own goal (thumb on the smaller face) fails before the simulation
+  // (unreachable at the goal or along the path, goal or start in collision,
+  // no path), try the hand turned 180 degrees about the approach, thumb on
+  // the other face (thumb_swapped, execute/hand_model.h).
+  bool swap_thumb = true;
+  // Order of the goal variants with align_pinch: false tries the unswapped
+  // turned pinch, the unswapped paper orientation, then both swapped; true
+  // tries both turned pinches (unswapped, swapped) before either paper
+  // orientation (the turned pinch holds better, docs/execution.md §6).
+  bool swap_before_unturned = false;
+  // When none of those goals is usable, each is tried rolled about the palm
+  // normal by +-roll_step, +-2 roll_step, ... up to max_roll (smallest rolls
+  // first): the arm reaches the hand's roll about the approach only in
+  // bands, and the goals above miss them by 5-12 mm (docs/execution.md §7).
+  // A roll r puts thumb and fingers about width / 2 * sin(r) beside their
+  // targets. 0: no rolls.
+  double max_roll = 0.175;               // rad (10 degrees)
+  double roll_step = 0.0873;             // rad (5 degrees)
 
   // --- planning ---
   CollisionCheckOptions collision;
@@ -120,6 +139,14 @@ struct ExecutionOptions {
   // thumb and the released object is not pushed towards the thumb (the
   // sphere, docs/execution.md §6); false: every finger with squeeze_force.
   bool balance_squeeze = true;
+  // true: a squeezed finger aims squeeze_overshoot along the pinch
+  // direction past where its RCP touched instead of past its target. A
+  // finger that touched 1.4 cm beside its target (index on the explored
+  // bunny) otherwise pushes the object sideways, and the fixture takes that
+  // until the release; with it the thumb outpushes the fingers instead, and
+  // on 16 measured clouds one run fewer lifts (docs/execution.md §7), so it
+  // is off by default.
+  bool squeeze_from_touch = false;
   // After the approach, the TCP moves from the planned goal by grasp_depth
   // along -approach (deeper, towards the grasp centre) and by palm_shift
   // along the TCP y axis, so that the contacts meet the faces near the
@@ -179,6 +206,14 @@ struct Attempt {
   // TCP's x axis without align_pinch).
   Eigen::Vector3d pinch_direction_H = Eigen::Vector3d::UnitX();
   double pinch_closure = 0.0;                                  // closure at which the pinch was taken
+  // The goal variant used (the one reported when every variant failed: the
+  // one that got furthest, IK < planning < path IK, then the smallest IK
+  // position error).
+  bool thumb_swapped = false;                 // thumb on the grasp's finger face (thumb_swapped())
+  bool pinch_turned = false;                  // the hand's pinch direction, not the TCP x axis, on the grasp
+  double goal_roll = 0.0;                     // rad about the palm normal (ExecutionOptions::max_roll)
+  // The fingertip targets executed: the grasp's, or exchanged (thumb_swapped).
+  std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets;
   ReachCheck goal_reach;
   int path_reach_checked = 0;                 // waypoints checked by IK
   int path_reach_failed = -1;                 // first failing waypoint, -1 when none
@@ -193,6 +228,16 @@ struct Attempt {
   double tcp_rise = 0.0;                      // m
   double lift_commanded = 0.0;                // m
   double hold_time = 0.0;                     // s held after the lift
+  // Every goal variant tried, in order, with how it ended ("none" for the
+  // one that was executed).
+  struct GoalTrial {
+    bool thumb_swapped = false;
+    bool pinch_turned = false;
+    double roll = 0.0;
+    std::string reason = "none";
+    ReachCheck goal_reach;
+  };
+  std::vector<GoalTrial> goal_trials;
   std::vector<PhaseSpan> phases;
   std::vector<TrajectorySample> trajectory;
   long control_steps = 0;

@@ -51,6 +51,21 @@ Eigen::Vector3d pinch_offset_in_tcp(const RobotModel& robot, const Eigen::Vector
   return hand_pinch(robot, q, closure).offset_H;
 }
 
+Grasp thumb_swapped(const Grasp& grasp) {
+  Grasp swapped = grasp;
+  const Eigen::Vector3d finger_face_centre = 0.5 * (grasp.index + grasp.middle);
+  const double spacing = (grasp.middle - grasp.index).norm();
+  swapped.finger_line = -grasp.finger_line.normalized();
+  swapped.thumb = finger_face_centre;
+  swapped.index = grasp.thumb - 0.5 * spacing * swapped.finger_line;
+  swapped.middle = grasp.thumb + 0.5 * spacing * swapped.finger_line;
+  swapped.ring.reset();
+  swapped.pinkie.reset();
+  swapped.thumb_face = grasp.finger_face;
+  swapped.finger_face = grasp.thumb_face;
+  return swapped;
+}
+
 double grasp_width(const Grasp& grasp) {
   return std::abs((grasp.thumb - 0.5 * (grasp.index + grasp.middle)).dot(grasp.plane_normal.normalized()));
 }

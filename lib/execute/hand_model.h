@@ -64,6 +64,19 @@ HandPinch hand_pinch(const RobotModel& robot, const Eigen::VectorXd& q, double c
 // object between thumb and fingers.
 Eigen::Vector3d pinch_offset_in_tcp(const RobotModel& robot, const Eigen::VectorXd& q, double closure);
 
+// The same affordance with the hand turned 180 degrees about the approach:
+// which face of the pair gets the thumb is the executor's choice, not the
+// grasp planner's. The thumb goes to the finger face (the middle of the
+// index and middle targets: the larger face's centroid), index and middle to
+// the thumb face, on the line through its centroid along -finger_line (the
+// hand's index-to-pinkie direction turns with the hand) with the grasp's
+// finger spacing (|middle - index|), index at -spacing/2 along the new
+// finger_line as grasp_for_pair puts it (the old line's + side). Ring
+// and pinkie are dropped: their targets on the (smaller) thumb face were
+// never checked against its boundary. Centre, approach, TCP target and plane
+// normal are the pair's and stay; thumb_face and finger_face are exchanged.
+Grasp thumb_swapped(const Grasp& grasp);
+
 // The grasp's width: the distance of the thumb target from the middle of the
 // index and middle targets along the grasp plane's normal (the faces' distance).
 double grasp_width(const Grasp& grasp);

@@ -28,6 +28,20 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   json["pinch_offset"] = to_json(a.pinch_offset_H);
   json["pinch_direction"] = to_json(a.pinch_direction_H);
   json["pinch_closure"] = a.pinch_closure;
+  json["goal_variant"] = {{"thumb_swapped", a.thumb_swapped}, {"pinch_turned", a.pinch_turned}, {"roll", a.goal_roll}};
+  Json trials = Json::array();
+  for (const Attempt::GoalTrial& t : a.goal_trials)
+    trials.push_back({{"thumb_swapped", t.thumb_swapped},
+                      {"pinch_turned", t.pinch_turned},
+                      {"roll", t.roll},
+                      {"reason", t.reason},
+                      {"goal_reached", t.goal_reach.reached},
+                      {"goal_position_error", t.goal_reach.position_error},
+                      {"goal_angle_error", t.goal_reach.angle_error}});
+  json["goal_variants_tried"] = trials;
+  Json targets = Json::object();
+  for (const auto& [finger, p_W] : a.finger_targets) targets[std::string(sensor_name(finger))] = to_json(p_W);
+  json["finger_targets"] = targets;
   json["reachability"] = {{"goal_reached", a.goal_reach.reached},
                           {"goal_position_error", a.goal_reach.position_error},
                           {"goal_angle_error", a.goal_reach.angle_error},

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 #include "core/mesh_io.h"
@@ -73,8 +74,9 @@ TEST(ExecuteGrasp, ScriptedGraspOnABoxLiftsIt) {
 
 // The sphere (r 4 cm) held by a three-finger pinch: it needs the hand's own
 // pinch direction on the grasp and the balanced squeeze (docs/execution.md
-// §6). Of 8 sampled clouds (seeds 1-8, 3000 points) 5 lift with --fallback;
-// this is seed 4, whose best-ranked affordance the arm cannot reach.
+// §6). Of 8 sampled clouds (seeds 1-8, 3000 points) 8 lift with --fallback
+// (docs/execution.md §7); this is seed 4, whose best-ranked affordance the
+// arm could not reach before the thumb swap (§7).
 TEST(ExecuteGrasp, ScriptedGraspOnTheSphereLiftsIt) {
   seed_planner(1);
   const SampledCase sphere("sphere", 3000, 4);
@@ -89,6 +91,94 @@ TEST(ExecuteGrasp, ScriptedGraspOnTheSphereLiftsIt) {
             a.fingers_in_contact.end());
   EXPECT_TRUE(a.pinch_direction_H.isApprox(hand_pinch(sphere.robot, sphere.robot.initial_configuration(), a.pinch_closure).direction_H) ||
               a.pinch_direction_H.isApprox(Eigen::Vector3d::UnitX()));
+}
+
+// The box sampled with seed 1 (3000 points, as docs/execution.md §7): the
+// arm reaches the best affordance's goal with the thumb on its smaller face
+// but not the path to it (either orientation); with the thumb on the other
+// face it reaches both.
+TEST(ExecuteGrasp, TurnsTheThumbToTheOtherFaceWhenTheArmCannotReach) {
+  seed_planner(1);
+  const SampledCase box("box", 3000, 1);
+  ASSERT_GT(box.grasps.valid_count(), 0u);
+  const Grasp& grasp = *box.grasps.affordances.front().grasp;
+  ExecutionOptions options;
+  options.max_roll = 0.0;  // the swap alone (rolled by 5 degrees the unswapped goal is in reach too)
+  options.swap_thumb = false;
+  const Attempt unswapped = execute_affordance(box.scene, box.robot, box.cloud, grasp, options);
+  EXPECT_EQ(unswapped.reason, "unreachable") << unswapped.detail;
+  ASSERT_EQ(unswapped.goal_trials.size(), 2u);
+  EXPECT_FALSE(unswapped.thumb_swapped);
+
+  seed_planner(1);
+  options.swap_thumb = true;
+  const Attempt a = execute_affordance(box.scene, box.robot, box.cloud, grasp, options);
+  ASSERT_EQ(a.goal_trials.size(), 3u);
+  EXPECT_FALSE(a.goal_trials[0].thumb_swapped);
+  EXPECT_EQ(a.goal_trials[0].reason, "unreachable");
+  EXPECT_FALSE(a.goal_trials[1].thumb_swapped);
+  EXPECT_EQ(a.goal_trials[1].reason, "unreachable");
+  EXPECT_TRUE(a.goal_trials[2].thumb_swapped);
+  EXPECT_TRUE(a.goal_trials[2].pinch_turned);
+  EXPECT_EQ(a.goal_trials[2].reason, "none");
+  EXPECT_TRUE(a.thumb_swapped);
+  // The executed targets: the thumb on the grasp's finger face, index and
+  // middle on its thumb face.
+  ASSERT_GE(a.finger_targets.size(), 3u);
+  EXPECT_EQ(a.finger_targets[0].first, Sensor::thumb);
+  EXPECT_TRUE(a.finger_targets[0].second.isApprox(0.5 * (grasp.index + grasp.middle)));
+  EXPECT_TRUE((0.5 * (a.finger_targets[1].second + a.finger_targets[2].second)).isApprox(grasp.thumb));
+  // It was planned and executed. Whether the box is then lifted is the
+  // hold's business, not the goal's: this cloud in double precision slips,
+  // the same one through the tool (`sample-surface ... --seed 1`, PLY floats)
+  // lifts it 11 cm.
+  EXPECT_EQ(a.plan.status, PlanStatus::solved);
+  EXPECT_EQ(a.path_reach_failed, -1);
+  ASSERT_FALSE(a.phases.empty());
+  EXPECT_EQ(a.phases.front().name, "approach");
+}
+
+// A 6 cm pinch from above of an object at the scenes' default position,
+// the thumb-to-fingers line 75 degrees from the x axis: the arm misses all
+// four goals (turned and unturned, either face; 9-41 mm, measured) but
+// reaches the swapped turned one rolled by 5 degrees about the palm normal.
+// The cloud (the sampled box moved 1 m aside) keeps out of the way, so that
+// only the arm decides.
+TEST(ExecuteGrasp, RollsTheHandWhenNoGoalIsInReach) {
+  seed_planner(1);
+  BoxCase box;
+  for (Eigen::Vector3d& p : box.cloud.positions) p += Eigen::Vector3d(0.0, 1.0, 0.0);
+  const double angle = 75.0 * EIGEN_PI / 180.0;
+  const Eigen::Vector3d d(std::cos(angle), std::sin(angle), 0.0);
+  Grasp grasp;
+  grasp.centre = Eigen::Vector3d(0.4, 0.0, 0.2);
+  grasp.approach = Eigen::Vector3d::UnitZ();
+  grasp.plane_normal = d;
+  grasp.tcp_target = grasp.centre + 0.09 * grasp.approach;
+  grasp.finger_line = d.cross(grasp.approach);
+  grasp.thumb = grasp.centre - 0.03 * d;
+  grasp.index = grasp.centre + 0.03 * d - 0.011 * grasp.finger_line;
+  grasp.middle = grasp.centre + 0.03 * d + 0.011 * grasp.finger_line;
+  ExecutionOptions options;
+  options.lift_height = 0.0;
+  options.hold_time = 0.0;
+  options.max_roll = 0.0;
+  const Attempt unrolled = execute_affordance(box.scene, box.robot, box.cloud, grasp, options);
+  EXPECT_EQ(unrolled.reason, "unreachable");
+  ASSERT_EQ(unrolled.goal_trials.size(), 4u);
+  for (const Attempt::GoalTrial& t : unrolled.goal_trials) EXPECT_FALSE(t.goal_reach.reached);
+
+  options.max_roll = 0.175;
+  const Attempt a = execute_affordance(box.scene, box.robot, box.cloud, grasp, options);
+  // Tried: the four, then T +-5 degrees, u +-5 degrees, swapped T +5 degrees.
+  ASSERT_GE(a.goal_trials.size(), 9u);
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_FALSE(a.goal_trials[i].goal_reach.reached) << i;
+  const Attempt::GoalTrial& reached = a.goal_trials[8];
+  EXPECT_TRUE(reached.goal_reach.reached);
+  EXPECT_TRUE(reached.thumb_swapped);
+  EXPECT_TRUE(reached.pinch_turned);
+  EXPECT_NEAR(reached.roll, options.roll_step, 1e-12);
+  EXPECT_NE(a.reason, "unreachable") << a.detail;
 }
 
 TEST(ExecuteGrasp, TheSameGraspWithoutFrictionSlips) {

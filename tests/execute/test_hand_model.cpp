@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <utility>
 
 #include "execute/hand_model.h"
 #include "robot/kinematics.h"
@@ -107,6 +108,78 @@ TEST(ClosureForWidth, IsTheFirstClosureThatSpansTheWidth) {
   EXPECT_LE(hand_pinch(robot, q, narrowest).width, hand_pinch(robot, q, narrowest - 0.05).width);
   // Wider than the open hand: open.
   EXPECT_EQ(closure_for_width(robot, q, 1.0), 0.0);
+}
+
+TEST(ThumbSwapped, PutsTheThumbOnTheOtherFaceAndTurnsTheHandAboutTheApproach) {
+  Grasp grasp = pinch_from_above();
+  grasp.finger_line = Eigen::Vector3d::UnitX();  // index -> middle, as grasp_for_pair puts them
+  grasp.ring = grasp.middle + Eigen::Vector3d(0.022, 0.0, 0.0);
+  grasp.thumb_face = 3;
+  grasp.finger_face = 5;
+  const Grasp swapped = thumb_swapped(grasp);
+  EXPECT_TRUE(swapped.thumb.isApprox(0.5 * (grasp.index + grasp.middle)));
+  EXPECT_TRUE((0.5 * (swapped.index + swapped.middle)).isApprox(grasp.thumb));
+  EXPECT_NEAR((swapped.middle - swapped.index).norm(), (grasp.middle - grasp.index).norm(), 1e-12);
+  EXPECT_NEAR(grasp_width(swapped), grasp_width(grasp), 1e-12);
+  EXPECT_FALSE(swapped.ring.has_value());
+  EXPECT_FALSE(swapped.pinkie.has_value());
+  EXPECT_EQ(swapped.thumb_face, 5);
+  EXPECT_EQ(swapped.finger_face, 3);
+  EXPECT_TRUE(swapped.tcp_target.isApprox(grasp.tcp_target));
+  EXPECT_TRUE(swapped.approach.isApprox(grasp.approach));
+
+  // The goal turns 180 degrees about the palm normal, and in each hand the
+  // thumb target lies towards -x of the fingers' and the index target
+  // towards -y of the middle's (the FRH-4's y axis runs from the index to
+  // the pinkie): every finger closes onto the face it faces.
+  const Eigen::Vector3d n_H = Eigen::Vector3d::UnitZ();
+  const Eigen::Isometry3d X = grasp_tcp_pose(grasp, n_H);
+  const Eigen::Isometry3d X_swapped = grasp_tcp_pose(swapped, n_H);
+  EXPECT_TRUE(X_swapped.translation().isApprox(X.translation()));
+  EXPECT_TRUE((X_swapped.linear() * n_H).isApprox(X.linear() * n_H));
+  EXPECT_TRUE((X_swapped.linear() * Eigen::Vector3d::UnitX()).isApprox(-(X.linear() * Eigen::Vector3d::UnitX())));
+  for (const auto& [g, X_WH] : {std::pair{grasp, X}, std::pair{swapped, X_swapped}}) {
+    const Eigen::Isometry3d X_HW = X_WH.inverse();
+    EXPECT_LT((X_HW * g.thumb).x(), (X_HW * g.index).x());
+    EXPECT_LT((X_HW * g.index).y(), (X_HW * g.middle).y());
+  }
+}
+
+// A 6 cm pinch from the robot's side of an object at the scenes' default
+// position, thumb below and fingers above: the arm cannot roll the hand so
+// far (55 mm off with the hand's pinch on the grasp, 85 mm with the TCP's x
+// axis, measured), but the same pair with the thumb on top is in reach.
+TEST(ThumbSwapped, ReachesAPinchTheArmCannotReachUnswapped) {
+  const RobotModel robot = bundled_robot();
+  const Eigen::VectorXd q0 = robot.with_fingers(robot.initial_configuration(), 0.0);
+  const Eigen::Isometry3d X_WB = base_pose(Eigen::Vector3d::Zero(), 0.0);
+  Grasp grasp;
+  grasp.centre = Eigen::Vector3d(0.4, 0.0, 0.2);
+  grasp.approach = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  grasp.plane_normal = Eigen::Vector3d::UnitZ();
+  grasp.tcp_target = grasp.centre + 0.09 * grasp.approach;
+  grasp.finger_line = Eigen::Vector3d::UnitZ().cross(grasp.approach);  // finger face normal x approach
+  grasp.thumb = grasp.centre - 0.03 * Eigen::Vector3d::UnitZ();
+  grasp.index = grasp.centre + 0.03 * Eigen::Vector3d::UnitZ() - 0.011 * grasp.finger_line;
+  grasp.middle = grasp.centre + 0.03 * Eigen::Vector3d::UnitZ() + 0.011 * grasp.finger_line;
+  const HandPinch pinch = hand_pinch(robot, q0, closure_for_width(robot, q0, grasp_width(grasp)));
+  const auto reach = [&](const Grasp& g, const Eigen::Vector3d& direction_H) {
+    const Eigen::Isometry3d X = grasp_tcp_pose(g, robot.palm_normal_in_tcp(), pinch.offset_H, direction_H);
+    TcpTarget target;
+    target.p_W = X.translation();
+    target.palm_normal_W = X.linear() * robot.palm_normal_in_tcp().normalized();
+    target.finger_direction_W = X.linear().col(0);
+    return solve_tcp_ik(robot, X_WB, target, q0, IkOptions{});
+  };
+  const IkResult turned = reach(grasp, pinch.direction_H);
+  const IkResult unturned = reach(grasp, Eigen::Vector3d::UnitX());
+  EXPECT_FALSE(turned.reached);
+  EXPECT_GT(turned.position_error, 0.02);
+  EXPECT_FALSE(unturned.reached);
+  EXPECT_GT(unturned.position_error, 0.02);
+  const Grasp swapped = thumb_swapped(grasp);
+  EXPECT_GT(swapped.thumb.z(), swapped.index.z());
+  EXPECT_TRUE(reach(swapped, pinch.direction_H).reached);
 }
 
 }  // namespace

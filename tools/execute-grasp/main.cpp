@@ -61,6 +61,17 @@ int main(int argc, char** argv) {
   app.add_option("--pinch-width-margin", o.pinch_width_margin,
                  "m added to the grasp's width for --pinch-closure -1")
       ->capture_default_str();
+  app.add_option("--swap-thumb", o.swap_thumb,
+                 "when the grasp's goal fails before the simulation, try the hand turned 180 degrees about the "
+                 "approach (thumb on the other face)")
+      ->capture_default_str();
+  app.add_option("--swap-before-unturned", o.swap_before_unturned,
+                 "try the swapped turned pinch before the unswapped paper orientation")
+      ->capture_default_str();
+  app.add_option("--max-roll", o.max_roll,
+                 "rad: when no goal is usable, also roll the hand about the palm normal up to this (0: never)")
+      ->capture_default_str();
+  app.add_option("--roll-step", o.roll_step, "rad between the tried rolls")->capture_default_str();
   app.add_option("--check-path-reachability", o.check_path_reachability, "IK along the planned path too")
       ->capture_default_str();
   app.add_option("--path-reachability-step", o.path_reachability_step, "TCP travel between IK checks (m)")
@@ -101,6 +112,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--balance-squeeze", o.balance_squeeze,
                  "opposing fingers share the thumb's squeeze force (false: each presses with --squeeze-force)")
+      ->capture_default_str();
+  app.add_option("--squeeze-from-touch", o.squeeze_from_touch,
+                 "a squeezed finger aims past where it touched along the pinch direction (false: past its target)")
       ->capture_default_str();
   app.add_option("--grasp-depth", o.grasp_depth, "m, TCP moved from the planned goal towards the grasp centre")
       ->capture_default_str();
