@@ -4,3 +4,23 @@ add_test(NAME execute-grasp.tool-checks
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_tool_checks.sh ${PROJECT_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/tests/execute-grasp/work)
 set_tests_properties(execute-grasp.tool-checks PROPERTIES LABELS "tool" TIMEOUT 300)
+
+# Golden files: the box scene with a cloud sampled from its mesh (sample-surface
+# data/objects/box.off -n 1500 --seed 17 --scene data/scenes/box.json) and the
+# grasps filter-grasps finds on it (extract-faces, filter-grasps defaults). The
+# best affordance lifts the box by the full 10 cm; with friction 0 (the same
+# scene with physics.friction 0) it slips. The whole result is compared,
+# trajectory included: the simulation is deterministic for a seed, so any
+# change of the physics or the controller shows here; the input paths are not
+# compared (they name the test's folders).
+include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
+set(execute_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(execute_compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9 --ignore /inputs)
+touchgrasp_golden_test(NAME execute-grasp.box-lifts
+  COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/box.json ${execute_data}/box-contacts.ply
+          ${execute_data}/box.grasps.json -o result.json --seed 3 --no-timings
+  OUTPUT result.json GOLDEN golden/box-lifts.result.json COMPARE_ARGS ${execute_compare})
+touchgrasp_golden_test(NAME execute-grasp.box-friction-0-slips
+  COMMAND execute-grasp ${execute_data}/box-friction0.json ${execute_data}/box-contacts.ply
+          ${execute_data}/box.grasps.json -o result.json --seed 3 --no-timings
+  OUTPUT result.json GOLDEN golden/box-friction-0-slips.result.json COMPARE_ARGS ${execute_compare})

@@ -25,7 +25,10 @@ int main(int argc, char** argv) {
   tool.add_input(cloud_path, "CONTACTS", "contact cloud (PLY) the planner avoids");
   tool.add_input(grasps_path, "GRASPS", "grasp affordances (JSON, from filter-grasps)");
   tool.add_output(output);
-  tool.add_seed(seed);
+  CLI::Option* seed_option = tool.add_seed(seed);
+  seed_option->description(
+      "seed of the IK restarts, the planner and the simulation's solver (overrides the scene's seed when given; "
+      "default: the scene's seed)");
   CLI::App& app = tool.app();
   app.add_option("--affordance", o.affordance, "rank of the affordance to execute (0 = best); -1: best valid")
       ->capture_default_str();
@@ -134,10 +137,14 @@ int main(int argc, char** argv) {
   app.add_flag("--no-timings", no_timings, "leave wall-clock times out (byte-identical outputs)");
 
   return tool.run(argc, argv, [&] {
-    o.ik.seed = seed;
     o.check();
-    tg::seed_planner(seed);
-    const tg::Scene scene = tg::read_scene(scene_path);
+    tg::Scene scene = tg::read_scene(scene_path);
+    // One seed for every stochastic step, as in simulate-explore: ODE's
+    // solver orders its constraints at random, and a marginal hold can
+    // lift with one order and slip with another.
+    if (seed_option->count() > 0) scene.seed = seed;
+    o.ik.seed = scene.seed;
+    tg::seed_planner(scene.seed);
     const tg::OrientedCloud cloud = tg::read_cloud_ply(cloud_path);
     const tg::GraspSet grasps = tg::read_grasps(grasps_path);
     const tg::RobotModel robot = tg::load_scene_robot(scene);
