@@ -513,6 +513,7 @@ Json ExecutionOptions::to_json() const {
   json["squeeze_fingers"] = squeeze_fingers;
   json["balance_squeeze"] = balance_squeeze;
   json["squeeze_from_touch"] = squeeze_from_touch;
+  json["opposed_targets"] = opposed_targets;
   json["grasp_depth"] = grasp_depth;
   json["palm_shift"] = palm_shift;
   json["hold_before_release"] = hold_before_release;
@@ -618,8 +619,9 @@ GoalStage prepare_goal(const RobotModel& robot, const Eigen::Isometry3d& X_WB, c
 }  // namespace
 
 Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
-                           const Grasp& grasp, const ExecutionOptions& options) {
+                           const Grasp& planned, const ExecutionOptions& options) {
   options.check();
+  const Grasp grasp = options.opposed_targets ? opposed_targets(planned) : planned;
   const Eigen::Isometry3d X_WB = base_pose(scene.robot.base_position, scene.robot.base_yaw);
   const Eigen::VectorXd q0 = robot.with_fingers(robot.initial_configuration(), 0.0);
   // The goal variants, in the order tried. With align_pinch the hand's own

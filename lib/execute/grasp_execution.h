@@ -73,6 +73,11 @@ struct ExecutionOptions {
   // m added to the grasp's width for that (the RCPs lie on the pads, so 0
   // is a touch of both faces; more takes the pinch of a wider hand).
   double pinch_width_margin = 0.0;
+  // true: thumb and fingers are put opposite each other across the grasp
+  // centre (opposed_targets, execute/hand_model.h) instead of at the two
+  // face centres as the paper does, which lie apart along the faces when
+  // the faces are offset (a diagonal pinch).
+  bool opposed_targets = false;
   // Which face of the pair gets the thumb is the executor's choice: when the
   // grasp's own goal (thumb on the smaller face) fails before the simulation
   // (unreachable at the goal or along the path, goal or start in collision,

@@ -66,6 +66,20 @@ Grasp thumb_swapped(const Grasp& grasp) {
   return swapped;
 }
 
+Grasp opposed_targets(const Grasp& grasp) {
+  Grasp opposed = grasp;
+  const Eigen::Vector3d n = grasp.plane_normal.normalized();
+  const double thumb_side = (grasp.thumb - grasp.centre).dot(n) >= 0.0 ? 1.0 : -1.0;
+  const double half_width = 0.5 * grasp_width(grasp);
+  opposed.thumb = grasp.centre + thumb_side * half_width * n;
+  const Eigen::Vector3d finger_shift = grasp.centre - thumb_side * half_width * n - 0.5 * (grasp.index + grasp.middle);
+  opposed.index = grasp.index + finger_shift;
+  opposed.middle = grasp.middle + finger_shift;
+  opposed.ring.reset();
+  opposed.pinkie.reset();
+  return opposed;
+}
+
 double grasp_width(const Grasp& grasp) {
   return std::abs((grasp.thumb - 0.5 * (grasp.index + grasp.middle)).dot(grasp.plane_normal.normalized()));
 }

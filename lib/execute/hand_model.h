@@ -77,6 +77,20 @@ Eigen::Vector3d pinch_offset_in_tcp(const RobotModel& robot, const Eigen::Vector
 // normal are the pair's and stay; thumb_face and finger_face are exchanged.
 Grasp thumb_swapped(const Grasp& grasp);
 
+// The same affordance with thumb and fingers opposite each other across the
+// grasp centre. The paper puts the thumb at the centre of the smaller face
+// and the fingers around the centre of the larger one; when the two faces
+// are offset along their planes those centres are too (on the explored
+// receiver by 5.5 cm along its length), the squeeze is a diagonal pinch, and
+// its couple twists the object out of the hand at the release. Here the
+// thumb goes to the grasp centre (the midpoint of the two face centres) plus
+// half the grasp's width along the plane normal, on its side; index and
+// middle are shifted by the same offset along the faces, to the other side.
+// Ring and pinkie are dropped: their shifted targets were never checked
+// against the face's boundary. Centre, approach, TCP target, finger line and
+// faces stay.
+Grasp opposed_targets(const Grasp& grasp);
+
 // The grasp's width: the distance of the thumb target from the middle of the
 // index and middle targets along the grasp plane's normal (the faces' distance).
 double grasp_width(const Grasp& grasp);

@@ -145,6 +145,37 @@ TEST(ThumbSwapped, PutsTheThumbOnTheOtherFaceAndTurnsTheHandAboutTheApproach) {
   }
 }
 
+// Two faces of a 6 cm slab (x = +-0.03) whose centres lie 5 cm apart along
+// the faces (y): the paper's targets make a diagonal pinch; the opposed ones
+// lie on one line along the plane normal, through the grasp centre.
+TEST(OpposedTargets, PutsThumbAndFingersOnOneLineThroughTheCentre) {
+  Grasp grasp;
+  grasp.plane_normal = Eigen::Vector3d::UnitX();
+  grasp.approach = Eigen::Vector3d::UnitZ();
+  grasp.finger_line = Eigen::Vector3d::UnitY();
+  grasp.thumb = Eigen::Vector3d(0.43, 0.025, 0.2);
+  grasp.index = Eigen::Vector3d(0.37, -0.036, 0.2);
+  grasp.middle = Eigen::Vector3d(0.37, -0.014, 0.2);
+  grasp.ring = Eigen::Vector3d(0.37, 0.008, 0.2);
+  grasp.centre = 0.5 * (grasp.thumb + 0.5 * (grasp.index + grasp.middle));
+  grasp.tcp_target = grasp.centre + 0.09 * grasp.approach;
+  const Grasp opposed = opposed_targets(grasp);
+  const Eigen::Vector3d fingers = 0.5 * (opposed.index + opposed.middle);
+  EXPECT_TRUE(opposed.thumb.isApprox(Eigen::Vector3d(0.43, 0.0, 0.2), 1e-12)) << opposed.thumb.transpose();
+  EXPECT_TRUE(fingers.isApprox(Eigen::Vector3d(0.37, 0.0, 0.2), 1e-12)) << fingers.transpose();
+  EXPECT_NEAR((opposed.middle - opposed.index).norm(), 0.022, 1e-12);
+  EXPECT_NEAR(grasp_width(opposed), grasp_width(grasp), 1e-12);
+  EXPECT_FALSE(opposed.ring.has_value());
+  EXPECT_TRUE(opposed.centre.isApprox(grasp.centre));
+  EXPECT_TRUE(opposed.tcp_target.isApprox(grasp.tcp_target));
+  // The thumb-to-fingers direction is the plane normal: no diagonal.
+  EXPECT_TRUE((fingers - opposed.thumb).normalized().isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
+  // Targets that already oppose each other stay.
+  const Grasp again = opposed_targets(opposed);
+  EXPECT_TRUE(again.thumb.isApprox(opposed.thumb, 1e-12));
+  EXPECT_TRUE(again.index.isApprox(opposed.index, 1e-12));
+}
+
 // A 6 cm pinch from the robot's side of an object at the scenes' default
 // position, thumb below and fingers above: the arm cannot roll the hand so
 // far (55 mm off with the hand's pinch on the grasp, 85 mm with the TCP's x

@@ -64,6 +64,10 @@ int main(int argc, char** argv) {
   app.add_option("--pinch-width-margin", o.pinch_width_margin,
                  "m added to the grasp's width for --pinch-closure -1")
       ->capture_default_str();
+  app.add_option("--opposed-targets", o.opposed_targets,
+                 "put thumb and fingers opposite each other across the grasp centre (false: at the two face centres, "
+                 "as the paper does)")
+      ->capture_default_str();
   app.add_option("--swap-thumb", o.swap_thumb,
                  "when the grasp's goal fails before the simulation, try the hand turned 180 degrees about the "
                  "approach (thumb on the other face)")
