@@ -86,6 +86,7 @@ class Controller {
         options_(options),
         attempt_(attempt),
         sim_(scene, robot, simulation_options(options)),
+        steps_per_control_step_(scene.physics.steps_per_control_step),
         field_options_(field_options(options)),
         repulsive_(field_options_) {
     for (int r = 0; r < kRcpCount; ++r) attractive_.emplace_back(field_options_);
@@ -148,10 +149,21 @@ class Controller {
     sim_.step_control(command);
     if (options_.record_trajectory) {
       const Eigen::Isometry3d X_WO = sim_.object_pose_W();
-      attempt_.trajectory.push_back(TrajectorySample{sim_.control_step_index(), sim_.time(), X_WO.translation(),
-                                                     Eigen::Quaterniond(X_WO.linear()),
-                                                     sim_.rcp_position_W(Rcp::tcp)});
+      TrajectorySample sample{sim_.control_step_index(), sim_.time(), X_WO.translation(),
+                              Eigen::Quaterniond(X_WO.linear()), sim_.rcp_position_W(Rcp::tcp)};
+      sample.hand_force_W = hand_force_W();
+      sample.contacts = static_cast<int>(sim_.robot_object_contacts().size());
+      attempt_.trajectory.push_back(sample);
     }
+  }
+
+  // Mean force the robot exerted on the object over the last control step
+  // (world, N): what a force-torque sensor in the wrist measures of the
+  // hand's push (the squeeze's internal forces cancel in the sum).
+  Eigen::Vector3d hand_force_W() const {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const RobotObjectContact& c : sim_.robot_object_contacts()) sum += c.force_on_object_W;
+    return sum / static_cast<double>(steps_per_control_step_);
   }
 
   void begin_phase(const std::string& name) { attempt_.phases.push_back(PhaseSpan{name, sim_.control_step_index() + 1, 0}); }
@@ -352,7 +364,22 @@ class Controller {
   // Hold, release the virtual fixture, lift, hold lifted, judge.
   void hold_and_lift() {
     begin_phase("hold");
-    for (long i = 0, n = steps_for(options_.hold_before_release); i < n; ++i) step(holding_command(tcp_hold_, Eigen::Vector3d::Zero()));
+    // While the fixture holds the object, the hand may push it (the palm
+    // pressed onto it by the grasp depth, fingers that touched beside their
+    // targets): the fixture takes that push and, released, hands it to the
+    // grasp, which then loses the object (the explored receiver: 12.5 N down
+    // onto it at the release, falling within 2 control steps). With
+    // unload_before_release the hand gives way to its own net push, as an
+    // admittance on the wrist's force sensor, fingers moving along.
+    Eigen::Vector3d hold_target = tcp_hold_;
+    for (long i = 0, n = steps_for(options_.hold_before_release); i < n; ++i) {
+      step(holding_command(hold_target, Eigen::Vector3d::Zero()));
+      if (!options_.unload_before_release) continue;
+      Eigen::Vector3d give = -options_.unload_gain * hand_force_W();
+      if (give.norm() > options_.unload_max_speed) give *= options_.unload_max_speed / give.norm();
+      hold_target += give * dt();
+    }
+    attempt_.hand_force_at_release_W = hand_force_W();
     end_phase();
     const Eigen::VectorXd q = sim_.joint_angles();
     for (const auto& [finger, target] : targets_) attempt_.closure_at_release.push_back(closure_of(robot_, q, finger));
@@ -401,6 +428,7 @@ class Controller {
   const ExecutionOptions& options_;
   Attempt& attempt_;
   Simulation sim_;
+  int steps_per_control_step_ = 10;  // physics steps per control step (the scene's)
   PotentialFieldOptions field_options_;
   PotentialField repulsive_;
   std::vector<AttractiveSource> attractive_;
@@ -464,6 +492,8 @@ void ExecutionOptions::check() const {
   non_negative(grasp_depth, "grasp_depth");
   require_input(std::isfinite(palm_shift), where, "palm_shift must be finite");
   non_negative(hold_before_release, "hold_before_release");
+  non_negative(unload_gain, "unload_gain");
+  non_negative(unload_max_speed, "unload_max_speed");
   positive(approach_timeout, "approach_timeout");
   non_negative(lift_height, "lift_height");
   positive(lift_speed, "lift_speed");
@@ -517,6 +547,9 @@ Json ExecutionOptions::to_json() const {
   json["grasp_depth"] = grasp_depth;
   json["palm_shift"] = palm_shift;
   json["hold_before_release"] = hold_before_release;
+  json["unload_before_release"] = unload_before_release;
+  json["unload_gain"] = unload_gain;
+  json["unload_max_speed"] = unload_max_speed;
   json["approach_timeout"] = approach_timeout;
   json["abort_on_approach_collision"] = abort_on_approach_collision;
   json["lift_height"] = lift_height;

@@ -160,6 +160,13 @@ struct ExecutionOptions {
   double grasp_depth = 0.015;            // m
   double palm_shift = -0.015;            // m, along the TCP frame's y axis
   double hold_before_release = 0.5;      // s of holding, fingers closed, before the fixture goes
+  // During that hold the TCP gives way to the hand's net push on the object
+  // (the sum of the contact forces: a wrist force-torque sensor), at
+  // unload_gain m/s per N up to unload_max_speed, so that the fixture does
+  // not hand a push over to the grasp at the release (docs/execution.md §11).
+  bool unload_before_release = false;
+  double unload_gain = 0.004;            // m/s per N
+  double unload_max_speed = 0.02;        // m/s
   double approach_timeout = 30.0;        // s for the approach along the path
   bool abort_on_approach_collision = true;
 
@@ -190,6 +197,11 @@ struct TrajectorySample {
   Eigen::Vector3d object_p_W;    // object mesh frame origin
   Eigen::Quaterniond object_q_W;
   Eigen::Vector3d tcp_p_W;
+  // Mean force the robot exerted on the object over the control step's
+  // physics steps (world, N; the sum over its contacts), and the number of
+  // robot-object contact points: a held object takes its weight from it.
+  Eigen::Vector3d hand_force_W = Eigen::Vector3d::Zero();
+  int contacts = 0;
 };
 
 struct PhaseSpan {
@@ -233,6 +245,9 @@ struct Attempt {
   double tcp_rise = 0.0;                      // m
   double lift_commanded = 0.0;                // m
   double hold_time = 0.0;                     // s held after the lift
+  // The hand's mean force on the object in the last control step before the
+  // release (world, N; what the fixture took).
+  Eigen::Vector3d hand_force_at_release_W = Eigen::Vector3d::Zero();
   // Every goal variant tried, in order, with how it ended ("none" for the
   // one that was executed).
   struct GoalTrial {

@@ -28,6 +28,7 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   json["pinch_offset"] = to_json(a.pinch_offset_H);
   json["pinch_direction"] = to_json(a.pinch_direction_H);
   json["pinch_closure"] = a.pinch_closure;
+  json["hand_force_at_release"] = to_json(a.hand_force_at_release_W);
   json["goal_variant"] = {{"thumb_swapped", a.thumb_swapped}, {"pinch_turned", a.pinch_turned}, {"roll", a.goal_roll}};
   Json trials = Json::array();
   for (const Attempt::GoalTrial& t : a.goal_trials)
@@ -75,10 +76,12 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   for (const TrajectorySample& s : a.trajectory) {
     const Eigen::Quaterniond q = s.object_q_W.normalized();
     rows.push_back({s.step, s.time, s.object_p_W.x(), s.object_p_W.y(), s.object_p_W.z(), q.x(), q.y(), q.z(), q.w(),
-                    s.tcp_p_W.x(), s.tcp_p_W.y(), s.tcp_p_W.z()});
+                    s.tcp_p_W.x(), s.tcp_p_W.y(), s.tcp_p_W.z(), s.hand_force_W.x(), s.hand_force_W.y(),
+                    s.hand_force_W.z(), s.contacts});
   }
   json["trajectory"] = {{"columns", {"step", "time", "object_x", "object_y", "object_z", "object_qx", "object_qy",
-                                     "object_qz", "object_qw", "tcp_x", "tcp_y", "tcp_z"}},
+                                     "object_qz", "object_qw", "tcp_x", "tcp_y", "tcp_z", "hand_force_x",
+                                     "hand_force_y", "hand_force_z", "contacts"}},
                         {"rows", rows}};
   if (with_timings)
     json["timings"] = {{"ik", a.ik_time}, {"planning", a.planning_time}, {"simulation", a.simulation_time}};

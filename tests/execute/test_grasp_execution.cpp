@@ -10,6 +10,7 @@
 #include "execute/hand_model.h"
 #include "faces/faces.h"
 #include "grasp/grasp.h"
+#include "sim/object_mass.h"
 #include "surface/sampling.h"
 
 namespace tg {
@@ -70,6 +71,20 @@ TEST(ExecuteGrasp, ScriptedGraspOnABoxLiftsIt) {
   EXPECT_GE(rise, 0.8 * options.lift_height);
   EXPECT_EQ(a.plan.status, PlanStatus::solved);
   EXPECT_GE(a.plan.path.size(), 2u);
+  // Held lifted and at rest, the box takes its weight from the hand alone:
+  // the hand's mean force on it over the last second is m g upwards, within
+  // 5 % (execute-grasp.box-lifts: 2.57 N of 2.575 N), with no more than 0.3 N
+  // sideways.
+  const double weight = mass_properties(read_mesh(box.scene.object.mesh), box.scene.object.density).mass *
+                        box.scene.physics.gravity;
+  Eigen::Vector3d mean_force = Eigen::Vector3d::Zero();
+  const std::size_t last_second = static_cast<std::size_t>(std::lround(1.0 / 0.04));
+  ASSERT_GT(a.trajectory.size(), last_second);
+  for (std::size_t i = a.trajectory.size() - last_second; i < a.trajectory.size(); ++i)
+    mean_force += a.trajectory[i].hand_force_W / static_cast<double>(last_second);
+  EXPECT_NEAR(mean_force.z(), weight, 0.05 * weight) << mean_force.transpose();
+  EXPECT_LT(mean_force.head<2>().norm(), 0.3) << mean_force.transpose();
+  EXPECT_GT(a.trajectory.back().contacts, 0);
 }
 
 // The sphere (r 4 cm) held by a three-finger pinch: it needs the hand's own

@@ -128,6 +128,11 @@ int main(int argc, char** argv) {
   app.add_option("--palm-shift", o.palm_shift, "m, TCP moved from the planned goal along the TCP y axis")
       ->capture_default_str();
   app.add_option("--hold-before-release", o.hold_before_release, "s")->capture_default_str();
+  app.add_option("--unload-before-release", o.unload_before_release,
+                 "during that hold, the TCP gives way to the hand's net push on the object (wrist force sensor)")
+      ->capture_default_str();
+  app.add_option("--unload-gain", o.unload_gain, "m/s of giving way per N of push")->capture_default_str();
+  app.add_option("--unload-max-speed", o.unload_max_speed, "m/s")->capture_default_str();
   app.add_option("--approach-timeout", o.approach_timeout, "s")->capture_default_str();
   app.add_option("--abort-on-approach-collision", o.abort_on_approach_collision,
                  "stop with collision_on_approach when the robot touches the object on the path")
