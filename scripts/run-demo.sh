@@ -3,26 +3,42 @@
 # chain on one bundled scene through the make pipeline (pipelines/):
 # explore by touch -> faces -> grasp affordances -> execute and lift, plus the
 # evaluation against the true mesh and the Fig. 4 pictures.
-#   scripts/run-demo.sh [SCENE]   SCENE names data/scenes/SCENE.json (default sphere:
-#                                 of the paper's three objects the one whose explored
-#                                 cloud gives valid affordances today, so every stage
-#                                 runs; receiver and bunny end at no_valid_grasp)
+#   scripts/run-demo.sh [SCENE [SEED [STEPS]]]
+#     SCENE names data/scenes/SCENE.json (default sphere). SEED and STEPS
+#     default to a run of that scene that lifts its object (measured over seeds
+#     1-8, docs/execution.md §9): sphere seed 8, 2000 control steps (5 of 8
+#     seeds lift); receiver seed 1 and bunny seed 7, 6000 steps (3 and 1 of 8
+#     lift; with the paper's 2000 steps none does); any other scene seed 1,
+#     2000 steps. The grasp is executed with --fallback (the next affordances
+#     in rank order when one fails).
 # Outputs go to out/SCENE/; make re-runs only what is missing or out of date.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scene=${1:-sphere}
 [ -f "data/scenes/${scene}.json" ] || { echo "run-demo: no scene data/scenes/${scene}.json" >&2; exit 2; }
+case "$scene" in
+  sphere) default_seed=8 default_steps=2000 ;;
+  receiver) default_seed=1 default_steps=6000 ;;
+  bunny) default_seed=7 default_steps=6000 ;;
+  *) default_seed=1 default_steps=2000 ;;
+esac
+seed=${2:-$default_seed}
+steps=${3:-$default_steps}
+[[ "$seed" =~ ^[0-9]+$ ]] || { echo "run-demo: SEED must be a whole number, got '${seed}'" >&2; exit 2; }
+[[ "$steps" =~ ^[0-9]+$ ]] || { echo "run-demo: STEPS must be a whole number, got '${steps}'" >&2; exit 2; }
 
 ./scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build -j2
 make -f Makefile.experiments BIN="$PWD/build/bin" \
+  EXPLORE_PARAMS="{\"seed\": ${seed}, \"steps\": ${steps}}" \
+  EXECUTE_PARAMS="{\"seed\": ${seed}, \"fallback\": true}" \
   "out/${scene}/result.json" "out/${scene}/report.json" "out/${scene}/pictures"
 
 run="out/${scene}"
 field() { grep -m1 "\"$2\"" "$1" | sed -e 's/^ *"[^"]*": *//' -e 's/,$//'; }
 echo
-echo "run-demo: ${scene}"
+echo "run-demo: ${scene}, seed ${seed}, ${steps} control steps"
 echo "  contacts:            $(build/bin/inspect "${run}/contacts.ply" -o - | field /dev/stdin points)"
 coverage=$(grep -A6 '"coverage": {' "${run}/report.json" | grep -m1 '"value"' | sed -e 's/^ *"value": *//' -e 's/,$//')
 echo "  coverage (5 mm):     ${coverage} of the true surface"
