@@ -153,6 +153,8 @@ class Controller {
                               Eigen::Quaterniond(X_WO.linear()), sim_.rcp_position_W(Rcp::tcp)};
       sample.hand_force_W = hand_force_W();
       sample.contacts = static_cast<int>(sim_.robot_object_contacts().size());
+      for (int s = 0; s < kSensorCount; ++s)
+        if (touching(sim_, static_cast<Sensor>(s))) sample.touching |= 1 << s;
       attempt_.trajectory.push_back(sample);
     }
   }

@@ -202,6 +202,9 @@ struct TrajectorySample {
   // robot-object contact points: a held object takes its weight from it.
   Eigen::Vector3d hand_force_W = Eigen::Vector3d::Zero();
   int contacts = 0;
+  // Sensors touching the object in the control step: bit s set for Sensor s
+  // (thumb 1, index 2, middle 4, ring 8, pinkie 16, palm 32).
+  int touching = 0;
 };
 
 struct PhaseSpan {

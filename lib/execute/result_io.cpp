@@ -77,11 +77,11 @@ Json attempt_json(const Attempt& a, bool with_timings) {
     const Eigen::Quaterniond q = s.object_q_W.normalized();
     rows.push_back({s.step, s.time, s.object_p_W.x(), s.object_p_W.y(), s.object_p_W.z(), q.x(), q.y(), q.z(), q.w(),
                     s.tcp_p_W.x(), s.tcp_p_W.y(), s.tcp_p_W.z(), s.hand_force_W.x(), s.hand_force_W.y(),
-                    s.hand_force_W.z(), s.contacts});
+                    s.hand_force_W.z(), s.contacts, s.touching});
   }
   json["trajectory"] = {{"columns", {"step", "time", "object_x", "object_y", "object_z", "object_qx", "object_qy",
                                      "object_qz", "object_qw", "tcp_x", "tcp_y", "tcp_z", "hand_force_x",
-                                     "hand_force_y", "hand_force_z", "contacts"}},
+                                     "hand_force_y", "hand_force_z", "contacts", "touching"}},
                         {"rows", rows}};
   if (with_timings)
     json["timings"] = {{"ik", a.ik_time}, {"planning", a.planning_time}, {"simulation", a.simulation_time}};
