@@ -37,12 +37,15 @@ make -f Makefile.experiments BIN="$PWD/build/bin" \
 
 run="out/${scene}"
 field() { grep -m1 "\"$2\"" "$1" | sed -e 's/^ *"[^"]*": *//' -e 's/,$//'; }
+# A top-level key of a pretty-printed JSON document (two spaces in): the
+# result's attempts hold keys of the same names deeper in.
+top_field() { grep -m1 "^  \"$2\":" "$1" | sed -e 's/^ *"[^"]*": *//' -e 's/,$//'; }
 echo
 echo "run-demo: ${scene}, seed ${seed}, ${steps} control steps"
 echo "  contacts:            $(build/bin/inspect "${run}/contacts.ply" -o - | field /dev/stdin points)"
 coverage=$(grep -A6 '"coverage": {' "${run}/report.json" | grep -m1 '"value"' | sed -e 's/^ *"value": *//' -e 's/,$//')
 echo "  coverage (5 mm):     ${coverage} of the true surface"
 echo "  valid affordances:   $(grep -c '"valid": true' "${run}/grasps.json" || true)"
-echo "  grasp success:       $(field "${run}/result.json" success) ($(field "${run}/result.json" reason))"
+echo "  grasp success:       $(top_field "${run}/result.json" success) (reason: $(top_field "${run}/result.json" reason); object rose $(top_field "${run}/result.json" object_rise) m)"
 echo "  files:"
 ls -1 "${run}" | sed 's/^/    /'
