@@ -6,11 +6,11 @@
 #   scripts/run-demo.sh [SCENE [SEED [STEPS]]]
 #     SCENE names data/scenes/SCENE.json (default sphere). SEED and STEPS
 #     default to a run of that scene that lifts its object (measured over seeds
-#     1-8, docs/execution.md §9): sphere seed 8, 2000 control steps (5 of 8
-#     seeds lift); receiver seed 1 and bunny seed 7, 6000 steps (3 and 1 of 8
-#     lift; with the paper's 2000 steps none does); any other scene seed 1,
-#     2000 steps. The grasp is executed with --fallback (the next affordances
-#     in rank order when one fails).
+#     1-8, docs/execution.md §12): sphere seed 8 and receiver seed 2, the
+#     paper's 2000 control steps (6 and 2 of 8 seeds lift); bunny seed 7,
+#     6000 steps (1 of 8 lifts; after 2000 steps none has a valid
+#     affordance); any other scene seed 1, 2000 steps. The grasp is executed
+#     with --fallback (the next affordances in rank order when one fails).
 # Outputs go to out/SCENE/; make re-runs only what is missing or out of date.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,7 +18,7 @@ scene=${1:-sphere}
 [ -f "data/scenes/${scene}.json" ] || { echo "run-demo: no scene data/scenes/${scene}.json" >&2; exit 2; }
 case "$scene" in
   sphere) default_seed=8 default_steps=2000 ;;
-  receiver) default_seed=1 default_steps=6000 ;;
+  receiver) default_seed=2 default_steps=2000 ;;
   bunny) default_seed=7 default_steps=6000 ;;
   *) default_seed=1 default_steps=2000 ;;
 esac

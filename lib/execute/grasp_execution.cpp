@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "execute/hand_model.h"
 #include "explore/potential_field.h"
+#include "explore/sensor_normal.h"
 
 namespace tg {
 namespace {
@@ -266,6 +267,7 @@ class Controller {
     const Eigen::VectorXd q = sim_.joint_angles();
     std::vector<double> closure;
     touched_.assign(targets_.size(), false);
+    off_face_.assign(targets_.size(), false);
     touch_anchor_.assign(targets_.size(), Eigen::Vector3d::Zero());
     for (const auto& [finger, target] : targets_) closure.push_back(closure_of(robot_, q, finger));
     const long limit = steps_for(1.0 / options_.close_speed + 1.0);
@@ -279,7 +281,7 @@ class Controller {
         note_touch(t, tcp_hold_);
         if (!touched_[t]) closure[t] = std::min(1.0, closure[t] + options_.close_speed * dt());
         command_finger(command, t, tcp_hold_, Eigen::Vector3d::Zero(), closure[t]);
-        done = done && (touched_[t] || closure[t] >= 1.0);
+        done = done && (touched_[t] || off_face_[t] || closure[t] >= 1.0);
       }
       open_unused(command, false);
       step(command);
@@ -300,9 +302,34 @@ class Controller {
   // Marks targets_[t] as touched once its sensor touches, and keeps where its
   // RCP was then, relative to the TCP's target (so that it rises with the lift).
   void note_touch(std::size_t t, const Eigen::Vector3d& tcp_target) {
-    if (touched_[t] || !touching(sim_, targets_[t].first)) return;
+    if (touched_[t] || off_face_[t] || !touching(sim_, targets_[t].first)) return;
+    if (targets_[t].first != Sensor::thumb && touch_is_off_face(targets_[t].first)) {
+      off_face_[t] = true;
+      attempt_.fingers_off_face.push_back(targets_[t].first);
+      return;
+    }
     touched_[t] = true;
     touch_anchor_[t] = sim_.rcp_position_W(fingertip_rcp(targets_[t].first)) - (tcp_target - tcp_hold_);
+  }
+
+  // Whether an opposing finger touches the object away from its face: the
+  // object's normal where the sensor touches (the opposite of the sensor
+  // shape's outward normal there, what the tactile sensor knows of itself)
+  // is more than off_face_angle from the finger face's outward normal
+  // (from the thumb towards the fingers). A fingertip resting on the
+  // object's top instead of its side presses along the approach, not the
+  // pinch.
+  bool touch_is_off_face(Sensor finger) const {
+    if (!(options_.off_face_angle < EIGEN_PI)) return false;
+    const Eigen::Vector3d face_normal = (0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb).normalized();
+    const std::vector<Eigen::Isometry3d> X_WL = sim_.link_poses_W();
+    for (const TactileContact& c : sim_.contacts()) {
+      if (c.sensor != finger) continue;
+      const std::optional<Eigen::Vector3d> n = sensor_surface_normal(robot_, X_WL, finger, c.p_W);
+      const Eigen::Vector3d object_normal = -(n ? *n : c.pad_normal_W);
+      if (object_normal.dot(face_normal) >= std::cos(options_.off_face_angle)) return false;
+    }
+    return true;
   }
 
   static bool thumb_and_opposing(const std::vector<Sensor>& in_contact) {
@@ -337,16 +364,28 @@ class Controller {
   void command_finger(ControlCommand& command, std::size_t t, const Eigen::Vector3d& tcp_target,
                       const Eigen::Vector3d& carry_W, double closure) const {
     const Sensor finger = targets_[t].first;
+    if (off_face_[t]) {
+      command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, 0.0);
+      return;
+    }
     const bool squeezed = finger == Sensor::thumb || (touched_[t] && options_.squeeze_fingers);
     if (squeezed) {
       const Rcp rcp = fingertip_rcp(finger);
       command.rcp_velocity_W[static_cast<int>(rcp)] = squeeze_velocity(t, tcp_target, carry_W);
       if (options_.balance_squeeze && finger != Sensor::thumb)
-        command.rcp_max_force[static_cast<int>(rcp)] = options_.squeeze_force / static_cast<double>(targets_.size() - 1);
+        command.rcp_max_force[static_cast<int>(rcp)] = options_.squeeze_force / static_cast<double>(opposing_in_grasp());
     } else {
       command.finger_joint_targets[static_cast<int>(finger)] =
           finger_targets(robot_, finger, touched_[t] ? 1.0 : closure);
     }
+  }
+
+  // Opposing fingers that share the squeeze: all but those off their face.
+  std::size_t opposing_in_grasp() const {
+    std::size_t count = 0;
+    for (std::size_t t = 0; t < targets_.size(); ++t)
+      if (targets_[t].first != Sensor::thumb && !(t < off_face_.size() && off_face_[t])) ++count;
+    return std::max<std::size_t>(1, count);
   }
 
   // carry_W: the velocity of tcp_target (the lift).
@@ -436,6 +475,7 @@ class Controller {
   std::vector<AttractiveSource> attractive_;
   std::vector<std::pair<Sensor, Eigen::Vector3d>> targets_;
   std::vector<bool> touched_;  // per targets_ entry: its sensor has touched since `close` began
+  std::vector<bool> off_face_;  // per targets_ entry: it touched off its face, and is opened (off_face_angle)
   std::vector<Eigen::Vector3d> touch_anchor_;  // per targets_ entry: its RCP at the touch, relative to the TCP target
   Eigen::Quaterniond palm_hold_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d tcp_hold_ = Eigen::Vector3d::Zero();
@@ -494,6 +534,8 @@ void ExecutionOptions::check() const {
   non_negative(grasp_depth, "grasp_depth");
   require_input(std::isfinite(palm_shift), where, "palm_shift must be finite");
   non_negative(hold_before_release, "hold_before_release");
+  require_input(std::isfinite(off_face_angle) && off_face_angle > 0.0 && off_face_angle <= EIGEN_PI, where,
+                "off_face_angle must be in (0, pi] rad");
   non_negative(unload_gain, "unload_gain");
   non_negative(unload_max_speed, "unload_max_speed");
   positive(approach_timeout, "approach_timeout");
@@ -546,6 +588,7 @@ Json ExecutionOptions::to_json() const {
   json["balance_squeeze"] = balance_squeeze;
   json["squeeze_from_touch"] = squeeze_from_touch;
   json["opposed_targets"] = opposed_targets;
+  json["off_face_angle"] = off_face_angle;
   json["grasp_depth"] = grasp_depth;
   json["palm_shift"] = palm_shift;
   json["hold_before_release"] = hold_before_release;

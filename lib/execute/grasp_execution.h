@@ -77,7 +77,7 @@ struct ExecutionOptions {
   // centre (opposed_targets, execute/hand_model.h) instead of at the two
   // face centres as the paper does, which lie apart along the faces when
   // the faces are offset (a diagonal pinch).
-  bool opposed_targets = false;
+  bool opposed_targets = true;
   // Which face of the pair gets the thumb is the executor's choice: when the
   // grasp's own goal (thumb on the smaller face) fails before the simulation
   // (unreachable at the goal or along the path, goal or start in collision,
@@ -152,6 +152,10 @@ struct ExecutionOptions {
   // on 16 measured clouds one run fewer lifts (docs/execution.md §7), so it
   // is off by default.
   bool squeeze_from_touch = false;
+  // An opposing finger whose sensor first touches where the object's normal
+  // (from the sensor's orientation) is more than this from its face's
+  // outward normal is opened and left out of the squeeze (rad; pi: never).
+  double off_face_angle = 1.0;
   // After the approach, the TCP moves from the planned goal by grasp_depth
   // along -approach (deeper, towards the grasp centre) and by palm_shift
   // along the TCP y axis, so that the contacts meet the faces near the
@@ -232,6 +236,9 @@ struct Attempt {
   bool thumb_swapped = false;                 // thumb on the grasp's finger face (thumb_swapped())
   bool pinch_turned = false;                  // the hand's pinch direction, not the TCP x axis, on the grasp
   double goal_roll = 0.0;                     // rad about the palm normal (ExecutionOptions::max_roll)
+  // Opposing fingers that first touched off their face and were opened
+  // (ExecutionOptions::off_face_angle).
+  std::vector<Sensor> fingers_off_face;
   // The fingertip targets executed: the grasp's, or exchanged (thumb_swapped).
   std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets;
   ReachCheck goal_reach;

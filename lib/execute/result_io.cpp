@@ -59,6 +59,7 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   }
   json["fingers_used"] = sensors_json(a.fingers_used);
   json["fingers_in_contact_after_closing"] = sensors_json(a.fingers_in_contact_closed);
+  json["fingers_off_face"] = sensors_json(a.fingers_off_face);
   json["fingers_in_contact"] = sensors_json(a.fingers_in_contact);
   json["closure_at_release"] = a.closure_at_release;
   json["contacts_at_release"] = a.contacts_at_release;

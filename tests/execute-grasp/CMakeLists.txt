@@ -24,3 +24,18 @@ touchgrasp_golden_test(NAME execute-grasp.box-friction-0-slips
   COMMAND execute-grasp ${execute_data}/box-friction0.json ${execute_data}/box-contacts.ply
           ${execute_data}/box.grasps.json -o result.json --seed 3 --no-timings
   OUTPUT result.json GOLDEN golden/box-friction-0-slips.result.json COMPARE_ARGS ${execute_compare})
+
+# An explored receiver (simulate-explore data/scenes/receiver.json --seed 2,
+# the paper's 2000 control steps; extract-faces, filter-grasps defaults). The
+# best affordance lifts it: the index first touches the receiver's top, not
+# its side face, and is opened (--off-face-angle 1). With that check off the
+# index presses down on the top, the grasp turns the receiver out of the hand
+# at the release and it falls (docs/execution.md §12).
+touchgrasp_golden_test(NAME execute-grasp.receiver-explored-lifts
+  COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
+          ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings
+  OUTPUT result.json GOLDEN golden/receiver-explored-lifts.result.json COMPARE_ARGS ${execute_compare})
+touchgrasp_golden_test(NAME execute-grasp.receiver-explored-index-on-top-slips
+  COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
+          ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --off-face-angle 3.14159265
+  OUTPUT result.json GOLDEN golden/receiver-explored-index-on-top-slips.result.json COMPARE_ARGS ${execute_compare})

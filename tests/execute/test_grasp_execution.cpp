@@ -119,6 +119,7 @@ TEST(ExecuteGrasp, TurnsTheThumbToTheOtherFaceWhenTheArmCannotReach) {
   const Grasp& grasp = *box.grasps.affordances.front().grasp;
   ExecutionOptions options;
   options.max_roll = 0.0;  // the swap alone (rolled by 5 degrees the unswapped goal is in reach too)
+  options.opposed_targets = false;  // the grasp's own targets, swapped below
   options.swap_thumb = false;
   const Attempt unswapped = execute_affordance(box.scene, box.robot, box.cloud, grasp, options);
   EXPECT_EQ(unswapped.reason, "unreachable") << unswapped.detail;

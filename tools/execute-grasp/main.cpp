@@ -120,6 +120,10 @@ int main(int argc, char** argv) {
   app.add_option("--balance-squeeze", o.balance_squeeze,
                  "opposing fingers share the thumb's squeeze force (false: each presses with --squeeze-force)")
       ->capture_default_str();
+  app.add_option("--off-face-angle", o.off_face_angle,
+                 "rad: an opposing finger that first touches where the object's normal is farther than this from "
+                 "its face's is opened and left out (pi: never)")
+      ->capture_default_str();
   app.add_option("--squeeze-from-touch", o.squeeze_from_touch,
                  "a squeezed finger aims past where it touched along the pinch direction (false: past its target)")
       ->capture_default_str();
