@@ -88,6 +88,7 @@ class Controller {
         attempt_(attempt),
         sim_(scene, robot, simulation_options(options)),
         steps_per_control_step_(scene.physics.steps_per_control_step),
+        towards_fingers_((fingers_centre(grasp) - grasp.thumb).normalized()),
         field_options_(field_options(options)),
         repulsive_(field_options_) {
     for (int r = 0; r < kRcpCount; ++r) attractive_.emplace_back(field_options_);
@@ -96,7 +97,7 @@ class Controller {
     // Shared repulsive sources at the contacts, except in the target faces'
     // planes (the paper deletes those so the fingers may reach the faces).
     const Eigen::Vector3d n = grasp.plane_normal.normalized();
-    const Eigen::Vector3d finger_face = 0.5 * (grasp.index + grasp.middle);
+    const Eigen::Vector3d finger_face = fingers_centre(grasp);
     for (const Eigen::Vector3d& p : cloud.positions) {
       if (std::abs((p - grasp.thumb).dot(n)) < options.target_plane_tolerance) continue;
       if (std::abs((p - finger_face).dot(n)) < options.target_plane_tolerance) continue;
@@ -226,7 +227,7 @@ class Controller {
   // The palm normal towards the grasp centre, seen from the hand's pinch point.
   Eigen::Quaterniond palm_towards_centre() const {
     const Eigen::Vector3d p = sim_.rcp_position_W(Rcp::tcp) + attempt_.goal_W.linear() * attempt_.pinch_offset_H;
-    const Eigen::Vector3d fingers = 0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb;
+    const Eigen::Vector3d fingers = fingers_centre(grasp_) - grasp_.thumb;
     return Eigen::Quaterniond(
         tcp_rotation(robot_.palm_normal_in_tcp(), (grasp_.centre - p).normalized(), fingers, attempt_.pinch_direction_H));
   }
@@ -321,13 +322,12 @@ class Controller {
   // pinch.
   bool touch_is_off_face(Sensor finger) const {
     if (!(options_.off_face_angle < EIGEN_PI)) return false;
-    const Eigen::Vector3d face_normal = (0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb).normalized();
     const std::vector<Eigen::Isometry3d> X_WL = sim_.link_poses_W();
     for (const TactileContact& c : sim_.contacts()) {
       if (c.sensor != finger) continue;
       const std::optional<Eigen::Vector3d> n = sensor_surface_normal(robot_, X_WL, finger, c.p_W);
       const Eigen::Vector3d object_normal = -(n ? *n : c.pad_normal_W);
-      if (object_normal.dot(face_normal) >= std::cos(options_.off_face_angle)) return false;
+      if (object_normal.dot(towards_fingers_) >= std::cos(options_.off_face_angle)) return false;
     }
     return true;
   }
@@ -348,10 +348,9 @@ class Controller {
   Eigen::Vector3d squeeze_velocity(std::size_t t, const Eigen::Vector3d& tcp_target,
                                    const Eigen::Vector3d& carry_W) const {
     const Sensor finger = targets_[t].first;
-    const Eigen::Vector3d towards_fingers = (0.5 * (grasp_.index + grasp_.middle) - grasp_.thumb).normalized();
     const double sign = finger == Sensor::thumb ? 1.0 : -1.0;
     const Eigen::Vector3d& base = options_.squeeze_from_touch && touched_[t] ? touch_anchor_[t] : targets_[t].second;
-    const Eigen::Vector3d aim = base + sign * options_.squeeze_overshoot * towards_fingers + (tcp_target - tcp_hold_);
+    const Eigen::Vector3d aim = base + sign * options_.squeeze_overshoot * towards_fingers_ + (tcp_target - tcp_hold_);
     const Eigen::Vector3d to_aim = aim - sim_.rcp_position_W(fingertip_rcp(finger));
     const double distance = to_aim.norm();
     return distance < 1e-9 ? carry_W : Eigen::Vector3d(carry_W + options_.squeeze_speed / distance * to_aim);
@@ -470,6 +469,9 @@ class Controller {
   Attempt& attempt_;
   Simulation sim_;
   int steps_per_control_step_ = 10;  // physics steps per control step (the scene's)
+  // Unit direction from the thumb target to the fingers' centre: the pinch
+  // direction, and the finger face's outward normal.
+  Eigen::Vector3d towards_fingers_;
   PotentialFieldOptions field_options_;
   PotentialField repulsive_;
   std::vector<AttractiveSource> attractive_;

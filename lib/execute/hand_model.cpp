@@ -51,9 +51,11 @@ Eigen::Vector3d pinch_offset_in_tcp(const RobotModel& robot, const Eigen::Vector
   return hand_pinch(robot, q, closure).offset_H;
 }
 
+Eigen::Vector3d fingers_centre(const Grasp& grasp) { return 0.5 * (grasp.index + grasp.middle); }
+
 Grasp thumb_swapped(const Grasp& grasp) {
   Grasp swapped = grasp;
-  const Eigen::Vector3d finger_face_centre = 0.5 * (grasp.index + grasp.middle);
+  const Eigen::Vector3d finger_face_centre = fingers_centre(grasp);
   const double spacing = (grasp.middle - grasp.index).norm();
   swapped.finger_line = -grasp.finger_line.normalized();
   swapped.thumb = finger_face_centre;
@@ -72,7 +74,7 @@ Grasp opposed_targets(const Grasp& grasp) {
   const double thumb_side = (grasp.thumb - grasp.centre).dot(n) >= 0.0 ? 1.0 : -1.0;
   const double half_width = 0.5 * grasp_width(grasp);
   opposed.thumb = grasp.centre + thumb_side * half_width * n;
-  const Eigen::Vector3d finger_shift = grasp.centre - thumb_side * half_width * n - 0.5 * (grasp.index + grasp.middle);
+  const Eigen::Vector3d finger_shift = grasp.centre - thumb_side * half_width * n - fingers_centre(grasp);
   opposed.index = grasp.index + finger_shift;
   opposed.middle = grasp.middle + finger_shift;
   opposed.ring.reset();
@@ -81,7 +83,7 @@ Grasp opposed_targets(const Grasp& grasp) {
 }
 
 double grasp_width(const Grasp& grasp) {
-  return std::abs((grasp.thumb - 0.5 * (grasp.index + grasp.middle)).dot(grasp.plane_normal.normalized()));
+  return std::abs((grasp.thumb - fingers_centre(grasp)).dot(grasp.plane_normal.normalized()));
 }
 
 double closure_for_width(const RobotModel& robot, const Eigen::VectorXd& q, double width) {
@@ -89,11 +91,13 @@ double closure_for_width(const RobotModel& robot, const Eigen::VectorXd& q, doub
   // grows again as the fingertips pass each other: search the falling part.
   constexpr int kSamples = 100;
   double closure = 0.0;
+  double closure_width = 0.0;
   for (int i = 0; i <= kSamples; ++i) {
     const double c = static_cast<double>(i) / kSamples;
     const double w = hand_pinch(robot, q, c).width;
-    if (i > 0 && w > hand_pinch(robot, q, closure).width) break;
+    if (i > 0 && w > closure_width) break;
     closure = c;
+    closure_width = w;
     if (w <= width) break;
   }
   return closure;
@@ -102,7 +106,7 @@ double closure_for_width(const RobotModel& robot, const Eigen::VectorXd& q, doub
 Eigen::Isometry3d grasp_tcp_pose(const Grasp& grasp, const Eigen::Vector3d& palm_normal_in_tcp,
                                  const Eigen::Vector3d& pinch_offset_H, const Eigen::Vector3d& pinch_direction_H) {
   const Eigen::Vector3d normal_W = -grasp.approach.normalized();
-  const Eigen::Vector3d fingers_W = 0.5 * (grasp.index + grasp.middle) - grasp.thumb;
+  const Eigen::Vector3d fingers_W = fingers_centre(grasp) - grasp.thumb;
   Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
   X_WH.linear() = tcp_rotation(palm_normal_in_tcp, normal_W, fingers_W, pinch_direction_H);
   const Eigen::Vector3d n_H = palm_normal_in_tcp.normalized();

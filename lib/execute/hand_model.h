@@ -91,6 +91,10 @@ Grasp thumb_swapped(const Grasp& grasp);
 // faces stay.
 Grasp opposed_targets(const Grasp& grasp);
 
+// The middle of the grasp's index and middle targets: where the opposing
+// fingers pinch, on the finger face.
+Eigen::Vector3d fingers_centre(const Grasp& grasp);
+
 // The grasp's width: the distance of the thumb target from the middle of the
 // index and middle targets along the grasp plane's normal (the faces' distance).
 double grasp_width(const Grasp& grasp);
