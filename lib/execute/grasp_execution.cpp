@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/random.h"
 #include "execute/hand_model.h"
 #include "explore/potential_field.h"
 #include "explore/sensor_normal.h"
@@ -31,9 +32,9 @@ std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets_of(const Grasp& g
   return targets;
 }
 
-// A sensor touched the object during the last control step.
+// A sensor felt the object during the last control step (a sensed contact;
+// the physics' own contact state is ground truth and is not asked).
 bool touching(const Simulation& sim, Sensor sensor) {
-  if (sim.in_contact(sensor)) return true;
   for (const TactileContact& c : sim.contacts())
     if (c.sensor == sensor) return true;
   return false;
@@ -90,7 +91,12 @@ class Controller {
         steps_per_control_step_(scene.physics.steps_per_control_step),
         towards_fingers_((fingers_centre(grasp) - grasp.thumb).normalized()),
         field_options_(field_options(options)),
-        repulsive_(field_options_) {
+        repulsive_(field_options_),
+        wrist_noise_(scene.seed) {
+    for (const int l : hand_links(robot)) {
+      if (static_cast<std::size_t>(l) >= is_hand_link_.size()) is_hand_link_.resize(l + 1, false);
+      is_hand_link_[l] = true;
+    }
     for (int r = 0; r < kRcpCount; ++r) attractive_.emplace_back(field_options_);
     targets_ = finger_targets_of(grasp);
     for (const auto& [finger, target] : targets_) attempt_.fingers_used.push_back(finger);
@@ -149,6 +155,7 @@ class Controller {
 
   void step(const ControlCommand& command) {
     sim_.step_control(command);
+    wrist_log_.push_back(wrist_load_W());
     if (options_.record_trajectory) {
       const Eigen::Isometry3d X_WO = sim_.object_pose_W();
       TrajectorySample sample{sim_.control_step_index(), sim_.time(), X_WO.translation(),
@@ -170,6 +177,29 @@ class Controller {
     return sum / static_cast<double>(steps_per_control_step_);
   }
 
+  // The modelled wrist force sensor's reading of the last control step: the
+  // mean force the hand's links exerted on the object (what the hand
+  // carries; links of the arm are not behind the wrist), plus the sensor's
+  // noise (ExecutionOptions::wrist_force_noise).
+  Eigen::Vector3d wrist_load_W() {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const RobotObjectContact& c : sim_.robot_object_contacts())
+      if (c.link >= 0 && static_cast<std::size_t>(c.link) < is_hand_link_.size() && is_hand_link_[c.link])
+        sum += c.force_on_object_W;
+    Eigen::Vector3d load = sum / static_cast<double>(steps_per_control_step_);
+    if (options_.wrist_force_noise > 0.0)
+      for (int axis = 0; axis < 3; ++axis) load[axis] += options_.wrist_force_noise * wrist_noise_.normal();
+    return load;
+  }
+
+  // Mean wrist reading over the last `seconds` of control steps.
+  Eigen::Vector3d mean_wrist_load_W(double seconds) const {
+    const std::size_t n = std::min<std::size_t>(wrist_log_.size(), static_cast<std::size_t>(steps_for(seconds)));
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t i = wrist_log_.size() - n; i < wrist_log_.size(); ++i) sum += wrist_log_[i];
+    return n == 0 ? sum : Eigen::Vector3d(sum / static_cast<double>(n));
+  }
+
   void begin_phase(const std::string& name) { attempt_.phases.push_back(PhaseSpan{name, sim_.control_step_index() + 1, 0}); }
   void end_phase() { attempt_.phases.back().last_step = sim_.control_step_index(); }
 
@@ -178,6 +208,10 @@ class Controller {
     attempt_.success = false;
     attempt_.reason = reason;
     attempt_.detail = detail;
+    // Every failure before the lift is the robot's own observation.
+    attempt_.sensed_success = false;
+    attempt_.sensed_reason = reason;
+    attempt_.sensed_detail = detail;
   }
 
   // The TCP follows an attractive source that moves along the path, fingers
@@ -188,6 +222,8 @@ class Controller {
     const std::vector<Eigen::Isometry3d> poses = interpolate_path(path, 0.002, w);
     std::size_t k = 0;
     const long limit = steps_for(options_.approach_timeout);
+    const long stall_limit = options_.approach_stall_time > 0.0 ? steps_for(options_.approach_stall_time) : 0;
+    long stalled = 0;
     for (long i = 0; i < limit; ++i) {
       const Eigen::Vector3d p = sim_.rcp_position_W(Rcp::tcp);
       double budget = options_.path_speed * dt();
@@ -203,12 +239,25 @@ class Controller {
       command.palm_orientation_W = Eigen::Quaterniond(poses[k].linear());
       open_unused(command, true);
       step(command);
-      if (options_.abort_on_approach_collision && !sim_.robot_object_contacts().empty()) {
-        const RobotObjectContact& c = sim_.robot_object_contacts().front();
+      if (options_.abort_on_approach_collision && !sim_.contacts().empty()) {
         std::ostringstream detail;
-        detail << "link " << robot_.links()[c.link].name << " touched the object at control step "
+        detail << "sensor " << sensor_name(sim_.contacts().front().sensor) << " felt the object at control step "
                << sim_.control_step_index() << ", " << k << " of " << poses.size() << " path states followed";
         fail("collision_on_approach", detail.str());
+        return false;
+      }
+      // The TCP's actuator saturating: commanded, but not moving along the command.
+      const Eigen::Vector3d& commanded = *command.rcp_velocity_W[static_cast<int>(Rcp::tcp)];
+      const double speed = commanded.norm();
+      const bool blocked = speed >= options_.approach_stall_min_speed &&
+                           sim_.rcp_velocity_W(Rcp::tcp).dot(commanded) < options_.approach_stall_ratio * speed * speed;
+      stalled = blocked ? stalled + 1 : 0;
+      if (stall_limit > 0 && stalled >= stall_limit) {
+        std::ostringstream detail;
+        detail << "the TCP moved at less than " << options_.approach_stall_ratio << " of its commanded speed for "
+               << options_.approach_stall_time << " s at control step " << sim_.control_step_index() << ", " << k
+               << " of " << poses.size() << " path states followed";
+        fail("approach_blocked", detail.str());
         return false;
       }
       if (k + 1 == poses.size() &&
@@ -367,7 +416,7 @@ class Controller {
       command.finger_joint_targets[static_cast<int>(finger)] = finger_targets(robot_, finger, 0.0);
       return;
     }
-    const bool squeezed = finger == Sensor::thumb || (touched_[t] && options_.squeeze_fingers);
+    const bool squeezed = finger == Sensor::thumb ? options_.squeeze_thumb : touched_[t] && options_.squeeze_fingers;
     if (squeezed) {
       const Rcp rcp = fingertip_rcp(finger);
       command.rcp_velocity_W[static_cast<int>(rcp)] = squeeze_velocity(t, tcp_target, carry_W);
@@ -415,11 +464,12 @@ class Controller {
     for (long i = 0, n = steps_for(options_.hold_before_release); i < n; ++i) {
       step(holding_command(hold_target, Eigen::Vector3d::Zero()));
       if (!options_.unload_before_release) continue;
-      Eigen::Vector3d give = -options_.unload_gain * hand_force_W();
+      Eigen::Vector3d give = -options_.unload_gain * wrist_log_.back();
       if (give.norm() > options_.unload_max_speed) give *= options_.unload_max_speed / give.norm();
       hold_target += give * dt();
     }
     attempt_.hand_force_at_release_W = hand_force_W();
+    attempt_.wrist_load_before_release_W = mean_wrist_load_W(options_.sensed_load_window);
     end_phase();
     const Eigen::VectorXd q = sim_.joint_angles();
     for (const auto& [finger, target] : targets_) attempt_.closure_at_release.push_back(closure_of(robot_, q, finger));
@@ -454,6 +504,17 @@ class Controller {
     attempt_.detail = detail.str();
     attempt_.success = risen && held;
     attempt_.reason = attempt_.success ? "none" : "slipped";
+    attempt_.wrist_load_lifted_W = mean_wrist_load_W(options_.sensed_load_window);
+    SensedHold sensed;
+    sensed.fingers_in_contact = attempt_.fingers_in_contact;
+    sensed.tcp_rise = attempt_.tcp_rise;
+    sensed.lift_commanded = options_.lift_height;
+    sensed.load_before_release_z = attempt_.wrist_load_before_release_W.z();
+    sensed.load_lifted_z = attempt_.wrist_load_lifted_W.z();
+    const SensedVerdict verdict = judge_sensed_hold(sensed, options_);
+    attempt_.sensed_success = verdict.success;
+    attempt_.sensed_reason = verdict.reason;
+    attempt_.sensed_detail = verdict.detail;
   }
 
  public:
@@ -475,6 +536,9 @@ class Controller {
   PotentialFieldOptions field_options_;
   PotentialField repulsive_;
   std::vector<AttractiveSource> attractive_;
+  Random wrist_noise_;                  // the wrist force sensor's noise
+  std::vector<bool> is_hand_link_;      // per link: behind the wrist sensor
+  std::vector<Eigen::Vector3d> wrist_log_;  // wrist reading per control step
   std::vector<std::pair<Sensor, Eigen::Vector3d>> targets_;
   std::vector<bool> touched_;  // per targets_ entry: its sensor has touched since `close` began
   std::vector<bool> off_face_;  // per targets_ entry: it touched off its face, and is opened (off_face_angle)
@@ -495,6 +559,7 @@ std::string plan_reason(PlanStatus status) {
 
 void ExecutionOptions::check() const {
   const std::string where = "execution options";
+  require_input(preset == "default" || preset == "paper", where, "preset must be \"default\" or \"paper\"");
   require_input(affordance >= -1, where, "affordance must be a rank >= 0 (or -1 for the best valid one)");
   require_input(max_attempts >= 1, where, "max_attempts must be >= 1");
   ik.check();
@@ -541,6 +606,13 @@ void ExecutionOptions::check() const {
   non_negative(unload_gain, "unload_gain");
   non_negative(unload_max_speed, "unload_max_speed");
   positive(approach_timeout, "approach_timeout");
+  non_negative(approach_stall_time, "approach_stall_time");
+  require_input(std::isfinite(approach_stall_ratio) && approach_stall_ratio > 0.0 && approach_stall_ratio < 1.0, where,
+                "approach_stall_ratio must be in (0, 1)");
+  positive(approach_stall_min_speed, "approach_stall_min_speed");
+  non_negative(wrist_force_noise, "wrist_force_noise");
+  non_negative(sensed_min_load, "sensed_min_load");
+  positive(sensed_load_window, "sensed_load_window");
   non_negative(lift_height, "lift_height");
   positive(lift_speed, "lift_speed");
   non_negative(hold_time, "hold_time");
@@ -550,6 +622,7 @@ void ExecutionOptions::check() const {
 
 Json ExecutionOptions::to_json() const {
   Json json;
+  json["preset"] = preset;
   json["affordance"] = affordance;
   json["fallback"] = fallback;
   json["max_attempts"] = max_attempts;
@@ -583,6 +656,7 @@ Json ExecutionOptions::to_json() const {
   json["finger_reach_distance"] = finger_reach_distance;
   json["preshape_time"] = preshape_time;
   json["close_speed"] = close_speed;
+  json["squeeze_thumb"] = squeeze_thumb;
   json["squeeze_force"] = squeeze_force;
   json["squeeze_speed"] = squeeze_speed;
   json["squeeze_overshoot"] = squeeze_overshoot;
@@ -599,12 +673,68 @@ Json ExecutionOptions::to_json() const {
   json["unload_max_speed"] = unload_max_speed;
   json["approach_timeout"] = approach_timeout;
   json["abort_on_approach_collision"] = abort_on_approach_collision;
+  json["approach_stall_time"] = approach_stall_time;
+  json["approach_stall_ratio"] = approach_stall_ratio;
+  json["approach_stall_min_speed"] = approach_stall_min_speed;
+  json["wrist_force_noise"] = wrist_force_noise;
+  json["sensed_min_load"] = sensed_min_load;
+  json["sensed_load_window"] = sensed_load_window;
   json["lift_height"] = lift_height;
   json["lift_speed"] = lift_speed;
   json["hold_time"] = hold_time;
   json["lift_ratio"] = lift_ratio;
   json["record_trajectory"] = record_trajectory;
   return json;
+}
+
+std::vector<std::string> apply_preset(ExecutionOptions& options, const std::string& preset,
+                                      const std::function<bool(const std::string&)>& given) {
+  require_input(preset == "default" || preset == "paper", "execution options",
+                "unknown preset \"" + preset + "\" (default, paper)");
+  options.preset = preset;
+  std::vector<std::string> set;
+  if (preset == "default") return set;
+  // Every option in which the default executor departs from Sec. IV-B.3
+  // (docs/execution.md, "The two presets").
+  const auto paper = [&](const char* key, auto& field, auto value) {
+    if (given(key)) return;
+    field = value;
+    set.emplace_back(key);
+  };
+  paper("align_pinch", options.align_pinch, false);          // the TCP, not the hand's pinch, at the TCP target
+  paper("opposed_targets", options.opposed_targets, false);  // thumb and fingers at the face centres
+  paper("swap_thumb", options.swap_thumb, false);            // the thumb on the smaller face only
+  paper("max_roll", options.max_roll, 0.0);                  // no roll about the palm normal
+  paper("off_face_angle", options.off_face_angle, EIGEN_PI); // no off-face check
+  paper("grasp_depth", options.grasp_depth, 0.0);            // the TCP at its target
+  paper("palm_shift", options.palm_shift, 0.0);
+  paper("squeeze_thumb", options.squeeze_thumb, false);      // close the joints, no squeeze
+  paper("squeeze_fingers", options.squeeze_fingers, false);
+  paper("balance_squeeze", options.balance_squeeze, false);
+  paper("squeeze_from_touch", options.squeeze_from_touch, false);
+  paper("unload_before_release", options.unload_before_release, false);
+  return set;
+}
+
+SensedVerdict judge_sensed_hold(const SensedHold& hold, const ExecutionOptions& options) {
+  const auto has = [&](Sensor s) {
+    return std::find(hold.fingers_in_contact.begin(), hold.fingers_in_contact.end(), s) != hold.fingers_in_contact.end();
+  };
+  std::ostringstream detail;
+  detail << "TCP rose " << hold.tcp_rise << " m of a " << hold.lift_commanded << " m lift; wrist load "
+         << hold.load_lifted_z << " N up (" << hold.load_before_release_z << " N before the release); feeling the object: "
+         << sensor_list(hold.fingers_in_contact);
+  SensedVerdict verdict;
+  verdict.detail = detail.str();
+  if (hold.tcp_rise < 0.5 * hold.lift_commanded) {
+    verdict.reason = "lift_blocked";
+  } else if (!has(Sensor::thumb) || !std::any_of(std::begin(kOpposing), std::end(kOpposing), has)) {
+    verdict.reason = "contact_lost";
+  } else if (hold.load_lifted_z < options.sensed_min_load) {
+    verdict.reason = "no_load";
+  }
+  verdict.success = verdict.reason == "none";
+  return verdict;
 }
 
 namespace {
@@ -777,7 +907,13 @@ Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const Or
   attempt.goal_trials = std::move(trials);
   attempt.ik_time = ik_time;
   attempt.planning_time = planning_time;
-  if (best_stage != GoalStage::ready) return attempt;
+  if (best_stage != GoalStage::ready) {
+    // Known to the robot before it moves.
+    attempt.sensed_success = false;
+    attempt.sensed_reason = attempt.reason;
+    attempt.sensed_detail = attempt.detail;
+    return attempt;
+  }
 
   clock = Clock::now();
   const Grasp& executed = attempt.thumb_swapped ? swapped_grasp : grasp;
@@ -813,6 +949,7 @@ ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const
   if (ranks.empty()) {
     result.reason = "no_valid_grasp";
     result.detail = "the grasps file has no valid affordance";
+    result.sensed_reason = result.reason;
     result.total_time = seconds_since(start);
     return result;
   }
@@ -825,14 +962,18 @@ ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const
     attempt.face_2 = affordance.face_2;
     attempt.score = affordance.filters.score;
     result.attempts.push_back(std::move(attempt));
-    if (result.attempts.back().success) break;
+    // The robot retries on what it senses, never on the ground truth.
+    if (result.attempts.back().sensed_success) break;
   }
-  // The reported attempt: the successful one, or else the first (best-ranked).
-  result.chosen = result.attempts.back().success ? static_cast<int>(result.attempts.size()) - 1 : 0;
+  // The reported attempt: the one the robot senses as held, or else the
+  // first (best-ranked).
+  result.chosen = result.attempts.back().sensed_success ? static_cast<int>(result.attempts.size()) - 1 : 0;
   const Attempt& chosen = result.attempts[result.chosen];
   result.success = chosen.success;
   result.reason = chosen.reason;
   result.detail = chosen.detail;
+  result.sensed_success = chosen.sensed_success;
+  result.sensed_reason = chosen.sensed_reason;
   result.total_time = seconds_since(start);
   return result;
 }

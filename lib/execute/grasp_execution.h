@@ -4,9 +4,12 @@
 // TCP pose (numerical IK), plan the hand's approach with OMPL against the
 // contact cloud, follow the path with the potential field, close the
 // fingers until their sensors touch, release the virtual fixture, lift, hold,
-// and judge the outcome from the object's recorded motion and the contacts.
+// and judge the outcome twice: from what the robot senses (the sensed
+// verdict, which alone decides a fallback) and from the object's true motion
+// (the ground-truth verdict, for evaluation only).
 //
-// Reasons (the `reason` of a result, "none" on success):
+// Reasons (the `reason` of a result, "none" on success; every reason but
+// `slipped` is known to the robot and is also its `sensed_reason`):
 //   no_valid_grasp         the grasps file has no valid affordance (a valid
 //                          result, not an error)
 //   unreachable            no IK solution for the TCP pose within the joint
@@ -15,17 +18,35 @@
 //                          (or inside it, by the cloud's normals)
 //   start_in_collision     the hand's start pose already touches the cloud
 //   no_path                OMPL found no exact path within the time bound
-//   collision_on_approach  the hand or arm touched the object while
-//                          following the path (the cloud missed a part)
+//   collision_on_approach  a tactile sensor felt the object while following
+//                          the path (the cloud missed a part); contacts of
+//                          links without a sensor are not felt
+//   approach_blocked       the TCP's virtual actuator saturated on the path:
+//                          the TCP moved at less than approach_stall_ratio of
+//                          its commanded speed for approach_stall_time (an
+//                          unfelt contact of the arm, a joint at its limit)
 //   approach_timeout       the TCP did not reach the goal in time
 //   contact_missing        the thumb and at least one opposing finger did not
 //                          both touch after closing
-//   slipped                after the lift and hold the object had not risen
-//                          with the hand (< lift_ratio of the lift) or the
-//                          thumb and every opposing finger had lost contact
+//   slipped                (ground truth) after the lift and hold the object
+//                          had not risen with the hand (< lift_ratio of the
+//                          lift) or the thumb and every opposing finger had
+//                          lost contact
+//
+// Sensed reasons of the lift (`sensed_reason`, judge_sensed_hold):
+//   lift_blocked           the TCP rose less than half the commanded lift
+//   contact_lost           the thumb, or every opposing finger, no longer
+//                          feels the object at the end of the hold
+//   no_load                the modelled wrist force sensor does not carry a
+//                          load: its vertical reading after the lift is
+//                          below sensed_min_load. (Not its change from
+//                          before the release: the fixture takes the hand's
+//                          push until then, 8 N up on the box, 12.8 N down
+//                          on the explored receiver.)
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,11 +64,16 @@
 namespace tg {
 
 struct ExecutionOptions {
+  // "default" (these defaults) or "paper" (Sec. IV-B.3 as written,
+  // apply_preset): recorded with the result.
+  std::string preset = "default";
+
   // --- choice of the affordance ---
   // Rank (0 = best) of the affordance to execute in the grasps file; -1 for
   // the best valid one. A named affordance must be valid.
   int affordance = -1;
-  // When an attempt fails, try the next valid affordances in rank order.
+  // When an attempt fails by the sensed verdict (never by the ground-truth
+  // one), try the next valid affordances in rank order.
   bool fallback = false;
   // Most attempts with fallback (the first included).
   int max_attempts = 5;
@@ -124,7 +150,10 @@ struct ExecutionOptions {
   // face, so that it presses with its force bound squeeze_force (the
   // simulation's fingertip_max_force for this attempt) against the fingers.
   // Joint torque alone gives the FRH-4 thumb only 1-2 N in the pinch
-  // posture, far less than index and middle push.
+  // posture, far less than index and middle push. false (the paper): the
+  // thumb closes by its joints like the other fingers, until it touches,
+  // then fully.
+  bool squeeze_thumb = true;
   double squeeze_force = 14.0;           // N, fingertip RCP force bound in the execution simulation
   // m/s, commanded fingertip RCP speed while squeezing. It must exceed the
   // jitter of the held object (2-4 cm/s measured on the sphere), or a
@@ -172,7 +201,32 @@ struct ExecutionOptions {
   double unload_gain = 0.004;            // m/s per N
   double unload_max_speed = 0.02;        // m/s
   double approach_timeout = 30.0;        // s for the approach along the path
+  // End the approach when a tactile sensor feels the object (contacts of
+  // links without a sensor are not felt, and do not end it).
   bool abort_on_approach_collision = true;
+  // End the approach (approach_blocked) when the TCP's virtual actuator
+  // saturates: while commanded at least approach_stall_min_speed, the TCP
+  // moves along the command at less than approach_stall_ratio of it for
+  // approach_stall_time (s; 0: never). The robot knows both speeds (the
+  // command, and the joint velocities through its kinematics).
+  double approach_stall_time = 0.5;      // s
+  double approach_stall_ratio = 0.2;
+  double approach_stall_min_speed = 0.02;  // m/s
+
+  // --- the sensed verdict (judge_sensed_hold) ---
+  // The modelled wrist force sensor between arm and hand: the sum of the
+  // forces the hand's links exert on the object (the hand's own weight
+  // compensated, tared before the approach), plus white noise of this
+  // standard deviation per control step and axis (N). A carried object
+  // reads its weight upwards.
+  double wrist_force_noise = 0.05;       // N
+  // Least vertical load (N) the wrist must carry after the lift for a
+  // sensed hold: clearly above the averaged noise, below any object's
+  // weight (the robot does not know the weight).
+  double sensed_min_load = 0.3;
+  // s over which the wrist readings are averaged (before the release, at
+  // the end of the lifted hold).
+  double sensed_load_window = 0.4;
 
   // --- lift and judgement ---
   double lift_height = 0.10;             // m; 0 = no lift
@@ -186,6 +240,16 @@ struct ExecutionOptions {
   void check() const;  // InputError naming the bad option
   Json to_json() const;
 };
+
+// Sets the options of `preset` ("default": leaves them; "paper": the paper's
+// executor, Sec. IV-B.3: TCP and fingertips at the grasp's targets, the
+// thumb at the smaller face's centre, no pinch alignment, no thumb swap, no
+// roll, no off-face check, no grasp depth or palm shift, every finger closed
+// by its joints until it touches, then fully) except the options for which
+// `given(key)` is true (keys as in ExecutionOptions::to_json). Returns the
+// keys it set. InputError for an unknown preset.
+std::vector<std::string> apply_preset(ExecutionOptions& options, const std::string& preset,
+                                      const std::function<bool(const std::string&)>& given);
 
 // The reachability check of one TCP pose.
 struct ReachCheck {
@@ -221,9 +285,19 @@ struct Attempt {
   int rank = -1;                              // affordance rank in the grasps file
   int face_1 = 0, face_2 = 0;
   double score = 0.0;
+  // Ground truth (the object's true motion), for evaluation only.
   bool success = false;
   std::string reason = "none";
   std::string detail;                         // one line, human readable
+  // What the robot senses (judge_sensed_hold): decides the fallback.
+  bool sensed_success = false;
+  std::string sensed_reason = "none";
+  std::string sensed_detail;
+  // Modelled wrist force sensor (ExecutionOptions::wrist_force_noise): mean
+  // load over sensed_load_window before the release and at the end of the
+  // lifted hold (world, N).
+  Eigen::Vector3d wrist_load_before_release_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wrist_load_lifted_W = Eigen::Vector3d::Zero();
   Eigen::Isometry3d goal_W = Eigen::Isometry3d::Identity();   // TCP goal pose
   Eigen::Vector3d pinch_offset_H = Eigen::Vector3d::Zero();   // applied goal shift (hand frame)
   // Hand-frame direction turned onto the grasp's thumb-to-fingers line (the
@@ -277,10 +351,15 @@ struct Attempt {
 };
 
 struct ExecutionResult {
+  // The chosen attempt's verdicts (ground truth; sensed).
   bool success = false;
   std::string reason = "none";
   std::string detail;
-  int chosen = -1;                            // index into attempts of the reported attempt, -1 when none
+  bool sensed_success = false;
+  std::string sensed_reason = "none";
+  // Index into attempts of the reported attempt (the sensed success, or else
+  // the first), -1 when none.
+  int chosen = -1;
   std::vector<Attempt> attempts;
   std::size_t cloud_points = 0;
   std::size_t valid_affordances = 0;
@@ -295,6 +374,22 @@ struct ExecutionResult {
 // The true object mesh enters only the simulation (scene.object.mesh).
 ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
                               const GraspSet& grasps, const ExecutionOptions& options);
+
+// What the robot senses at the end of the lifted hold.
+struct SensedHold {
+  std::vector<Sensor> fingers_in_contact;     // sensors feeling the object
+  double tcp_rise = 0.0;                      // m, from the joint angles
+  double lift_commanded = 0.0;                // m
+  double load_before_release_z = 0.0;         // N, wrist, upwards
+  double load_lifted_z = 0.0;                 // N
+};
+struct SensedVerdict {
+  bool success = false;
+  std::string reason = "none";
+  std::string detail;
+};
+// The sensed verdict of a lift (reasons above).
+SensedVerdict judge_sensed_hold(const SensedHold& hold, const ExecutionOptions& options);
 
 // One attempt on one affordance (the building block of execute_grasp, for tests).
 Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,

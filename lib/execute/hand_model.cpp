@@ -115,20 +115,32 @@ Eigen::Isometry3d grasp_tcp_pose(const Grasp& grasp, const Eigen::Vector3d& palm
   return X_WH;
 }
 
-HandCollisionModel hand_collision_model(const RobotModel& robot, const Eigen::VectorXd& q) {
-  const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot, Eigen::Isometry3d::Identity(), q);
-  const Eigen::Isometry3d X_HW = tcp_pose(robot, X_WL).inverse();
+std::vector<int> hand_links(const RobotModel& robot) {
   const auto& links = robot.links();
   const auto& joints = robot.joints();
   // Up from the TCP link through fixed joints: the hand's rigid root.
   int root = robot.tcp_link();
   while (links[root].parent_joint >= 0 && joints[links[root].parent_joint].type == JointType::fixed)
     root = joints[links[root].parent_joint].parent_link;
+  std::vector<int> hand;
   std::vector<int> pending{root};
-  HandCollisionModel hand;
   while (!pending.empty()) {
     const int l = pending.back();
     pending.pop_back();
+    hand.push_back(l);
+    // Children in reverse so that links are visited in the model's order.
+    for (auto it = links[l].child_joints.rbegin(); it != links[l].child_joints.rend(); ++it)
+      pending.push_back(joints[*it].child_link);
+  }
+  return hand;
+}
+
+HandCollisionModel hand_collision_model(const RobotModel& robot, const Eigen::VectorXd& q) {
+  const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot, Eigen::Isometry3d::Identity(), q);
+  const Eigen::Isometry3d X_HW = tcp_pose(robot, X_WL).inverse();
+  const auto& links = robot.links();
+  HandCollisionModel hand;
+  for (const int l : hand_links(robot)) {
     const Eigen::Isometry3d X_HL = X_HW * X_WL[l];
     for (const RobotShape& shape : links[l].shapes) {
       const Eigen::Isometry3d X_HS = X_HL * shape.X_LS;
@@ -148,9 +160,6 @@ HandCollisionModel hand_collision_model(const RobotModel& robot, const Eigen::Ve
         }
       }
     }
-    // Children in reverse so that links are visited in the model's order.
-    for (auto it = links[l].child_joints.rbegin(); it != links[l].child_joints.rend(); ++it)
-      pending.push_back(joints[*it].child_link);
   }
   TG_DEMAND(!hand.shapes.empty());
   return hand;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "grasp/grasp.h"
 #include "plan/hand_shapes.h"
@@ -19,6 +20,10 @@ namespace tg {
 // fingers, sensor geometries included. The arm's links move with the arm's
 // joints, not with the hand, so they are not part of this model.
 HandCollisionModel hand_collision_model(const RobotModel& robot, const Eigen::VectorXd& q);
+
+// The links of that hand (RobotModel::links() indices, in the model's
+// order): what a force sensor in the wrist, between arm and hand, carries.
+std::vector<int> hand_links(const RobotModel& robot);
 
 // The TCP pose of a grasp (Sec. IV-B.3): at grasp.tcp_target, the outward
 // palm normal towards the grasp centre (-approach), and the TCP frame's x

@@ -24,6 +24,11 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   json["success"] = a.success;
   json["reason"] = a.reason;
   json["detail"] = a.detail;
+  json["sensed_success"] = a.sensed_success;
+  json["sensed_reason"] = a.sensed_reason;
+  json["sensed_detail"] = a.sensed_detail;
+  json["wrist_load_before_release"] = to_json(a.wrist_load_before_release_W);
+  json["wrist_load_lifted"] = to_json(a.wrist_load_lifted_W);
   json["goal"] = pose_json(a.goal_W);
   json["pinch_offset"] = to_json(a.pinch_offset_H);
   json["pinch_direction"] = to_json(a.pinch_direction_H);
@@ -97,6 +102,13 @@ Json result_to_json(const ExecutionResult& result, const ExecutionOptions& optio
   json["success"] = result.success;
   json["reason"] = result.reason;
   json["detail"] = result.detail;
+  json["sensed_success"] = result.sensed_success;
+  json["sensed_reason"] = result.sensed_reason;
+  // Attempts whose sensed verdict differs from the ground truth's.
+  int disagreements = 0;
+  for (const Attempt& a : result.attempts) disagreements += a.success != a.sensed_success ? 1 : 0;
+  json["verdict_disagreements"] = disagreements;
+  json["preset"] = options.preset;
   json["inputs"] = inputs;
   json["cloud_points"] = result.cloud_points;
   json["valid_affordances"] = result.valid_affordances;

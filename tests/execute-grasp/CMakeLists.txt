@@ -39,3 +39,13 @@ touchgrasp_golden_test(NAME execute-grasp.receiver-explored-index-on-top-slips
   COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
           ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --off-face-angle 3.14159265
   OUTPUT result.json GOLDEN golden/receiver-explored-index-on-top-slips.result.json COMPARE_ARGS ${execute_compare})
+
+# Each golden that names an outcome (-lifts, -slips) shows it: checked on the
+# golden file from its recorded trajectory, independently of its verdicts.
+foreach(case box-lifts box-friction-0-slips receiver-explored-lifts receiver-explored-index-on-top-slips)
+  string(REGEX MATCH "(lifts|slips)$" outcome ${case})
+  add_test(NAME execute-grasp.${case}.outcome
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_outcome.py ${CMAKE_CURRENT_SOURCE_DIR}/golden/${case}.result.json
+            ${outcome})
+  set_tests_properties(execute-grasp.${case}.outcome PROPERTIES LABELS "golden")
+endforeach()

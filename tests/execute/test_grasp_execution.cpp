@@ -59,6 +59,9 @@ TEST(ExecuteGrasp, ScriptedGraspOnABoxLiftsIt) {
   const Attempt& a = result.attempts.front();
   EXPECT_TRUE(result.success) << result.reason << ": " << result.detail;
   EXPECT_EQ(result.reason, "none");
+  // The robot senses the same: fingers on both faces, the wrist carrying a load.
+  EXPECT_TRUE(result.sensed_success) << result.sensed_reason << ": " << a.sensed_detail;
+  EXPECT_EQ(result.sensed_reason, "none");
   EXPECT_GE(a.object_rise, 0.8 * options.lift_height);
   EXPECT_NEAR(a.hold_time, options.hold_time, 0.05);
   EXPECT_NE(std::find(a.fingers_in_contact.begin(), a.fingers_in_contact.end(), Sensor::thumb),
@@ -206,6 +209,129 @@ TEST(ExecuteGrasp, TheSameGraspWithoutFrictionSlips) {
   EXPECT_FALSE(result.success);
   EXPECT_EQ(result.reason, "slipped") << result.detail;
   EXPECT_LT(result.attempts.front().object_rise, 0.8 * 0.10);
+  // The dropped box is felt as dropped: no finger feels it, the wrist carries nothing.
+  EXPECT_FALSE(result.sensed_success);
+  EXPECT_EQ(result.sensed_reason, "contact_lost") << result.attempts.front().sensed_detail;
+  EXPECT_LT(std::abs(result.attempts.front().wrist_load_lifted_W.z()), 0.1);
+}
+
+// --fallback retries on the robot's own verdict: with friction 0 the box
+// drops, which the sensors feel, and the next affordance is tried.
+TEST(ExecuteGrasp, FallbackRetriesOnASensedFailure) {
+  seed_planner(1);
+  BoxCase box;
+  box.scene.physics.friction = 0.0;
+  ASSERT_GT(box.grasps.valid_count(), 1u);
+  ExecutionOptions options;
+  options.fallback = true;
+  options.max_attempts = 2;
+  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, box.grasps, options);
+  ASSERT_EQ(result.attempts.size(), 2u);
+  EXPECT_FALSE(result.attempts.front().sensed_success);
+  EXPECT_EQ(result.chosen, 0);
+}
+
+// ...and never on the ground truth: with --lift-ratio 1 the ground truth
+// calls the lifted box slipped (it sits 1 mm lower in the hand than the
+// TCP rose), while the robot feels it held; no second affordance is tried.
+TEST(ExecuteGrasp, FallbackIsNotTriggeredByTheGroundTruth) {
+  seed_planner(1);
+  const BoxCase box;
+  ASSERT_GT(box.grasps.valid_count(), 1u);
+  ExecutionOptions options;
+  options.fallback = true;
+  options.lift_ratio = 1.0;
+  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, box.grasps, options);
+  ASSERT_EQ(result.attempts.size(), 1u);
+  const Attempt& a = result.attempts.front();
+  EXPECT_LT(a.object_rise, options.lift_height);
+  EXPECT_FALSE(result.success);
+  EXPECT_EQ(result.reason, "slipped");
+  EXPECT_TRUE(result.sensed_success) << result.sensed_reason << ": " << a.sensed_detail;
+  const Json json = result_to_json(result, options, Json::object(), Json::object(), false);
+  EXPECT_EQ(json["verdict_disagreements"], 1);
+  EXPECT_EQ(json["attempts"][0]["sensed_success"], true);
+  EXPECT_EQ(json["attempts"][0]["success"], false);
+}
+
+SensedHold held_box() {
+  SensedHold hold;
+  hold.fingers_in_contact = {Sensor::thumb, Sensor::index, Sensor::middle};
+  hold.tcp_rise = 0.1;
+  hold.lift_commanded = 0.1;
+  hold.load_before_release_z = 0.2;
+  hold.load_lifted_z = 2.5;
+  return hold;
+}
+
+TEST(JudgeSensedHold, FingersOnBothSidesAndAWristLoadAreAHold) {
+  const SensedVerdict verdict = judge_sensed_hold(held_box(), ExecutionOptions{});
+  EXPECT_TRUE(verdict.success);
+  EXPECT_EQ(verdict.reason, "none");
+}
+
+TEST(JudgeSensedHold, AThumbAloneIsLostContact) {
+  SensedHold hold = held_box();
+  hold.fingers_in_contact = {Sensor::thumb, Sensor::palm};
+  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, "contact_lost");
+  hold.fingers_in_contact = {Sensor::index, Sensor::middle};
+  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, "contact_lost");
+}
+
+// A hand that pressed down on the fixed object and holds nothing after the
+// release reads a rise of its vertical load, but no load: not a hold. One
+// that pushed up on the fixed object harder than the object weighs reads a
+// fall of its load, and holds it.
+TEST(JudgeSensedHold, TheLoadAfterTheLiftDecidesNotItsChange) {
+  SensedHold hold = held_box();
+  hold.load_before_release_z = -5.0;
+  hold.load_lifted_z = 0.1;
+  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, "no_load");
+  hold.load_before_release_z = 8.0;
+  hold.load_lifted_z = 2.5;
+  EXPECT_TRUE(judge_sensed_hold(hold, ExecutionOptions{}).success);
+}
+
+TEST(JudgeSensedHold, AnArmThatDidNotRiseIsBlocked) {
+  SensedHold hold = held_box();
+  hold.tcp_rise = 0.02;
+  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, "lift_blocked");
+}
+
+TEST(ApplyPreset, PaperIsSectionIVB3) {
+  ExecutionOptions options;
+  const std::vector<std::string> set = apply_preset(options, "paper", [](const std::string&) { return false; });
+  EXPECT_EQ(options.preset, "paper");
+  EXPECT_FALSE(options.align_pinch);
+  EXPECT_FALSE(options.opposed_targets);
+  EXPECT_FALSE(options.swap_thumb);
+  EXPECT_EQ(options.max_roll, 0.0);
+  EXPECT_DOUBLE_EQ(options.off_face_angle, static_cast<double>(EIGEN_PI));
+  EXPECT_EQ(options.grasp_depth, 0.0);
+  EXPECT_EQ(options.palm_shift, 0.0);
+  EXPECT_FALSE(options.squeeze_thumb);
+  EXPECT_FALSE(options.squeeze_fingers);
+  EXPECT_FALSE(options.unload_before_release);
+  EXPECT_NO_THROW(options.check());
+  // Every option the preset sets is one the default preset has otherwise.
+  const Json paper = options.to_json(), defaults = ExecutionOptions{}.to_json();
+  for (const std::string& key : set) EXPECT_TRUE(paper.contains(key)) << key;
+  for (const auto& [key, value] : defaults.items()) {
+    if (key == "preset" || value == paper[key]) continue;
+    EXPECT_NE(std::find(set.begin(), set.end(), key), set.end()) << key;
+  }
+}
+
+TEST(ApplyPreset, AnExplicitOptionOverridesThePreset) {
+  ExecutionOptions options;
+  options.opposed_targets = true;
+  apply_preset(options, "paper", [](const std::string& key) { return key == "opposed_targets"; });
+  EXPECT_TRUE(options.opposed_targets);
+  EXPECT_FALSE(options.align_pinch);
+  ExecutionOptions defaults;
+  EXPECT_TRUE(apply_preset(defaults, "default", [](const std::string&) { return false; }).empty());
+  EXPECT_EQ(defaults.to_json(), ExecutionOptions{}.to_json());
+  EXPECT_THROW(apply_preset(defaults, "fancy", [](const std::string&) { return false; }), InputError);
 }
 
 TEST(ExecuteGrasp, NoValidAffordanceIsAValidResult) {

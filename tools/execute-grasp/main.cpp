@@ -2,7 +2,9 @@
 // Executes the best valid grasp affordance on the simulation and writes the
 // `result` document (docs/formats/result.md, docs/execution.md).
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/ply_io.h"
 #include "core/tool.h"
@@ -30,9 +32,15 @@ int main(int argc, char** argv) {
       "seed of the IK restarts, the planner and the simulation's solver (overrides the scene's seed when given; "
       "default: the scene's seed)");
   CLI::App& app = tool.app();
+  app.add_option("--preset", o.preset,
+                 "default: the executor with its improvements; paper: Sec. IV-B.3 as written (docs/execution.md); "
+                 "options given explicitly override the preset's")
+      ->check(CLI::IsMember({"default", "paper"}))
+      ->capture_default_str();
   app.add_option("--affordance", o.affordance, "rank of the affordance to execute (0 = best); -1: best valid")
       ->capture_default_str();
-  app.add_flag("--fallback", o.fallback, "on failure, try the next valid affordances in rank order");
+  app.add_flag("--fallback", o.fallback,
+               "on a sensed failure (never the ground truth's), try the next valid affordances in rank order");
   app.add_option("--max-attempts", o.max_attempts, "most attempts with --fallback")->capture_default_str();
   app.add_option("--planner", o.planner.planner,
                  "OMPL planner: rrtconnect, rrt, rrtstar, informedrrtstar, prm, prmstar, lazyprm, bitstar, kpiece, "
@@ -107,6 +115,9 @@ int main(int argc, char** argv) {
   app.add_option("--preshape-time", o.preshape_time, "most time for the fingertips to reach their targets (s)")
       ->capture_default_str();
   app.add_option("--close-speed", o.close_speed, "finger closure per second while closing")->capture_default_str();
+  app.add_option("--squeeze-thumb", o.squeeze_thumb,
+                 "squeeze the thumb by its RCP actuator (false: close its joints until it touches, then fully)")
+      ->capture_default_str();
   app.add_option("--squeeze-force", o.squeeze_force, "N, force bound of the squeeze (fingertip RCP actuators)")
       ->capture_default_str();
   app.add_option("--squeeze-speed", o.squeeze_speed, "m/s, commanded fingertip RCP speed while squeezing")
@@ -139,7 +150,24 @@ int main(int argc, char** argv) {
   app.add_option("--unload-max-speed", o.unload_max_speed, "m/s")->capture_default_str();
   app.add_option("--approach-timeout", o.approach_timeout, "s")->capture_default_str();
   app.add_option("--abort-on-approach-collision", o.abort_on_approach_collision,
-                 "stop with collision_on_approach when the robot touches the object on the path")
+                 "stop with collision_on_approach when a tactile sensor feels the object on the path")
+      ->capture_default_str();
+  app.add_option("--approach-stall-time", o.approach_stall_time,
+                 "s: stop with approach_blocked when the TCP moves slower than --approach-stall-ratio of its command "
+                 "this long (0: never)")
+      ->capture_default_str();
+  app.add_option("--approach-stall-ratio", o.approach_stall_ratio, "fraction of the commanded TCP speed")
+      ->capture_default_str();
+  app.add_option("--approach-stall-min-speed", o.approach_stall_min_speed,
+                 "m/s: slower commands are not judged")
+      ->capture_default_str();
+  app.add_option("--wrist-force-noise", o.wrist_force_noise,
+                 "N, standard deviation per axis and control step of the modelled wrist force sensor")
+      ->capture_default_str();
+  app.add_option("--sensed-min-load", o.sensed_min_load,
+                 "N: least vertical wrist load after the lift of a sensed hold")
+      ->capture_default_str();
+  app.add_option("--sensed-load-window", o.sensed_load_window, "s over which wrist readings are averaged")
       ->capture_default_str();
   app.add_option("--lift-height", o.lift_height, "m (0: no lift)")->capture_default_str();
   app.add_option("--lift-speed", o.lift_speed, "m/s")->capture_default_str();
@@ -150,6 +178,19 @@ int main(int argc, char** argv) {
   app.add_flag("--no-timings", no_timings, "leave wall-clock times out (byte-identical outputs)");
 
   return tool.run(argc, argv, [&] {
+    // The preset's values for every option not given on the command line or
+    // in --params; the recorded tool options show the values used.
+    const auto option_name = [](std::string key) {
+      std::replace(key.begin(), key.end(), '_', '-');
+      return "--" + key;
+    };
+    const std::vector<std::string> preset_set = tg::apply_preset(o, o.preset, [&](const std::string& key) {
+      const CLI::Option* option = app.get_option_no_throw(option_name(key));
+      return option != nullptr && option->count() > 0;
+    });
+    tg::Json tool_options = tool.resolved_options();
+    const tg::Json resolved = o.to_json();
+    for (const std::string& key : preset_set) tool_options[option_name(key).substr(2)] = resolved[key];
     o.check();
     tg::Scene scene = tg::read_scene(scene_path);
     // One seed for every stochastic step, as in simulate-explore: ODE's
@@ -163,7 +204,7 @@ int main(int argc, char** argv) {
     const tg::RobotModel robot = tg::load_scene_robot(scene);
     const tg::ExecutionResult result = tg::execute_grasp(scene, robot, cloud, grasps, o);
     const tg::Json inputs = {{"scene", scene_path}, {"contacts", cloud_path}, {"grasps", grasps_path}};
-    tg::write_json(output, tg::result_to_json(result, o, inputs, tool.resolved_options(), !no_timings));
+    tg::write_json(output, tg::result_to_json(result, o, inputs, tool_options, !no_timings));
     return 0;
   });
 }
