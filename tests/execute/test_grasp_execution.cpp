@@ -254,6 +254,30 @@ TEST(ExecuteGrasp, FallbackIsNotTriggeredByTheGroundTruth) {
   EXPECT_EQ(json["attempts"][0]["success"], false);
 }
 
+// The true box 6 cm nearer the hand than its cloud says: the hand runs into
+// it on the approach. The first contacts are of links without a sensor;
+// they do not end the approach, which goes on until the
+// TCP's actuator saturates against the box (approach_blocked).
+TEST(ExecuteGrasp, AnUnfeltContactOnTheApproachDoesNotEndIt) {
+  seed_planner(1);
+  BoxCase box;
+  box.scene.object.position.y() += 0.06;
+  const Affordance& best = *std::find_if(box.grasps.affordances.begin(), box.grasps.affordances.end(),
+                                         [](const Affordance& a) { return a.grasp.has_value(); });
+  const Attempt a = execute_affordance(box.scene, box.robot, box.cloud, *best.grasp, ExecutionOptions{});
+  ASSERT_FALSE(a.phases.empty());
+  const PhaseSpan& approach = a.phases.front();
+  ASSERT_EQ(approach.name, "approach");
+  const auto unfelt = std::find_if(a.trajectory.begin(), a.trajectory.end(), [&](const TrajectorySample& s) {
+    return s.step >= approach.first_step && s.contacts > 0 && s.touching == 0;
+  });
+  ASSERT_NE(unfelt, a.trajectory.end()) << "the approach never touched the box unfelt";
+  EXPECT_GT(approach.last_step, unfelt->step);
+  EXPECT_EQ(a.reason, "approach_blocked") << a.detail;
+  EXPECT_EQ(a.sensed_reason, a.reason);
+  EXPECT_FALSE(a.success);
+}
+
 SensedHold held_box() {
   SensedHold hold;
   hold.fingers_in_contact = {Sensor::thumb, Sensor::index, Sensor::middle};
