@@ -639,6 +639,7 @@ Json ExecutionOptions::to_json() const {
   json["roll_step"] = roll_step;
   json["check_path_reachability"] = check_path_reachability;
   json["path_reachability_step"] = path_reachability_step;
+  json["plan_approach"] = plan_approach;
   json["collision"] = collision.to_json();
   json["planner"] = planner.to_json();
   json["control_gain"] = control_gain;
@@ -701,6 +702,8 @@ std::vector<std::string> apply_preset(ExecutionOptions& options, const std::stri
     field = value;
     set.emplace_back(key);
   };
+  paper("plan_approach", options.plan_approach, false);      // potential field control from the start pose
+  paper("check_path_reachability", options.check_path_reachability, false);
   paper("align_pinch", options.align_pinch, false);          // the TCP, not the hand's pinch, at the TCP target
   paper("opposed_targets", options.opposed_targets, false);  // thumb and fingers at the face centres
   paper("swap_thumb", options.swap_thumb, false);            // the thumb on the smaller face only
@@ -713,6 +716,10 @@ std::vector<std::string> apply_preset(ExecutionOptions& options, const std::stri
   paper("balance_squeeze", options.balance_squeeze, false);
   paper("squeeze_from_touch", options.squeeze_from_touch, false);
   paper("unload_before_release", options.unload_before_release, false);
+  // The paper ends no approach on a contact (its open thumb, 2.5 cm behind
+  // the TCP, brushes the thumb face on the way in); a saturated TCP
+  // actuator still ends it.
+  paper("abort_on_approach_collision", options.abort_on_approach_collision, false);
   return set;
 }
 
@@ -784,11 +791,19 @@ GoalStage prepare_goal(const RobotModel& robot, const Eigen::Isometry3d& X_WB, c
     return GoalStage::goal_unreachable;
   }
 
-  // The approach against the cloud, hand open.
+  // The approach against the cloud, hand open; without planning (the
+  // paper) the TCP's source runs straight from the start to the goal and
+  // the potential field's repulsive sources alone keep the hand off the cloud.
   clock = Clock::now();
   const Eigen::Isometry3d X_WH_start = tcp_pose(robot, link_poses(robot, X_WB, q0));
-  attempt.plan = plan_approach(checker, X_WH_start, X_WH_goal, options.planner);
-  attempt.planned = true;
+  if (!options.plan_approach) {
+    attempt.plan = PlanResult{};
+    attempt.plan.status = PlanStatus::solved;
+    attempt.plan.path = {X_WH_start, X_WH_goal};
+  } else {
+    attempt.plan = plan_approach(checker, X_WH_start, X_WH_goal, options.planner);
+    attempt.planned = true;
+  }
   attempt.planning_time += seconds_since(clock);
   if (attempt.plan.status != PlanStatus::solved) {
     attempt.reason = plan_reason(attempt.plan.status);

@@ -125,6 +125,11 @@ struct ExecutionOptions {
   double roll_step = 0.0873;             // rad (5 degrees)
 
   // --- planning ---
+  // Plan the hand's approach with OMPL against the cloud (the open hand at
+  // the goal must clear it by the safety margin); false (the paper): the
+  // TCP's attractive source moves straight from the start to the goal, the
+  // repulsive sources at the contacts the only avoidance.
+  bool plan_approach = true;
   CollisionCheckOptions collision;
   PlannerOptions planner;
 

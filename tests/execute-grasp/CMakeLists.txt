@@ -40,9 +40,19 @@ touchgrasp_golden_test(NAME execute-grasp.receiver-explored-index-on-top-slips
           ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --off-face-angle 3.14159265
   OUTPUT result.json GOLDEN golden/receiver-explored-index-on-top-slips.result.json COMPARE_ARGS ${execute_compare})
 
+# The paper's executor (--preset paper: no planner, the TCP at its target,
+# thumb and fingers at the face centres, closed by their joints) on the same
+# box: it reaches the box and closes thumb and middle, and the released box
+# falls out of the hand.
+touchgrasp_golden_test(NAME execute-grasp.box-paper-preset-slips
+  COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/box.json ${execute_data}/box-contacts.ply
+          ${execute_data}/box.grasps.json -o result.json --seed 3 --no-timings --preset paper
+  OUTPUT result.json GOLDEN golden/box-paper-preset-slips.result.json COMPARE_ARGS ${execute_compare})
+
 # Each golden that names an outcome (-lifts, -slips) shows it: checked on the
 # golden file from its recorded trajectory, independently of its verdicts.
-foreach(case box-lifts box-friction-0-slips receiver-explored-lifts receiver-explored-index-on-top-slips)
+foreach(case box-lifts box-friction-0-slips receiver-explored-lifts receiver-explored-index-on-top-slips
+             box-paper-preset-slips)
   string(REGEX MATCH "(lifts|slips)$" outcome ${case})
   add_test(NAME execute-grasp.${case}.outcome
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_outcome.py ${CMAKE_CURRENT_SOURCE_DIR}/golden/${case}.result.json

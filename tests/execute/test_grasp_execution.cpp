@@ -326,6 +326,8 @@ TEST(ApplyPreset, PaperIsSectionIVB3) {
   ExecutionOptions options;
   const std::vector<std::string> set = apply_preset(options, "paper", [](const std::string&) { return false; });
   EXPECT_EQ(options.preset, "paper");
+  EXPECT_FALSE(options.plan_approach);
+  EXPECT_FALSE(options.check_path_reachability);
   EXPECT_FALSE(options.align_pinch);
   EXPECT_FALSE(options.opposed_targets);
   EXPECT_FALSE(options.swap_thumb);
@@ -336,6 +338,8 @@ TEST(ApplyPreset, PaperIsSectionIVB3) {
   EXPECT_FALSE(options.squeeze_thumb);
   EXPECT_FALSE(options.squeeze_fingers);
   EXPECT_FALSE(options.unload_before_release);
+  EXPECT_FALSE(options.abort_on_approach_collision);
+  EXPECT_GT(options.approach_stall_time, 0.0);
   EXPECT_NO_THROW(options.check());
   // Every option the preset sets is one the default preset has otherwise.
   const Json paper = options.to_json(), defaults = ExecutionOptions{}.to_json();

@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   app.add_flag("--fallback", o.fallback,
                "on a sensed failure (never the ground truth's), try the next valid affordances in rank order");
   app.add_option("--max-attempts", o.max_attempts, "most attempts with --fallback")->capture_default_str();
+  app.add_option("--plan-approach", o.plan_approach,
+                 "plan the approach with OMPL against the cloud (false: the TCP's source runs straight to the goal, as "
+                 "in the paper)")
+      ->capture_default_str();
   app.add_option("--planner", o.planner.planner,
                  "OMPL planner: rrtconnect, rrt, rrtstar, informedrrtstar, prm, prmstar, lazyprm, bitstar, kpiece, "
                  "bkpiece, est, sbl")
