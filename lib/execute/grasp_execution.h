@@ -41,8 +41,8 @@
 //                          load: its vertical reading after the lift is
 //                          below sensed_min_load. (Not its change from
 //                          before the release: the fixture takes the hand's
-//                          push until then, 8 N up on the box, 12.8 N down
-//                          on the explored receiver.)
+//                          push until then, 7.4 N up on the box, 12.7 N
+//                          down on the explored receiver.)
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

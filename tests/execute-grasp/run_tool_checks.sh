@@ -3,7 +3,9 @@
 #  1. a bad input (missing grasps file) exits 2 and leaves no output;
 #  2. a grasps file with no valid affordance gives reason no_valid_grasp, exit 0;
 #  3. two runs with one seed and --no-timings write identical bytes, and the
-#     result is a `result` document with a planned path.
+#     result is a `result` document with a planned path;
+#  4. --preset paper sets the options not given, explicit ones win, and an
+#     unknown preset exits 2 without output.
 # Usage: run_tool_checks.sh BIN_DIR DATA_DIR WORK_DIR
 set -euo pipefail
 bin=$1 data=$2 work=$3
@@ -69,4 +71,30 @@ assert len(a['plan']['path']) >= 2
 assert len(a['trajectory']['rows']) == a['control_steps'] > 0
 assert 'timings' not in r
 " || fail "result of the box run incomplete"
+# --preset paper sets the paper's values for the options not given; an
+# explicit option (command line or --params) keeps its value; both the
+# resolved options and the recorded tool options show what was used.
+echo '{"preset": "paper", "swap-thumb": true}' > paper.params.json
+"$bin/execute-grasp" "$data/scenes/box.json" contacts.ply grasps.json -o paper.json --seed 3 --no-timings \
+  --params paper.params.json --opposed-targets true --lift-height 0 --hold-time 0 --record-trajectory false \
+  || fail "paper preset run exited non-zero"
+python3 -c "
+import json
+r = json.load(open('paper.json'))
+o, t = r['options'], r['tool_options']
+assert r['preset'] == o['preset'] == t['preset'] == 'paper', r['preset']
+assert o['opposed_targets'] is True and t['opposed-targets'] is True, 'the explicit option was overridden'
+assert o['swap_thumb'] is True and t['swap-thumb'] is True, 'the --params option was overridden'
+assert o['align_pinch'] is False and t['align-pinch'] is False, 'the preset did not set align_pinch'
+assert o['plan_approach'] is False and t['plan-approach'] is False, 'the preset did not set plan_approach'
+assert o['off_face_angle'] > 3.14 and o['max_roll'] == 0.0 and o['squeeze_thumb'] is False
+assert isinstance(r['sensed_success'], bool) and isinstance(r['sensed_reason'], str)
+assert r['verdict_disagreements'] == sum(a['success'] != a['sensed_success'] for a in r['attempts'])
+" || fail "paper preset: wrong options"
+set +e
+"$bin/execute-grasp" "$data/scenes/box.json" contacts.ply grasps.json -o bad_preset.json --preset fancy 2> bad_preset.err
+status=$?
+set -e
+[ "$status" -eq 2 ] || fail "unknown preset: exit $status, expected 2"
+[ ! -e bad_preset.json ] || fail "unknown preset left an output file"
 echo "execute-grasp tool checks: 1 passed, 0 failed"
