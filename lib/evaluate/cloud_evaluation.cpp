@@ -83,6 +83,7 @@ DistanceStatistics statistics_of(std::vector<double> values) {
   };
   s.median = rank(0.5);
   s.p90 = rank(0.9);
+  s.p95 = rank(0.95);
   s.max = values.back();
   return s;
 }
@@ -94,11 +95,13 @@ Json statistics_to_json(const DistanceStatistics& s) {
     j["mean"] = nullptr;
     j["median"] = nullptr;
     j["p90"] = nullptr;
+    j["p95"] = nullptr;
     j["max"] = nullptr;
   } else {
     j["mean"] = s.mean;
     j["median"] = s.median;
     j["p90"] = s.p90;
+    j["p95"] = s.p95;
     j["max"] = s.max;
   }
   return j;

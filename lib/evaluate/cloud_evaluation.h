@@ -53,6 +53,7 @@ struct DistanceStatistics {
   double mean = 0.0;
   double median = 0.0;
   double p90 = 0.0;
+  double p95 = 0.0;
   double max = 0.0;
 };
 

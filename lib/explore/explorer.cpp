@@ -9,7 +9,6 @@
 #include <string>
 
 #include "core/error.h"
-#include "explore/sensor_normal.h"
 
 namespace tg {
 
@@ -294,17 +293,13 @@ class Explorer {
     // 4. Contacts: one per sensor, from the last physics step of this
     // control step in which the sensor touched.
     const std::array<std::optional<TactileContact>, kSensorCount> last = representative_contacts(sim_.contacts());
-    const std::vector<Eigen::Isometry3d> X_WL =
-        options_.normal_source == NormalSource::surface ? sim_.link_poses_W() : std::vector<Eigen::Isometry3d>{};
     for (int s = 0; s < kSensorCount; ++s) {
       touched_[static_cast<std::size_t>(s)] = last[static_cast<std::size_t>(s)].has_value();
       if (!last[static_cast<std::size_t>(s)]) continue;
       const TactileContact& c = *last[static_cast<std::size_t>(s)];
-      Eigen::Vector3d orientation_W = c.pad_normal_W;
-      if (options_.normal_source == NormalSource::surface) {
-        const std::optional<Eigen::Vector3d> n = sensor_surface_normal(sim_.robot(), X_WL, c.sensor, c.p_W);
-        if (n) orientation_W = *n;
-      }
+      // The sensor reports the normal of its touched part (the taxel's).
+      const Eigen::Vector3d orientation_W =
+          options_.normal_source == NormalSource::surface ? c.surface_normal_W : c.pad_normal_W;
       contact_normal_W_[static_cast<std::size_t>(s)] = -orientation_W;
       SensedContact sensed;
       sensed.sensor = c.sensor;

@@ -142,16 +142,55 @@ ScenePhysics read_physics(const JsonView& view) {
 
 }  // namespace
 
+void TactileSensorModel::check(const std::string& source) const {
+  const auto in = [&](double value, double low, double high, const char* name) {
+    if (!(value >= low && value <= high)) {
+      throw InputError(source + ": sensor model " + name + " must be in [" + number_text(low) + ", " +
+                       number_text(high) + "], got " + number_text(value));
+    }
+  };
+  in(position_noise, 0.0, 0.01, "position_noise");
+  in(orientation_noise_deg, 0.0, 45.0, "orientation_noise_deg");
+  in(taxel_pitch, 0.0, 0.05, "taxel_pitch");
+  in(activation_force, 0.0, 100.0, "activation_force");
+  in(dropout, 0.0, 1.0, "dropout");
+}
+
+Json TactileSensorModel::to_json() const {
+  return Json{
+      {"ideal", ideal},
+      {"position_noise", position_noise},
+      {"orientation_noise_deg", orientation_noise_deg},
+      {"taxel_pitch", taxel_pitch},
+      {"activation_force", activation_force},
+      {"dropout", dropout},
+  };
+}
+
+TactileSensorModel read_sensor_model(const JsonView& view, TactileSensorModel model) {
+  refuse_unknown_keys(view, {"ideal", "position_noise", "orientation_noise_deg", "taxel_pitch", "activation_force",
+                             "dropout"});
+  model.ideal = view.boolean_or("ideal", model.ideal);
+  model.position_noise = number_in(view, "position_noise", model.position_noise, 0.0, false, 0.01, false);
+  model.orientation_noise_deg =
+      number_in(view, "orientation_noise_deg", model.orientation_noise_deg, 0.0, false, 45.0, false);
+  model.taxel_pitch = number_in(view, "taxel_pitch", model.taxel_pitch, 0.0, false, 0.05, false);
+  model.activation_force = number_in(view, "activation_force", model.activation_force, 0.0, false, 100.0, false);
+  model.dropout = number_in(view, "dropout", model.dropout, 0.0, false, 1.0, false);
+  return model;
+}
+
 Scene parse_scene(const std::string& text, const std::string& source, const std::string& base_folder) {
   const JsonDocument document = JsonDocument::parse(text, source, kFormat, kVersion);
   const JsonView root = document.root();
-  refuse_unknown_keys(root, {"format", "version", "object", "estimate", "robot", "physics", "seed"});
+  refuse_unknown_keys(root, {"format", "version", "object", "estimate", "robot", "physics", "sensor_model", "seed"});
   Scene scene;
   scene.source = source;
   scene.object = read_object(root.at("object"), base_folder);
   if (const auto estimate = root.find("estimate")) scene.estimate = read_estimate(*estimate);
   scene.robot = read_robot(root.find("robot"), base_folder, source);
   if (const auto physics = root.find("physics")) scene.physics = read_physics(*physics);
+  if (const auto model = root.find("sensor_model")) scene.sensor_model = read_sensor_model(*model, scene.sensor_model);
   if (root.has("seed")) {
     const JsonView seed = root.at("seed");
     const long long value = seed.integer();
@@ -198,6 +237,7 @@ Json scene_to_json(const Scene& scene) {
       {"time_step", scene.physics.time_step},
       {"steps_per_control_step", scene.physics.steps_per_control_step},
   };
+  document["sensor_model"] = scene.sensor_model.to_json();
   document["seed"] = scene.seed;
   return document;
 }

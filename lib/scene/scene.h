@@ -48,17 +48,58 @@ struct ScenePhysics {
   int steps_per_control_step = 10;       // the paper's 10 (a control step of 40 ms)
 };
 
+// The tactile sensors' model (docs/robot.md, "Tactile sensor model"): how a
+// pressed sensor reports a contact. A contact's position is the pressed point
+// of the sensor's own collision shape, never a point of the object; its
+// orientation is that shape's outward normal there. The defaults and where
+// they come from:
+// - taxel_pitch 3.4 mm: the taxel pitch of the Weiss Robotics DSA 9205
+//   fingertip array (6 x 14 taxels at 3.4 mm; datasheet), the kind of pad the
+//   FRH-4 hand carries. Positions snap to the centre of their taxel on the
+//   sensor's surface (0: continuous).
+// - activation_force 0.05 N: an assumption, not a datasheet figure: a
+//   resistive pad's threshold of a few kPa over one 3.4 mm taxel (11.6 mm^2)
+//   is 0.03-0.06 N. The paper names contact force thresholding as a sensor
+//   characteristic it did not model (Sec. III).
+// - position_noise 0.5 mm (sd per axis): an assumption for the error of the
+//   fingertip's pose from the joint encoders and the pad's mounting, the same
+//   order as the repeatability of small arms; within a taxel's size.
+// - orientation_noise_deg 2 (sd per tangent axis): an assumption of the same
+//   origin (about 1 degree of joint-angle error per distal joint).
+// - dropout 0.01: an assumption: the share of readings lost (a dead taxel,
+//   a missed frame).
+// The noise and dropout draws come from an engine seeded from the scene's
+// seed only (its own stream).
+struct TactileSensorModel {
+  // True: the old exact contacts (the nearest point of the touched object
+  // triangle, every contact sensed), for ablation; the other fields are unused.
+  bool ideal = false;
+  double position_noise = 0.0005;        // m, sd of a Gaussian offset per axis
+  double orientation_noise_deg = 2.0;    // degrees, sd of a tilt per tangent axis
+  double taxel_pitch = 0.0034;           // m, 0: no quantisation
+  double activation_force = 0.05;        // N: lower normal force of a contact point is not sensed
+  double dropout = 0.01;                 // probability that a contact point is not reported
+
+  // Throws InputError naming the field.
+  void check(const std::string& source) const;
+  Json to_json() const;
+};
+
 struct Scene {
   std::string source;                    // the file it was read from
   SceneObject object;
   SceneEstimate estimate;
   SceneRobot robot;
   ScenePhysics physics;
+  TactileSensorModel sensor_model;       // "sensor_model"; tools may override it
   std::uint64_t seed = 1;
 
   // Seconds per control step (time_step * steps_per_control_step).
   double control_period() const { return physics.time_step * physics.steps_per_control_step; }
 };
+
+// Reads a "sensor_model" object over `model` (unknown keys refused).
+TactileSensorModel read_sensor_model(const JsonView& view, TactileSensorModel model);
 
 // Reads and checks a scene; InputError names the file and field.
 Scene read_scene(const std::string& path);

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/mesh_io.h"
+#include "core/random.h"
 #include "robot/kinematics.h"
 #include "sim/object_mass.h"
 #include "surface/deviation.h"
@@ -86,6 +87,84 @@ double winding_number(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
     solid_angle += 2.0 * std::atan2(numerator, denominator);
   }
   return solid_angle / (4.0 * M_PI);
+}
+
+// A point of a sensor's surface and the surface's outward normal there (world).
+struct SensorSurfacePoint {
+  Eigen::Vector3d p_W;
+  Eigen::Vector3d normal_W;
+};
+
+// The point of the sensor geometry's surface nearest to p_W (the pressed
+// point of the pad when p_W is a contact point of the physics) and its
+// outward normal, from the geometry alone. With taxel_pitch > 0 the point is
+// the centre of its taxel: on a capsule (or sphere, a capsule of no length)
+// the surface is unrolled into the arc length s along a meridian (the axis,
+// then over the caps) and the azimuth, both cut into cells of the pitch (the
+// azimuth into round(2 pi r / pitch) equal sectors); on a box's face the two
+// in-face coordinates. inward_W (unit, the direction into the object) names
+// the normal when p_W lies on a capsule's axis.
+SensorSurfacePoint sensor_surface_point(dGeomID geom, const Eigen::Vector3d& p_W, const Eigen::Vector3d& inward_W,
+                                        double taxel_pitch) {
+  const Eigen::Isometry3d X_WS = to_isometry(dGeomGetPosition(geom), dGeomGetRotation(geom));
+  const Eigen::Vector3d p_S = X_WS.inverse() * p_W;
+  Eigen::Vector3d point_S = p_S;
+  Eigen::Vector3d normal_S = Eigen::Vector3d::UnitZ();
+  if (dGeomGetClass(geom) == dBoxClass) {
+    dVector3 lengths;
+    dGeomBoxGetLengths(geom, lengths);
+    const Eigen::Vector3d half = 0.5 * to_vector(lengths);
+    // The face whose plane the point is nearest to (or beyond the most).
+    int axis = 0;
+    for (int k = 1; k < 3; ++k) {
+      if (std::abs(p_S[k]) - half[k] > std::abs(p_S[axis]) - half[axis]) axis = k;
+    }
+    const double side = p_S[axis] >= 0.0 ? 1.0 : -1.0;
+    for (int k = 0; k < 3; ++k) {
+      double c = std::clamp(p_S[k], -half[k], half[k]);
+      if (taxel_pitch > 0.0) c = std::clamp(taxel_pitch * std::round(c / taxel_pitch), -half[k], half[k]);
+      point_S[k] = c;
+    }
+    point_S[axis] = side * half[axis];
+    normal_S = Eigen::Vector3d::Zero();
+    normal_S[axis] = side;
+  } else {
+    dReal radius = 0.0;
+    dReal length = 0.0;   // of the capsule's cylinder
+    if (dGeomGetClass(geom) == dCapsuleClass) {
+      dGeomCapsuleGetParams(geom, &radius, &length);
+    } else {
+      TG_DEMAND(dGeomGetClass(geom) == dSphereClass);
+      radius = dGeomSphereGetRadius(geom);
+    }
+    const double half = 0.5 * length;
+    double axis_z = std::clamp(p_S.z(), -half, half);
+    Eigen::Vector3d d = p_S - Eigen::Vector3d(0.0, 0.0, axis_z);
+    if (d.norm() < 1e-12) d = X_WS.linear().transpose() * inward_W;
+    d.normalize();
+    if (taxel_pitch > 0.0) {
+      const double side = d.z() >= 0.0 ? 1.0 : -1.0;
+      const double rho = std::hypot(d.x(), d.y());
+      const double s_arc = axis_z + side * radius * std::atan2(std::abs(d.z()), rho);
+      const double s_max = half + radius * 0.5 * M_PI;
+      const double s_q = std::clamp(taxel_pitch * std::round(s_arc / taxel_pitch), -s_max, s_max);
+      const double sectors = std::max(1.0, std::round(2.0 * M_PI * radius / taxel_pitch));
+      const double sector = 2.0 * M_PI / sectors;
+      const double theta = sector * std::round(std::atan2(d.y(), d.x()) / sector);
+      double latitude = 0.0;
+      if (std::abs(s_q) <= half) {
+        axis_z = s_q;
+      } else {
+        axis_z = (s_q > 0.0 ? 1.0 : -1.0) * half;
+        latitude = (s_q > 0.0 ? 1.0 : -1.0) * (std::abs(s_q) - half) / radius;
+      }
+      d = Eigen::Vector3d(std::cos(latitude) * std::cos(theta), std::cos(latitude) * std::sin(theta),
+                          std::sin(latitude));
+    }
+    point_S = Eigen::Vector3d(0.0, 0.0, axis_z) + radius * d;
+    normal_S = d;
+  }
+  return SensorSurfacePoint{X_WS * point_S, X_WS.linear() * normal_S};
 }
 
 enum class GeomKind : std::uint8_t { robot, object, ground };
@@ -253,6 +332,16 @@ struct Simulation::World {
     bool robot_is_first;
   };
   std::vector<PendingForce> pending_forces;
+  // Tactile readings of the current physics step, sensed or not once the
+  // solve has given their contact's normal force (TactileSensorModel).
+  struct PendingReading {
+    TactileContact reading;
+    std::size_t contact;                 // object_contacts entry (its force)
+    Eigen::Vector3d out_of_object_W;     // the contact normal, out of the object
+    bool dropped;
+  };
+  std::vector<PendingReading> pending_readings;
+  Random sensor_random{0};               // the sensor model's own stream (seeded from the scene's seed)
   std::array<bool, kSensorCount> touching{};
   int other_contacts = 0;
   std::vector<dContact> contact_buffer;
@@ -315,6 +404,8 @@ struct Simulation::World {
   void handle_pair(dGeomID a, dGeomID b);
   void use_surface_normal(dContact& contact, bool object_is_first) const;
   Eigen::Vector3d on_touched_triangle(const dContact& contact, bool object_is_first) const;
+  void sense(dGeomID sensor_geom, Sensor sensor, const dContact& contact, bool object_is_first);
+  void finish_readings();
   int touched_triangle(const dContact& contact, bool object_is_first) const;
 };
 
@@ -943,6 +1034,7 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
   const bool robot_object = (info_a.kind == GeomKind::robot && info_b.kind == GeomKind::object) ||
                             (info_b.kind == GeomKind::robot && info_a.kind == GeomKind::object);
   const GeomInfo& robot_info = info_a.kind == GeomKind::robot ? info_a : info_b;
+  const dGeomID robot_geom = info_a.kind == GeomKind::robot ? a : b;
   for (int i = 0; i < n; ++i) {
     dContact& contact = contact_buffer[i];
     if (robot_object) use_surface_normal(contact, info_a.kind == GeomKind::object);
@@ -953,18 +1045,15 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
     dJointID joint = dJointCreateContact(world, contact_group, &contact);
     dJointAttach(joint, body_a, body_b);
     if (robot_object) {
-      const Eigen::Vector3d p_W = on_touched_triangle(contact, info_a.kind == GeomKind::object);
-      object_contacts.push_back(RobotObjectContact{robot_info.link, robot_info.sensor, p_W, physics_steps});
+      object_contacts.push_back(
+          RobotObjectContact{robot_info.link, robot_info.sensor, to_vector(contact.geom.pos), physics_steps});
       dJointSetFeedback(joint, &contact_feedback.emplace_back());
       // ODE reports forces per internal body slot: a joint with one body
       // (the static object) always has it in the first slot.
       const dBodyID object_body_here = info_a.kind == GeomKind::object ? body_a : body_b;
       const bool robot_is_first = object_body_here == nullptr || info_a.kind == GeomKind::robot;
       pending_forces.push_back(PendingForce{object_contacts.size() - 1, robot_is_first});
-      if (robot_info.sensor) {
-        contacts.push_back(TactileContact{*robot_info.sensor, p_W, sensor_normal(*robot_info.sensor), physics_steps});
-        touching[static_cast<int>(*robot_info.sensor)] = true;
-      }
+      if (robot_info.sensor) sense(robot_geom, *robot_info.sensor, contact, info_a.kind == GeomKind::object);
     } else if (info_a.kind == GeomKind::robot || info_b.kind == GeomKind::robot) {
       ++other_contacts;
     }
@@ -997,6 +1086,53 @@ Eigen::Vector3d Simulation::World::on_touched_triangle(const dContact& contact, 
   return closest_point_on_triangle(p_W, corners_W[0], corners_W[1], corners_W[2]);
 }
 
+// The tactile reading of one contact point of a sensor geometry (the
+// scene's TactileSensorModel). Ideal: the nearest point of the touched
+// triangle, sensed at once. Otherwise ODE's contact point (between the two
+// surfaces, by the penetration) projected onto the sensor's own surface and
+// its taxel, with the model's noise; sensed in finish_readings() after the
+// solve, when its normal force reaches the activation threshold. Every
+// contact point draws the same numbers from the model's stream, so the
+// threshold and the dropout do not shift later draws.
+void Simulation::World::sense(dGeomID sensor_geom, Sensor sensor, const dContact& contact, bool object_is_first) {
+  const TactileSensorModel& model = scene.sensor_model;
+  // ODE's normal points into the first geom.
+  const Eigen::Vector3d out_of_object_W = (object_is_first ? -1.0 : 1.0) * to_vector(contact.geom.normal);
+  TactileContact reading{sensor, Eigen::Vector3d::Zero(), sensor_normal(sensor), physics_steps};
+  if (model.ideal) {
+    reading.p_W = on_touched_triangle(contact, object_is_first);
+    reading.surface_normal_W = sensor_surface_point(sensor_geom, reading.p_W, -out_of_object_W, 0.0).normal_W;
+    contacts.push_back(reading);
+    touching[static_cast<int>(sensor)] = true;
+    return;
+  }
+  const SensorSurfacePoint pressed =
+      sensor_surface_point(sensor_geom, to_vector(contact.geom.pos), -out_of_object_W, model.taxel_pitch);
+  const bool dropped = sensor_random.uniform() < model.dropout;
+  const Eigen::Vector3d offset(sensor_random.normal(), sensor_random.normal(), sensor_random.normal());
+  const double tilt_1 = sensor_random.normal();
+  const double tilt_2 = sensor_random.normal();
+  reading.p_W = pressed.p_W + model.position_noise * offset;
+  const Eigen::Vector3d tangent_1 = pressed.normal_W.unitOrthogonal();
+  const Eigen::Vector3d tangent_2 = pressed.normal_W.cross(tangent_1);
+  const double sd = model.orientation_noise_deg * M_PI / 180.0;
+  reading.surface_normal_W = (pressed.normal_W + sd * (tilt_1 * tangent_1 + tilt_2 * tangent_2)).normalized();
+  pending_readings.push_back(PendingReading{reading, object_contacts.size() - 1, out_of_object_W, dropped});
+}
+
+// After the solve: the readings whose contact pressed the sensor with at
+// least the activation force (the normal part of the contact joint's force
+// on the robot) and were not dropped are sensed.
+void Simulation::World::finish_readings() {
+  for (const PendingReading& pending : pending_readings) {
+    const double normal_force = -object_contacts[pending.contact].force_on_object_W.dot(pending.out_of_object_W);
+    if (pending.dropped || !(normal_force >= scene.sensor_model.activation_force)) continue;
+    contacts.push_back(pending.reading);
+    touching[static_cast<int>(pending.reading.sensor)] = true;
+  }
+  pending_readings.clear();
+}
+
 // ODE's capsule-trimesh collider returns contact normals that can be tens of
 // degrees off the touched surface (measured on the 5120-triangle sphere: 30-70
 // degrees at the fingertips while grasping), so a pressing fingertip pushed
@@ -1025,6 +1161,7 @@ void Simulation::World::collide() {
   dJointGroupEmpty(contact_group);
   contact_feedback.clear();
   pending_forces.clear();
+  pending_readings.clear();
   touching.fill(false);
   dSpaceCollide(robot_space, this, &World::near_callback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), object_geom, this, &World::near_callback);
@@ -1047,6 +1184,7 @@ void Simulation::World::physics_step(const ControlCommand& command) {
     const dReal* on_robot = pending_forces[i].robot_is_first ? feedback.f1 : feedback.f2;
     object_contacts[pending_forces[i].contact].force_on_object_W = -to_vector(on_robot);
   }
+  finish_readings();
   ++physics_steps;
   check_state();
 }
@@ -1085,9 +1223,13 @@ Simulation::Simulation(const Scene& scene, const RobotModel& robot, const Simula
 Simulation::Simulation(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh,
                        const SimulationOptions& options) {
   options.check();
+  scene.sensor_model.check(scene.source);
   ensure_ode_initialised();
   world_ = std::make_unique<World>(scene, robot, options);
   World& w = *world_;
+  // Its own stream: the scene's seed mixed with a constant, so that no other
+  // seeded draw of the run (the estimate's error, ODE's) shares it.
+  w.sensor_random = Random(scene.seed ^ 0x7ac71e5e45ed5eedULL);
   w.X_WBase = base_pose(scene.robot.base_position, scene.robot.base_yaw);
   w.random_state = static_cast<unsigned long>(scene.seed);
   w.world = dWorldCreate();

@@ -14,9 +14,17 @@
 // the load along the serial chains, contacts stop the links. No IK.
 //
 // Tactile sensing: only contacts between a sensor geometry (the collision
-// element `<sensor>_sensor` of a sensor link) and the object are sensed. A
-// contact reports the sensor, the contact position and the sensor's pad
-// normal in the world at that moment (not ODE's contact normal; no force).
+// element `<sensor>_sensor` of a sensor link) and the object are sensed,
+// through the scene's TactileSensorModel (scene/scene.h, docs/robot.md): a
+// contact point of the physics is projected onto the sensor's own shape (the
+// pressed point of the pad; the object's mesh is never consulted), snapped to
+// its taxel, disturbed by the model's noise; it is reported only when the
+// normal force of its contact joint in the step's solve reaches the
+// activation threshold and it is not dropped. The reading of a physics step
+// is final after that step's solve. A contact reports the sensor, the
+// position, the sensor surface's outward normal there and the sensor's pad
+// normal (no force). With TactileSensorModel::ideal the old exact contacts:
+// the nearest point of the touched object triangle, every contact sensed.
 //
 // The linear motor drives the centre of mass of the RCP's rigid body; the
 // robot description must put that centre of mass at the RCP (docs/robot.md,
@@ -179,23 +187,31 @@ struct ControlCommand {
 // Target angles for a finger at `closure` between open (0) and closed (1).
 std::vector<double> finger_targets(const RobotModel& robot, Sensor finger, double closure);
 
-// A sensed contact.
+// A sensed contact (what the tactile sensor reports).
 struct TactileContact {
   Sensor sensor;
-  Eigen::Vector3d p_W;              // contact position, world (m)
+  // Contact position, world (m): the sensor model's reading, a point of the
+  // sensor's surface (ideal sensing: of the object's).
+  Eigen::Vector3d p_W;
   // The sensor's outward pad normal at that moment (world, unit). It points
   // out of the pad, i.e. into the object: the object's outward surface
   // normal estimate is -pad_normal_W.
   Eigen::Vector3d pad_normal_W;
   long physics_step = 0;            // index of the physics step (since the start) that produced it
+  // Outward normal of the sensor's shape at the reported point (the taxel's
+  // normal, with the model's orientation noise), world, unit; it points into
+  // the object like pad_normal_W.
+  Eigen::Vector3d surface_normal_W = Eigen::Vector3d::UnitZ();
 };
 
 // Any contact between a robot link and the object during the last control step
-// (sensed or not), e.g. to detect a collision of the arm on approach.
+// (sensed or not), e.g. to detect a collision of the arm on approach. Ground
+// truth of the physics, for evaluation and debugging only: no controller
+// decision may use it (what the robot feels is Simulation::contacts()).
 struct RobotObjectContact {
   int link = -1;                    // RobotModel link index
   std::optional<Sensor> sensor;     // set when the geometry was a sensor
-  Eigen::Vector3d p_W;
+  Eigen::Vector3d p_W;              // ODE's contact point (inside the overlap, not moved onto either surface)
   long physics_step = 0;
   // Force the link exerted on the object through this contact in that
   // physics step (world, N): what a force sensor in the link would feel,
@@ -264,7 +280,7 @@ class Simulation {
   // --- touch ---
   // Sensed contacts of the last control step, in the order ODE produced them.
   const std::vector<TactileContact>& contacts() const;
-  // Whether the sensor touched the object in the last physics step.
+  // Whether the sensor sensed a contact in the last physics step.
   bool in_contact(Sensor sensor) const;
   // Every robot-object contact of the last control step.
   const std::vector<RobotObjectContact>& robot_object_contacts() const;

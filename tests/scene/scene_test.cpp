@@ -64,6 +64,31 @@ TEST_F(SceneTest, MinimalSceneGetsEveryDefault) {
   EXPECT_EQ(scene.physics.steps_per_control_step, 10);
   EXPECT_DOUBLE_EQ(scene.control_period(), 0.04);
   EXPECT_EQ(scene.seed, 1u);
+  // The realistic tactile sensor model by default (docs/robot.md).
+  EXPECT_FALSE(scene.sensor_model.ideal);
+  EXPECT_EQ(scene.sensor_model.taxel_pitch, 0.0034);
+  EXPECT_EQ(scene.sensor_model.position_noise, 0.0005);
+  EXPECT_EQ(scene.sensor_model.orientation_noise_deg, 2.0);
+  EXPECT_EQ(scene.sensor_model.activation_force, 0.05);
+  EXPECT_EQ(scene.sensor_model.dropout, 0.01);
+}
+
+TEST_F(SceneTest, ReadsTheSensorModelAndKeepsItsOtherDefaults) {
+  const Scene scene = parse(R"({"format": "scene", "version": 1,
+    "object": {"mesh": "objects/thing.off", "position": [0.4, 0, 0.2]},
+    "sensor_model": {"taxel_pitch": 0, "dropout": 0.2, "activation_force": 0.1}})");
+  EXPECT_FALSE(scene.sensor_model.ideal);
+  EXPECT_EQ(scene.sensor_model.taxel_pitch, 0.0);
+  EXPECT_EQ(scene.sensor_model.dropout, 0.2);
+  EXPECT_EQ(scene.sensor_model.activation_force, 0.1);
+  EXPECT_EQ(scene.sensor_model.position_noise, 0.0005);
+  const Scene ideal = parse(R"({"format": "scene", "version": 1,
+    "object": {"mesh": "objects/thing.off", "position": [0.4, 0, 0.2]}, "sensor_model": {"ideal": true}})");
+  EXPECT_TRUE(ideal.sensor_model.ideal);
+  // Round trip.
+  const Scene again = parse_scene(scene_to_json(scene).dump(), "again.json", "");
+  EXPECT_EQ(again.sensor_model.dropout, 0.2);
+  EXPECT_EQ(again.sensor_model.taxel_pitch, 0.0);
 }
 
 TEST_F(SceneTest, ReadsEveryField) {
@@ -163,6 +188,10 @@ TEST_F(SceneTest, RefusesBadScenes) {
   expect_error(head + object + R"(, "physics": {"steps_per_control_step": 2.5}})", "/physics/steps_per_control_step");
   expect_error(head + object + R"(, "robot": {"urdf": "missing.urdf"}})", "/robot/urdf.*file not found");
   expect_error(head + object + R"(, "seed": -3})", "/seed");
+  expect_error(head + object + R"(, "sensor_model": {"noise": 0.1}})", "unknown field \"noise\"");
+  expect_error(head + object + R"(, "sensor_model": {"dropout": 1.5}})", "/sensor_model/dropout");
+  expect_error(head + object + R"(, "sensor_model": {"position_noise": -0.001}})", "/sensor_model/position_noise");
+  expect_error(head + object + R"(, "sensor_model": {"ideal": 1}})", "/sensor_model/ideal");
   expect_error(head + object + R"(, "seed": "one"})", "/seed");
 }
 

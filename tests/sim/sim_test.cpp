@@ -282,13 +282,22 @@ struct PressResult {
 // of the pad, for 5 control steps after the first touch. Fingertips get the
 // sphere at half size (r 2 cm): the 4 cm one in front of the ring finger
 // would overlap the middle finger at the start, which the simulation refuses.
-PressResult press_onto_sphere(Sensor sensor, std::optional<double> max_force = std::nullopt) {
+TactileSensorModel ideal_sensing() {
+  TactileSensorModel model;
+  model.ideal = true;
+  return model;
+}
+
+PressResult press_onto_sphere(Sensor sensor, std::optional<double> max_force = std::nullopt,
+                              const TactileSensorModel& model = ideal_sensing()) {
   Simulation probe(free_space(), robot(), SimulationOptions{});
   const Eigen::Vector3d pad = probe.sensor_center_W(sensor);
   const Eigen::Vector3d normal = probe.sensor_normal_W(sensor);
   const double scale = sensor == Sensor::palm ? 1.0 : 0.5;
   const Eigen::Vector3d centre = pad + normal * (scale * sphere_radius() + 0.003);
-  Simulation sim(sphere_scene(centre, scale), robot(), SimulationOptions{});
+  Scene scene = sphere_scene(centre, scale);
+  scene.sensor_model = model;
+  Simulation sim(scene, robot(), SimulationOptions{});
   const MeshDistance surface(sim.object_mesh_W());
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(sensor == Sensor::palm ? Rcp::tcp : fingertip_rcp(sensor))] = 0.05 * normal;
@@ -328,6 +337,7 @@ PressResult press_onto_sphere(Sensor sensor, std::optional<double> max_force = s
   return result;
 }
 
+// Ideal sensing (the ablation's exact contacts).
 TEST(SimulationTest, FingertipContactsLieOnTheSurfaceWithThePadNormal) {
   for (const Sensor finger : {Sensor::thumb, Sensor::index, Sensor::middle, Sensor::ring, Sensor::pinkie}) {
     const PressResult result = press_onto_sphere(finger);
@@ -335,8 +345,8 @@ TEST(SimulationTest, FingertipContactsLieOnTheSurfaceWithThePadNormal) {
     RecordProperty(std::string(sensor_name(finger)) + "_max_angle_deg", std::to_string(result.max_angle * 180 / M_PI));
     RecordProperty(std::string(sensor_name(finger)) + "_max_from_pad_mm", std::to_string(1000 * result.max_from_pad));
     EXPECT_GT(result.contacts, 0) << sensor_name(finger);
-    // Where the pad touches (the reported point is on the surface by
-    // construction, lib/sim moves it there; this checks it is the pad's).
+    // Where the pad touches (with ideal sensing the reported point is on the
+    // surface by construction, lib/sim moves it there; this checks it is the pad's).
     EXPECT_LT(result.max_from_pad, 0.005) << sensor_name(finger);
     EXPECT_LT(result.max_distance, 0.001) << sensor_name(finger);
     EXPECT_LT(result.max_angle, 10.0 * M_PI / 180) << sensor_name(finger);
@@ -371,13 +381,217 @@ TEST(SimulationTest, CommandedForceBoundLimitsThePush) {
 }
 
 TEST(SimulationTest, PalmContactIsReportedAsThePalm) {
-  const PressResult result = press_onto_sphere(Sensor::palm);
-  RecordProperty("palm_max_distance_mm", std::to_string(1000 * result.max_distance));
-  RecordProperty("palm_max_angle_deg", std::to_string(result.max_angle * 180 / M_PI));
-  EXPECT_GT(result.contacts, 0);
-  EXPECT_EQ(result.other_sensors, 0);
-  EXPECT_LT(result.max_distance, 0.001);
-  EXPECT_LT(result.max_angle, 10.0 * M_PI / 180);
+  for (const TactileSensorModel& model : {ideal_sensing(), TactileSensorModel{}}) {
+    const PressResult result = press_onto_sphere(Sensor::palm, std::nullopt, model);
+    const std::string name = model.ideal ? "ideal" : "default";
+    RecordProperty("palm_max_distance_mm_" + name, std::to_string(1000 * result.max_distance));
+    RecordProperty("palm_max_angle_deg_" + name, std::to_string(result.max_angle * 180 / M_PI));
+    EXPECT_GT(result.contacts, 0) << name;
+    EXPECT_EQ(result.other_sensors, 0) << name;
+    // The default model: the palm's plate and its taxel, 0.5 mm noise.
+    EXPECT_LT(result.max_distance, model.ideal ? 0.001 : 0.003) << name;
+    EXPECT_LT(result.max_angle, 10.0 * M_PI / 180) << name;
+  }
+}
+
+// --- the tactile sensor model (scene/scene.h TactileSensorModel) ---
+
+// A 3 cm square plate 1 cm thick, its top face z = 0 of its frame.
+TriangleMesh plate_mesh() {
+  TriangleMesh mesh;
+  const double h = 0.015, t = 0.01;
+  for (int k = 0; k < 8; ++k) {
+    mesh.vertices.emplace_back(k & 1 ? h : -h, k & 2 ? h : -h, k & 4 ? 0.0 : -t);
+  }
+  // Outward-wound faces of the box (corner k: bit 0 x, bit 1 y, bit 2 z).
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    mesh.triangles.push_back({q[0], q[1], q[2]});
+    mesh.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return mesh;
+}
+
+struct PlatePress {
+  std::vector<TactileContact> sensed;             // the index's readings
+  std::vector<std::vector<Eigen::Isometry3d>> poses;  // link poses before each reading's physics step
+  int physics_contacts = 0;                       // robot-object contacts of the index's sensor
+  int steps_in_contact = 0;                       // physics steps with in_contact(index)
+  Eigen::Vector3d plate_origin_W, plate_normal_W;
+};
+
+// Presses the index fingertip along its pad normal onto a flat plate set
+// 3 mm in front of its pad, facing it, for 60 physics steps (one physics
+// step per control step, so that each reading's pre-step pose is known).
+PlatePress press_index_onto_plate(const TactileSensorModel& model, std::uint64_t seed = 1, double max_force = 2.0) {
+  Simulation probe(free_space(), robot(), SimulationOptions{});
+  const Eigen::Vector3d pad = probe.sensor_center_W(Sensor::index);
+  const Eigen::Vector3d normal = probe.sensor_normal_W(Sensor::index);
+  Scene scene = per_physics_step(free_space());
+  scene.object.position = pad + 0.003 * normal;
+  scene.object.orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), -normal);
+  scene.sensor_model = model;
+  scene.seed = seed;
+  Simulation sim(scene, robot(), plate_mesh(), SimulationOptions{});
+  PlatePress press;
+  press.plate_origin_W = scene.object.position;
+  press.plate_normal_W = -normal;
+  ControlCommand command;
+  command.rcp_velocity_W[static_cast<int>(Rcp::index)] = 0.05 * normal;
+  command.rcp_max_force[static_cast<int>(Rcp::index)] = max_force;
+  for (int i = 0; i < 60 * kPhysicsStepsPerCommand; ++i) {
+    const std::vector<Eigen::Isometry3d> before = sim.link_poses_W();
+    sim.step_control(command);
+    for (const TactileContact& c : sim.contacts()) {
+      if (c.sensor != Sensor::index) continue;
+      press.sensed.push_back(c);
+      press.poses.push_back(before);
+    }
+    for (const RobotObjectContact& c : sim.robot_object_contacts()) press.physics_contacts += c.sensor == Sensor::index;
+    press.steps_in_contact += sim.in_contact(Sensor::index);
+  }
+  return press;
+}
+
+double plate_distance(const PlatePress& press, const Eigen::Vector3d& p_W) {
+  return std::abs((p_W - press.plate_origin_W).dot(press.plate_normal_W));
+}
+
+const RobotShape& index_sensor_shape() {
+  for (const RobotShape& shape : robot().links()[robot().sensor(Sensor::index).link].shapes) {
+    if (shape.sensor == Sensor::index) return shape;
+  }
+  throw std::logic_error("no index sensor shape");
+}
+
+TEST(TactileSensorModelTest, FingertipOnAPlateReportsPointsNearButNotOnIt) {
+  const TactileSensorModel model;  // the defaults
+  const PlatePress press = press_index_onto_plate(model);
+  ASSERT_GT(press.sensed.size(), 20u);
+  std::vector<double> distances;
+  for (const TactileContact& c : press.sensed) {
+    distances.push_back(plate_distance(press, c.p_W));
+    // Its orientation is the sensor's, near the plate's inward normal
+    // (taxel sector of 360/17 degrees, 2 degrees of noise per axis).
+    EXPECT_NEAR(c.surface_normal_W.norm(), 1.0, 1e-9);
+    EXPECT_LT(std::acos(std::clamp(c.surface_normal_W.dot(-press.plate_normal_W), -1.0, 1.0)), 20.0 * M_PI / 180);
+  }
+  std::sort(distances.begin(), distances.end());
+  const double median = distances[distances.size() / 2];
+  RecordProperty("median_distance_mm", std::to_string(1000 * median));
+  RecordProperty("max_distance_mm", std::to_string(1000 * distances.back()));
+  // Within the model's error: the penetration (< 1 mm), the taxel's gap to
+  // the plate on the 9 mm capsule (< 0.2 mm) and 5 sd of the noise.
+  EXPECT_LT(distances.back(), 0.001 + 0.0002 + 5.0 * std::sqrt(3.0) * model.position_noise);
+  // Not exactly on it.
+  EXPECT_GT(median, 5e-5);
+}
+
+TEST(TactileSensorModelTest, WithoutNoiseThePointLiesOnTheSensorsOwnSurface) {
+  TactileSensorModel model;
+  model.position_noise = 0.0;
+  model.orientation_noise_deg = 0.0;
+  model.taxel_pitch = 0.0;
+  model.dropout = 0.0;
+  const PlatePress press = press_index_onto_plate(model);
+  ASSERT_GT(press.sensed.size(), 20u);
+  const RobotShape& shape = index_sensor_shape();
+  const double half = 0.5 * shape.length - shape.radius;
+  double deepest = 0.0;
+  for (std::size_t i = 0; i < press.sensed.size(); ++i) {
+    const TactileContact& c = press.sensed[i];
+    const Eigen::Isometry3d X_WS = press.poses[i][robot().sensor(Sensor::index).link] * shape.X_LS;
+    const Eigen::Vector3d p_S = X_WS.inverse() * c.p_W;
+    const Eigen::Vector3d axis_point(0.0, 0.0, std::clamp(p_S.z(), -half, half));
+    EXPECT_NEAR((p_S - axis_point).norm(), shape.radius, 1e-9);
+    // The normal is the capsule's radial direction there.
+    EXPECT_LT((X_WS.linear() * (p_S - axis_point).normalized() - c.surface_normal_W).norm(), 1e-9);
+    // The plate presses into the pad: the pad's point lies at or behind the plate's surface.
+    deepest = std::max(deepest, -(c.p_W - press.plate_origin_W).dot(press.plate_normal_W));
+  }
+  RecordProperty("deepest_mm", std::to_string(1000 * deepest));
+  EXPECT_GT(deepest, 1e-5);
+  EXPECT_LT(deepest, 0.001);
+}
+
+TEST(TactileSensorModelTest, TaxelQuantisationPutsPositionsOnTheSensorsGrid) {
+  TactileSensorModel model;
+  model.position_noise = 0.0;
+  model.orientation_noise_deg = 0.0;
+  model.dropout = 0.0;
+  const PlatePress press = press_index_onto_plate(model);
+  ASSERT_GT(press.sensed.size(), 20u);
+  const RobotShape& shape = index_sensor_shape();
+  const double r = shape.radius;
+  const double half = 0.5 * shape.length - r;
+  const double sector = 2.0 * M_PI / std::round(2.0 * M_PI * r / model.taxel_pitch);
+  for (std::size_t i = 0; i < press.sensed.size(); ++i) {
+    const Eigen::Isometry3d X_WS = press.poses[i][robot().sensor(Sensor::index).link] * shape.X_LS;
+    const Eigen::Vector3d p_S = X_WS.inverse() * press.sensed[i].p_W;
+    const Eigen::Vector3d d = (p_S - Eigen::Vector3d(0.0, 0.0, std::clamp(p_S.z(), -half, half))) / r;
+    // Arc length along the meridian: the axis, then over the cap.
+    const double s = std::clamp(p_S.z(), -half, half) +
+                     (d.z() >= 0 ? 1.0 : -1.0) * r * std::atan2(std::abs(d.z()), std::hypot(d.x(), d.y()));
+    const double along = s / model.taxel_pitch;
+    EXPECT_NEAR(along, std::round(along), 1e-6) << "contact " << i;
+    const double around = std::atan2(d.y(), d.x()) / sector;
+    EXPECT_NEAR(around, std::round(around), 1e-6) << "contact " << i;
+  }
+}
+
+TEST(TactileSensorModelTest, ContactBelowTheActivationForceIsNotSensed) {
+  // A push of at most 0.3 N per motor axis: the plate is touched (the
+  // physics has contacts) but no contact point reaches 5 N.
+  TactileSensorModel model;
+  model.activation_force = 5.0;
+  const PlatePress light = press_index_onto_plate(model, 1, 0.3);
+  EXPECT_GT(light.physics_contacts, 0);
+  EXPECT_TRUE(light.sensed.empty());
+  EXPECT_EQ(light.steps_in_contact, 0);
+  // The same push is felt with the default threshold.
+  const PlatePress felt = press_index_onto_plate(TactileSensorModel{}, 1, 0.3);
+  EXPECT_GT(felt.sensed.size(), 0u);
+  EXPECT_GT(felt.steps_in_contact, 0);
+}
+
+TEST(TactileSensorModelTest, DropoutOneSensesNothing) {
+  TactileSensorModel model;
+  model.dropout = 1.0;
+  const PlatePress press = press_index_onto_plate(model);
+  EXPECT_GT(press.physics_contacts, 0);
+  EXPECT_TRUE(press.sensed.empty());
+  EXPECT_EQ(press.steps_in_contact, 0);
+}
+
+TEST(TactileSensorModelTest, IdealSensingGivesTheExactContactOnTheSurface) {
+  const PlatePress press = press_index_onto_plate(ideal_sensing());
+  ASSERT_GT(press.sensed.size(), 20u);
+  // Every contact point of the physics is sensed.
+  EXPECT_EQ(static_cast<int>(press.sensed.size()), press.physics_contacts);
+  for (const TactileContact& c : press.sensed) EXPECT_LT(plate_distance(press, c.p_W), 1e-7);
+}
+
+TEST(TactileSensorModelTest, SameSeedSameReadingsOtherSeedOtherNoise) {
+  const PlatePress a = press_index_onto_plate(TactileSensorModel{}, 3);
+  const PlatePress b = press_index_onto_plate(TactileSensorModel{}, 3);
+  ASSERT_EQ(a.sensed.size(), b.sensed.size());
+  ASSERT_GT(a.sensed.size(), 0u);
+  for (std::size_t i = 0; i < a.sensed.size(); ++i) {
+    EXPECT_EQ(a.sensed[i].p_W, b.sensed[i].p_W);
+    EXPECT_EQ(a.sensed[i].surface_normal_W, b.sensed[i].surface_normal_W);
+  }
+  const PlatePress c = press_index_onto_plate(TactileSensorModel{}, 4);
+  ASSERT_GT(c.sensed.size(), 0u);
+  EXPECT_NE(a.sensed.front().p_W, c.sensed.front().p_W);
+}
+
+TEST(TactileSensorModelTest, SceneReadsAndChecksTheModel) {
+  TactileSensorModel bad;
+  bad.dropout = 1.5;
+  EXPECT_THROW(bad.check("test"), InputError);
+  Scene scene = per_physics_step(free_space());
+  scene.sensor_model.taxel_pitch = -1.0;
+  EXPECT_THROW(Simulation(scene, robot(), SimulationOptions{}), InputError);
 }
 
 TEST(SimulationTest, ContactsWithAnythingButTheObjectAreNotSensed) {

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   std::string scene_path, cloud_path, grasps_path, output;
   std::uint64_t seed = 1;
   bool no_timings = false;
+  bool ideal_sensing = false;
   tg::ExecutionOptions o;
   tool.add_input(scene_path, "SCENE", "scene (JSON)");
   tool.add_input(cloud_path, "CONTACTS", "contact cloud (PLY) the planner avoids");
@@ -147,6 +148,8 @@ int main(int argc, char** argv) {
   app.add_option("--lift-ratio", o.lift_ratio, "success: object rise >= ratio * lift height")->capture_default_str();
   app.add_option("--record-trajectory", o.record_trajectory, "object and TCP pose at every control step")
       ->capture_default_str();
+  app.add_flag("--ideal-sensing", ideal_sensing,
+               "exact contacts instead of the scene's tactile sensor model (docs/robot.md), for ablation");
   app.add_flag("--no-timings", no_timings, "leave wall-clock times out (byte-identical outputs)");
 
   return tool.run(argc, argv, [&] {
@@ -156,6 +159,7 @@ int main(int argc, char** argv) {
     // solver orders its constraints at random, and a marginal hold can
     // lift with one order and slip with another.
     if (seed_option->count() > 0) scene.seed = seed;
+    if (ideal_sensing) scene.sensor_model.ideal = true;
     o.ik.seed = scene.seed;
     tg::seed_planner(scene.seed);
     const tg::OrientedCloud cloud = tg::read_cloud_ply(cloud_path);

@@ -33,6 +33,11 @@ int main(int argc, char** argv) {
   bool no_isolated_charges = false;
   double estimate_position_error = -1.0;
   double estimate_size_error = -1.0;
+  bool ideal_sensing = false;
+  // The tactile sensor model's fields; negative: keep the scene's (its defaults: scene/scene.h).
+  tg::TactileSensorModel sensor_override;
+  sensor_override.position_noise = sensor_override.orientation_noise_deg = sensor_override.taxel_pitch =
+      sensor_override.activation_force = sensor_override.dropout = -1.0;
   tg::ExplorerOptions o;
   std::string normal_source = "surface";
 
@@ -55,6 +60,22 @@ int main(int argc, char** argv) {
                  "override the scene's estimate.size_error (relative); negative: keep the scene's");
 
   // Motion.
+  app.add_flag("--ideal-sensing", ideal_sensing,
+               "exact contacts (the nearest point of the touched object triangle, all sensed) instead of the "
+               "tactile sensor model, for ablation");
+  app.add_option("--position-noise", sensor_override.position_noise,
+                 "sensor model: sd of the position noise per axis (m); negative: the scene's (default 0.0005)");
+  app.add_option("--orientation-noise", sensor_override.orientation_noise_deg,
+                 "sensor model: sd of the orientation noise per tangent axis (degrees); negative: the scene's "
+                 "(default 2)");
+  app.add_option("--taxel-pitch", sensor_override.taxel_pitch,
+                 "sensor model: taxel pitch the position is quantised to (m, 0: none); negative: the scene's "
+                 "(default 0.0034)");
+  app.add_option("--activation-force", sensor_override.activation_force,
+                 "sensor model: normal force below which a contact is not sensed (N); negative: the scene's "
+                 "(default 0.05)");
+  app.add_option("--dropout", sensor_override.dropout,
+                 "sensor model: probability that a contact is not reported; negative: the scene's (default 0.01)");
   app.add_option("--fingertip-max-speed", o.fingertip_max_speed, "speed bound of a fingertip RCP (m/s)");
   app.add_option("--tcp-max-speed", o.tcp_max_speed, "speed bound of the TCP (m/s)");
   app.add_option("--saturation-force", o.saturation_force,
@@ -187,6 +208,16 @@ int main(int argc, char** argv) {
       if (!(estimate_size_error < 1.0)) throw tg::InputError("option --estimate-size-error: must be in [0, 1)");
       scene.estimate.size_error = estimate_size_error;
     }
+    if (ideal_sensing) scene.sensor_model.ideal = true;
+    tg::TactileSensorModel& model = scene.sensor_model;
+    for (auto [given, field] : {std::pair{sensor_override.position_noise, &model.position_noise},
+                                std::pair{sensor_override.orientation_noise_deg, &model.orientation_noise_deg},
+                                std::pair{sensor_override.taxel_pitch, &model.taxel_pitch},
+                                std::pair{sensor_override.activation_force, &model.activation_force},
+                                std::pair{sensor_override.dropout, &model.dropout}}) {
+      if (given >= 0.0) *field = given;
+    }
+    model.check("options");
     const tg::RobotModel robot = tg::load_scene_robot(scene);
     const tg::TriangleMesh mesh_M = tg::read_mesh(scene.object.mesh);
     // The mesh's bounding box becomes the rough estimate; the controller never sees the mesh itself.
