@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "explore/sensor_normal.h"
 
 namespace tg {
 
@@ -293,13 +294,21 @@ class Explorer {
     // 4. Contacts: one per sensor, from the last physics step of this
     // control step in which the sensor touched.
     const std::array<std::optional<TactileContact>, kSensorCount> last = representative_contacts(sim_.contacts());
+    // The sensor reports the normal of its touched part (the taxel's). Ideal
+    // sensing (the ablation) keeps the old orientation exactly: the shape's
+    // normal at the exact contact with the links where the control step ended.
+    const bool ideal_orientation = options_.normal_source == NormalSource::surface && sim_.scene().sensor_model.ideal;
+    const std::vector<Eigen::Isometry3d> X_WL = ideal_orientation ? sim_.link_poses_W() : std::vector<Eigen::Isometry3d>{};
     for (int s = 0; s < kSensorCount; ++s) {
       touched_[static_cast<std::size_t>(s)] = last[static_cast<std::size_t>(s)].has_value();
       if (!last[static_cast<std::size_t>(s)]) continue;
       const TactileContact& c = *last[static_cast<std::size_t>(s)];
-      // The sensor reports the normal of its touched part (the taxel's).
-      const Eigen::Vector3d orientation_W =
+      Eigen::Vector3d orientation_W =
           options_.normal_source == NormalSource::surface ? c.surface_normal_W : c.pad_normal_W;
+      if (ideal_orientation) {
+        const std::optional<Eigen::Vector3d> n = sensor_surface_normal(sim_.robot(), X_WL, c.sensor, c.p_W);
+        orientation_W = n ? *n : c.pad_normal_W;
+      }
       contact_normal_W_[static_cast<std::size_t>(s)] = -orientation_W;
       SensedContact sensed;
       sensed.sensor = c.sensor;

@@ -13,6 +13,17 @@ touchgrasp_golden_test(NAME simulate-explore.sphere-300
   OUTPUT contacts.ply explore-log.json
   GOLDEN golden/sphere-300.contacts.ply golden/sphere-300.explore-log.json
   COMPARE_ARGS --tolerance-position 1e-6 ${log_ignores})
+# --ideal-sensing: the old exact contacts (the golden is main's sphere-300
+# cloud of before the tactile sensor model, 6f3a9c6), for ablation.
+touchgrasp_golden_test(NAME simulate-explore.sphere-300-ideal-sensing
+  COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --steps 300 --seed 1
+          --log-interval 50 --gap-interval 50 --ideal-sensing
+  OUTPUT contacts.ply
+  GOLDEN golden/sphere-300-ideal.contacts.ply
+  COMPARE_ARGS --tolerance-position 1e-6)
+touchgrasp_exit_test(NAME simulate-explore.bad-dropout EXIT_CODE 2 NO_FILES_CREATED
+  COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --dropout 1.5
+  STDERR_MATCHES "dropout")
 touchgrasp_determinism_test(NAME simulate-explore.deterministic
   COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --steps 150 --seed 2
   OUTPUT contacts.ply)
