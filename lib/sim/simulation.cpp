@@ -13,6 +13,7 @@
 #include "core/random.h"
 #include "robot/kinematics.h"
 #include "sim/object_mass.h"
+#include "sim/sensor_surface.h"
 #include "surface/deviation.h"
 #include "surface/mesh_distance.h"
 #include "surface/mesh_topology.h"
@@ -89,84 +90,6 @@ double winding_number(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
   return solid_angle / (4.0 * M_PI);
 }
 
-// A point of a sensor's surface and the surface's outward normal there (world).
-struct SensorSurfacePoint {
-  Eigen::Vector3d p_W;
-  Eigen::Vector3d normal_W;
-};
-
-// The point of the sensor geometry's surface nearest to p_W (the pressed
-// point of the pad when p_W is a contact point of the physics) and its
-// outward normal, from the geometry alone. With taxel_pitch > 0 the point is
-// the centre of its taxel: on a capsule (or sphere, a capsule of no length)
-// the surface is unrolled into the arc length s along a meridian (the axis,
-// then over the caps) and the azimuth, both cut into cells of the pitch (the
-// azimuth into round(2 pi r / pitch) equal sectors); on a box's face the two
-// in-face coordinates. inward_W (unit, the direction into the object) names
-// the normal when p_W lies on a capsule's axis.
-SensorSurfacePoint sensor_surface_point(dGeomID geom, const Eigen::Vector3d& p_W, const Eigen::Vector3d& inward_W,
-                                        double taxel_pitch) {
-  const Eigen::Isometry3d X_WS = to_isometry(dGeomGetPosition(geom), dGeomGetRotation(geom));
-  const Eigen::Vector3d p_S = X_WS.inverse() * p_W;
-  Eigen::Vector3d point_S = p_S;
-  Eigen::Vector3d normal_S = Eigen::Vector3d::UnitZ();
-  if (dGeomGetClass(geom) == dBoxClass) {
-    dVector3 lengths;
-    dGeomBoxGetLengths(geom, lengths);
-    const Eigen::Vector3d half = 0.5 * to_vector(lengths);
-    // The face whose plane the point is nearest to (or beyond the most).
-    int axis = 0;
-    for (int k = 1; k < 3; ++k) {
-      if (std::abs(p_S[k]) - half[k] > std::abs(p_S[axis]) - half[axis]) axis = k;
-    }
-    const double side = p_S[axis] >= 0.0 ? 1.0 : -1.0;
-    for (int k = 0; k < 3; ++k) {
-      double c = std::clamp(p_S[k], -half[k], half[k]);
-      if (taxel_pitch > 0.0) c = std::clamp(taxel_pitch * std::round(c / taxel_pitch), -half[k], half[k]);
-      point_S[k] = c;
-    }
-    point_S[axis] = side * half[axis];
-    normal_S = Eigen::Vector3d::Zero();
-    normal_S[axis] = side;
-  } else {
-    dReal radius = 0.0;
-    dReal length = 0.0;   // of the capsule's cylinder
-    if (dGeomGetClass(geom) == dCapsuleClass) {
-      dGeomCapsuleGetParams(geom, &radius, &length);
-    } else {
-      TG_DEMAND(dGeomGetClass(geom) == dSphereClass);
-      radius = dGeomSphereGetRadius(geom);
-    }
-    const double half = 0.5 * length;
-    double axis_z = std::clamp(p_S.z(), -half, half);
-    Eigen::Vector3d d = p_S - Eigen::Vector3d(0.0, 0.0, axis_z);
-    if (d.norm() < 1e-12) d = X_WS.linear().transpose() * inward_W;
-    d.normalize();
-    if (taxel_pitch > 0.0) {
-      const double side = d.z() >= 0.0 ? 1.0 : -1.0;
-      const double rho = std::hypot(d.x(), d.y());
-      const double s_arc = axis_z + side * radius * std::atan2(std::abs(d.z()), rho);
-      const double s_max = half + radius * 0.5 * M_PI;
-      const double s_q = std::clamp(taxel_pitch * std::round(s_arc / taxel_pitch), -s_max, s_max);
-      const double sectors = std::max(1.0, std::round(2.0 * M_PI * radius / taxel_pitch));
-      const double sector = 2.0 * M_PI / sectors;
-      const double theta = sector * std::round(std::atan2(d.y(), d.x()) / sector);
-      double latitude = 0.0;
-      if (std::abs(s_q) <= half) {
-        axis_z = s_q;
-      } else {
-        axis_z = (s_q > 0.0 ? 1.0 : -1.0) * half;
-        latitude = (s_q > 0.0 ? 1.0 : -1.0) * (std::abs(s_q) - half) / radius;
-      }
-      d = Eigen::Vector3d(std::cos(latitude) * std::cos(theta), std::cos(latitude) * std::sin(theta),
-                          std::sin(latitude));
-    }
-    point_S = Eigen::Vector3d(0.0, 0.0, axis_z) + radius * d;
-    normal_S = d;
-  }
-  return SensorSurfacePoint{X_WS * point_S, X_WS.linear() * normal_S};
-}
-
 enum class GeomKind : std::uint8_t { robot, object, ground };
 
 struct GeomInfo {
@@ -174,6 +97,7 @@ struct GeomInfo {
   int link = -1;
   int body = -1;                 // robot body index, -1 for static geometry
   std::optional<Sensor> sensor;
+  const RobotShape* shape = nullptr;   // robot geometry: its shape in the robot model
 };
 
 }  // namespace
@@ -404,7 +328,7 @@ struct Simulation::World {
   void handle_pair(dGeomID a, dGeomID b);
   void use_surface_normal(dContact& contact, bool object_is_first) const;
   Eigen::Vector3d on_touched_triangle(const dContact& contact, bool object_is_first) const;
-  void sense(dGeomID sensor_geom, Sensor sensor, const dContact& contact, bool object_is_first);
+  void sense(dGeomID sensor_geom, const GeomInfo& info, const dContact& contact, bool object_is_first);
   void finish_readings();
   int touched_triangle(const dContact& contact, bool object_is_first) const;
 };
@@ -626,7 +550,7 @@ void Simulation::World::build_geoms() {
         dGeomSetPosition(geom, X.translation().x(), X.translation().y(), X.translation().z());
         dGeomSetRotation(geom, rotation);
       }
-      geom_info.push_back(GeomInfo{GeomKind::robot, static_cast<int>(link), body, shape.sensor});
+      geom_info.push_back(GeomInfo{GeomKind::robot, static_cast<int>(link), body, shape.sensor, &shape});
       dGeomSetData(geom, reinterpret_cast<void*>(geom_info.size()));
       geoms.push_back(geom);
     }
@@ -1053,7 +977,7 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
       const dBodyID object_body_here = info_a.kind == GeomKind::object ? body_a : body_b;
       const bool robot_is_first = object_body_here == nullptr || info_a.kind == GeomKind::robot;
       pending_forces.push_back(PendingForce{object_contacts.size() - 1, robot_is_first});
-      if (robot_info.sensor) sense(robot_geom, *robot_info.sensor, contact, info_a.kind == GeomKind::object);
+      if (robot_info.sensor) sense(robot_geom, robot_info, contact, info_a.kind == GeomKind::object);
     } else if (info_a.kind == GeomKind::robot || info_b.kind == GeomKind::robot) {
       ++other_contacts;
     }
@@ -1094,22 +1018,34 @@ Eigen::Vector3d Simulation::World::on_touched_triangle(const dContact& contact, 
 // solve, when its normal force reaches the activation threshold. Every
 // contact point draws the same numbers from the model's stream, so the
 // threshold and the dropout do not shift later draws.
-void Simulation::World::sense(dGeomID sensor_geom, Sensor sensor, const dContact& contact, bool object_is_first) {
+void Simulation::World::sense(dGeomID sensor_geom, const GeomInfo& info, const dContact& contact, bool object_is_first) {
   const TactileSensorModel& model = scene.sensor_model;
-  // ODE's normal points into the first geom.
-  const Eigen::Vector3d out_of_object_W = (object_is_first ? -1.0 : 1.0) * to_vector(contact.geom.normal);
+  const Sensor sensor = *info.sensor;
+  // The sensor's geometry where ODE collided it (the shape's frame).
+  const Eigen::Isometry3d X_WS = to_isometry(dGeomGetPosition(sensor_geom), dGeomGetRotation(sensor_geom));
   TactileContact reading{sensor, Eigen::Vector3d::Zero(), sensor_normal(sensor), physics_steps};
   if (model.ideal) {
     reading.p_W = on_touched_triangle(contact, object_is_first);
-    reading.surface_normal_W = sensor_surface_point(sensor_geom, reading.p_W, -out_of_object_W, 0.0).normal_W;
+    const std::optional<SensorSurfacePoint> touched = sensor_surface_point(*info.shape, X_WS, reading.p_W);
+    reading.surface_normal_W = touched ? touched->normal_W : reading.pad_normal_W;
     contacts.push_back(reading);
     touching[static_cast<int>(sensor)] = true;
     return;
   }
-  const SensorSurfacePoint pressed =
-      sensor_surface_point(sensor_geom, to_vector(contact.geom.pos), -out_of_object_W, model.taxel_pitch);
-  const bool dropped = sensor_random.uniform() < model.dropout;
-  const Eigen::Vector3d offset(sensor_random.normal(), sensor_random.normal(), sensor_random.normal());
+  // ODE's normal points into the first geom.
+  const Eigen::Vector3d out_of_object_W = (object_is_first ? -1.0 : 1.0) * to_vector(contact.geom.normal);
+  // A point on the capsule's axis (the object 9 mm deep in the finger) has
+  // no direction: that candidate is not sensed, but draws like the others.
+  const std::optional<SensorSurfacePoint> touched =
+      sensor_surface_point(*info.shape, X_WS, to_vector(contact.geom.pos), model.taxel_pitch);
+  const SensorSurfacePoint pressed = touched ? *touched : SensorSurfacePoint{X_WS.translation(), reading.pad_normal_W};
+  const bool dropped = sensor_random.uniform() < model.dropout || !touched;
+  // One draw per statement: the order of a call's arguments is unspecified
+  // (z, y, x is the order GCC gave the recorded runs).
+  Eigen::Vector3d offset;
+  offset.z() = sensor_random.normal();
+  offset.y() = sensor_random.normal();
+  offset.x() = sensor_random.normal();
   const double tilt_1 = sensor_random.normal();
   const double tilt_2 = sensor_random.normal();
   reading.p_W = pressed.p_W + model.position_noise * offset;
