@@ -991,11 +991,12 @@ int Simulation::World::touched_triangle(const dContact& contact, bool object_is_
   return triangle >= 0 && triangle < static_cast<int>(object_triangle_normals_O.size()) ? triangle : -1;
 }
 
-// Where a contact touches the object's surface: ODE's contact point lies
-// inside the object by up to the penetration (measured: 2-5 mm for 0.4-2 %
-// of the contacts on the receiver and the bunny, at fast impacts), which a
-// tactile sensor would not report; the point is moved to the nearest point of
-// the touched triangle (the physics keeps ODE's point).
+// Ideal sensing only (the ablation; it reads the object's mesh, which no
+// sensor can): where a contact touches the object's surface. ODE's contact
+// point lies inside the object by up to the penetration (measured: 2-5 mm
+// for 0.4-2 % of the contacts on the receiver and the bunny, at fast
+// impacts); it is moved to the nearest point of the touched triangle (the
+// physics keeps ODE's point).
 Eigen::Vector3d Simulation::World::on_touched_triangle(const dContact& contact, bool object_is_first) const {
   const Eigen::Vector3d p_W = to_vector(contact.geom.pos);
   const int triangle = touched_triangle(contact, object_is_first);
