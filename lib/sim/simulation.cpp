@@ -10,8 +10,10 @@
 
 #include "core/error.h"
 #include "core/mesh_io.h"
+#include "core/random.h"
 #include "robot/kinematics.h"
 #include "sim/object_mass.h"
+#include "sim/sensor_surface.h"
 #include "surface/deviation.h"
 #include "surface/mesh_distance.h"
 #include "surface/mesh_topology.h"
@@ -95,6 +97,7 @@ struct GeomInfo {
   int link = -1;
   int body = -1;                 // robot body index, -1 for static geometry
   std::optional<Sensor> sensor;
+  const RobotShape* shape = nullptr;   // robot geometry: its shape in the robot model
 };
 
 }  // namespace
@@ -253,6 +256,16 @@ struct Simulation::World {
     bool robot_is_first;
   };
   std::vector<PendingForce> pending_forces;
+  // Tactile readings of the current physics step, sensed or not once the
+  // solve has given their contact's normal force (TactileSensorModel).
+  struct PendingReading {
+    TactileContact reading;
+    std::size_t contact;                 // object_contacts entry (its force)
+    Eigen::Vector3d out_of_object_W;     // the contact normal, out of the object
+    bool dropped;
+  };
+  std::vector<PendingReading> pending_readings;
+  Random sensor_random{0};               // the sensor model's own stream (seeded from the scene's seed)
   std::array<bool, kSensorCount> touching{};
   int other_contacts = 0;
   std::vector<dContact> contact_buffer;
@@ -315,6 +328,8 @@ struct Simulation::World {
   void handle_pair(dGeomID a, dGeomID b);
   void use_surface_normal(dContact& contact, bool object_is_first) const;
   Eigen::Vector3d on_touched_triangle(const dContact& contact, bool object_is_first) const;
+  void sense(dGeomID sensor_geom, const GeomInfo& info, const dContact& contact, bool object_is_first);
+  void finish_readings();
   int touched_triangle(const dContact& contact, bool object_is_first) const;
 };
 
@@ -535,7 +550,7 @@ void Simulation::World::build_geoms() {
         dGeomSetPosition(geom, X.translation().x(), X.translation().y(), X.translation().z());
         dGeomSetRotation(geom, rotation);
       }
-      geom_info.push_back(GeomInfo{GeomKind::robot, static_cast<int>(link), body, shape.sensor});
+      geom_info.push_back(GeomInfo{GeomKind::robot, static_cast<int>(link), body, shape.sensor, &shape});
       dGeomSetData(geom, reinterpret_cast<void*>(geom_info.size()));
       geoms.push_back(geom);
     }
@@ -943,6 +958,7 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
   const bool robot_object = (info_a.kind == GeomKind::robot && info_b.kind == GeomKind::object) ||
                             (info_b.kind == GeomKind::robot && info_a.kind == GeomKind::object);
   const GeomInfo& robot_info = info_a.kind == GeomKind::robot ? info_a : info_b;
+  const dGeomID robot_geom = info_a.kind == GeomKind::robot ? a : b;
   for (int i = 0; i < n; ++i) {
     dContact& contact = contact_buffer[i];
     if (robot_object) use_surface_normal(contact, info_a.kind == GeomKind::object);
@@ -953,18 +969,15 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
     dJointID joint = dJointCreateContact(world, contact_group, &contact);
     dJointAttach(joint, body_a, body_b);
     if (robot_object) {
-      const Eigen::Vector3d p_W = on_touched_triangle(contact, info_a.kind == GeomKind::object);
-      object_contacts.push_back(RobotObjectContact{robot_info.link, robot_info.sensor, p_W, physics_steps});
+      object_contacts.push_back(
+          RobotObjectContact{robot_info.link, robot_info.sensor, to_vector(contact.geom.pos), physics_steps});
       dJointSetFeedback(joint, &contact_feedback.emplace_back());
       // ODE reports forces per internal body slot: a joint with one body
       // (the static object) always has it in the first slot.
       const dBodyID object_body_here = info_a.kind == GeomKind::object ? body_a : body_b;
       const bool robot_is_first = object_body_here == nullptr || info_a.kind == GeomKind::robot;
       pending_forces.push_back(PendingForce{object_contacts.size() - 1, robot_is_first});
-      if (robot_info.sensor) {
-        contacts.push_back(TactileContact{*robot_info.sensor, p_W, sensor_normal(*robot_info.sensor), physics_steps});
-        touching[static_cast<int>(*robot_info.sensor)] = true;
-      }
+      if (robot_info.sensor) sense(robot_geom, robot_info, contact, info_a.kind == GeomKind::object);
     } else if (info_a.kind == GeomKind::robot || info_b.kind == GeomKind::robot) {
       ++other_contacts;
     }
@@ -978,11 +991,12 @@ int Simulation::World::touched_triangle(const dContact& contact, bool object_is_
   return triangle >= 0 && triangle < static_cast<int>(object_triangle_normals_O.size()) ? triangle : -1;
 }
 
-// Where a contact touches the object's surface: ODE's contact point lies
-// inside the object by up to the penetration (measured: 2-5 mm for 0.4-2 %
-// of the contacts on the receiver and the bunny, at fast impacts), which a
-// tactile sensor would not report; the point is moved to the nearest point of
-// the touched triangle (the physics keeps ODE's point).
+// Ideal sensing only (the ablation; it reads the object's mesh, which no
+// sensor can): where a contact touches the object's surface. ODE's contact
+// point lies inside the object by up to the penetration (measured: 2-5 mm
+// for 0.4-2 % of the contacts on the receiver and the bunny, at fast
+// impacts); it is moved to the nearest point of the touched triangle (the
+// physics keeps ODE's point).
 Eigen::Vector3d Simulation::World::on_touched_triangle(const dContact& contact, bool object_is_first) const {
   const Eigen::Vector3d p_W = to_vector(contact.geom.pos);
   const int triangle = touched_triangle(contact, object_is_first);
@@ -995,6 +1009,65 @@ Eigen::Vector3d Simulation::World::on_touched_triangle(const dContact& contact, 
     corners_W[k] = X_WG * Eigen::Vector3d(object_vertices[3 * v], object_vertices[3 * v + 1], object_vertices[3 * v + 2]);
   }
   return closest_point_on_triangle(p_W, corners_W[0], corners_W[1], corners_W[2]);
+}
+
+// The tactile reading of one contact point of a sensor geometry (the
+// scene's TactileSensorModel). Ideal: the nearest point of the touched
+// triangle, sensed at once. Otherwise ODE's contact point (between the two
+// surfaces, by the penetration) projected onto the sensor's own surface and
+// its taxel, with the model's noise; sensed in finish_readings() after the
+// solve, when its normal force reaches the activation threshold. Every
+// contact point draws the same numbers from the model's stream, so the
+// threshold and the dropout do not shift later draws.
+void Simulation::World::sense(dGeomID sensor_geom, const GeomInfo& info, const dContact& contact, bool object_is_first) {
+  const TactileSensorModel& model = scene.sensor_model;
+  const Sensor sensor = *info.sensor;
+  // The sensor's geometry where ODE collided it (the shape's frame).
+  const Eigen::Isometry3d X_WS = to_isometry(dGeomGetPosition(sensor_geom), dGeomGetRotation(sensor_geom));
+  TactileContact reading{sensor, Eigen::Vector3d::Zero(), sensor_normal(sensor), physics_steps};
+  if (model.ideal) {
+    reading.p_W = on_touched_triangle(contact, object_is_first);
+    const std::optional<SensorSurfacePoint> touched = sensor_surface_point(*info.shape, X_WS, reading.p_W);
+    reading.surface_normal_W = touched ? touched->normal_W : reading.pad_normal_W;
+    contacts.push_back(reading);
+    touching[static_cast<int>(sensor)] = true;
+    return;
+  }
+  // ODE's normal points into the first geom.
+  const Eigen::Vector3d out_of_object_W = (object_is_first ? -1.0 : 1.0) * to_vector(contact.geom.normal);
+  // A point on the capsule's axis (the object 9 mm deep in the finger) has
+  // no direction: that candidate is not sensed, but draws like the others.
+  const std::optional<SensorSurfacePoint> touched =
+      sensor_surface_point(*info.shape, X_WS, to_vector(contact.geom.pos), model.taxel_pitch);
+  const SensorSurfacePoint pressed = touched ? *touched : SensorSurfacePoint{X_WS.translation(), reading.pad_normal_W};
+  const bool dropped = sensor_random.uniform() < model.dropout || !touched;
+  // One draw per statement: the order of a call's arguments is unspecified
+  // (z, y, x is the order GCC gave the recorded runs).
+  Eigen::Vector3d offset;
+  offset.z() = sensor_random.normal();
+  offset.y() = sensor_random.normal();
+  offset.x() = sensor_random.normal();
+  const double tilt_1 = sensor_random.normal();
+  const double tilt_2 = sensor_random.normal();
+  reading.p_W = pressed.p_W + model.position_noise * offset;
+  const Eigen::Vector3d tangent_1 = pressed.normal_W.unitOrthogonal();
+  const Eigen::Vector3d tangent_2 = pressed.normal_W.cross(tangent_1);
+  const double sd = model.orientation_noise_deg * M_PI / 180.0;
+  reading.surface_normal_W = (pressed.normal_W + sd * (tilt_1 * tangent_1 + tilt_2 * tangent_2)).normalized();
+  pending_readings.push_back(PendingReading{reading, object_contacts.size() - 1, out_of_object_W, dropped});
+}
+
+// After the solve: the readings whose contact pressed the sensor with at
+// least the activation force (the normal part of the contact joint's force
+// on the robot) and were not dropped are sensed.
+void Simulation::World::finish_readings() {
+  for (const PendingReading& pending : pending_readings) {
+    const double normal_force = -object_contacts[pending.contact].force_on_object_W.dot(pending.out_of_object_W);
+    if (pending.dropped || !(normal_force >= scene.sensor_model.activation_force)) continue;
+    contacts.push_back(pending.reading);
+    touching[static_cast<int>(pending.reading.sensor)] = true;
+  }
+  pending_readings.clear();
 }
 
 // ODE's capsule-trimesh collider returns contact normals that can be tens of
@@ -1025,6 +1098,7 @@ void Simulation::World::collide() {
   dJointGroupEmpty(contact_group);
   contact_feedback.clear();
   pending_forces.clear();
+  pending_readings.clear();
   touching.fill(false);
   dSpaceCollide(robot_space, this, &World::near_callback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), object_geom, this, &World::near_callback);
@@ -1047,6 +1121,7 @@ void Simulation::World::physics_step(const ControlCommand& command) {
     const dReal* on_robot = pending_forces[i].robot_is_first ? feedback.f1 : feedback.f2;
     object_contacts[pending_forces[i].contact].force_on_object_W = -to_vector(on_robot);
   }
+  finish_readings();
   ++physics_steps;
   check_state();
 }
@@ -1085,9 +1160,13 @@ Simulation::Simulation(const Scene& scene, const RobotModel& robot, const Simula
 Simulation::Simulation(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh,
                        const SimulationOptions& options) {
   options.check();
+  scene.sensor_model.check(scene.source);
   ensure_ode_initialised();
   world_ = std::make_unique<World>(scene, robot, options);
   World& w = *world_;
+  // Its own stream: the scene's seed mixed with a constant, so that no other
+  // seeded draw of the run (the estimate's error, ODE's) shares it.
+  w.sensor_random = Random(scene.seed ^ 0x7ac71e5e45ed5eedULL);
   w.X_WBase = base_pose(scene.robot.base_position, scene.robot.base_yaw);
   w.random_state = static_cast<unsigned long>(scene.seed);
   w.world = dWorldCreate();
