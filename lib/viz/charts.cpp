@@ -4,16 +4,13 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "viz/number_text.h"
 
 namespace tg {
 
 namespace {
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value == 0.0 ? 0.0 : value);
-  return buffer;
-}
+using viz::number;
 
 // A gnuplot double-quoted data field (labels may hold spaces).
 std::string data_label(const std::string& text) {

@@ -1,6 +1,5 @@
 #include "viz/collect.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -9,16 +8,13 @@
 #include "faces/faces.h"
 #include "grasp/grasp.h"
 #include "viz/figures.h"
+#include "viz/number_text.h"
 
 namespace tg {
 
 namespace {
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value == 0.0 ? 0.0 : value);
-  return buffer;
-}
+using viz::number;
 
 std::string optional_number(const JsonView& parent, const std::string& key, double scale) {
   const auto value = parent.find(key);

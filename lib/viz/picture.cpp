@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "viz/number_text.h"
 
 namespace tg {
 
@@ -12,12 +13,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Six significant digits: enough for a picture, and the same text on every run.
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value == 0.0 ? 0.0 : value);
-  return buffer;
-}
+using viz::number;
 
 std::string point(const Eigen::Vector3d& p) { return number(p.x()) + "," + number(p.y()) + "," + number(p.z()); }
 

@@ -1,12 +1,12 @@
 #include "viz/table.h"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <map>
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "viz/number_text.h"
 
 namespace tg {
 
@@ -32,11 +32,7 @@ std::string markdown_cell(const std::string& text) {
   return cell;
 }
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value == 0.0 ? 0.0 : value);
-  return buffer;
-}
+using viz::number;
 
 bool parse_number(const std::string& text, double& value) {
   if (text.empty()) return false;
