@@ -1,3 +1,3 @@
 touchgrasp_unit_test(test_execute
-  SOURCES test_hand_model.cpp test_grasp_execution.cpp test_grasp_hold.cpp
+  SOURCES hand_model_test.cpp grasp_execution_test.cpp grasp_hold_test.cpp
   DEPENDS touchgrasp_execute touchgrasp_faces touchgrasp_surface)

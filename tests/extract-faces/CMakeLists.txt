@@ -1,4 +1,4 @@
-touchgrasp_unit_test(extract_faces_objects_test SOURCES test_objects.cpp
+touchgrasp_unit_test(extract_faces_objects_test SOURCES objects_test.cpp
   DEPENDS touchgrasp_faces touchgrasp_surface touchgrasp_core)
 
 # Golden files of the tool on clouds sampled from data/objects (data/README.md

@@ -1,4 +1,4 @@
-touchgrasp_unit_test(filter_grasps_objects_test SOURCES test_objects.cpp
+touchgrasp_unit_test(filter_grasps_objects_test SOURCES objects_test.cpp
   DEPENDS touchgrasp_grasp touchgrasp_faces touchgrasp_hand touchgrasp_surface touchgrasp_core)
 
 # Golden files of the tool on the golden faces of tests/extract-faces (clouds

@@ -1,1 +1,1 @@
-touchgrasp_unit_test(geometry_test SOURCES test_geometry.cpp DEPENDS touchgrasp_geometry touchgrasp_core)
+touchgrasp_unit_test(geometry_test SOURCES geometry_test.cpp DEPENDS touchgrasp_geometry touchgrasp_core)

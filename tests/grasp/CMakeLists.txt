@@ -1,1 +1,1 @@
-touchgrasp_unit_test(grasp_test SOURCES test_grasp.cpp DEPENDS touchgrasp_grasp touchgrasp_core)
+touchgrasp_unit_test(grasp_test SOURCES grasp_test.cpp DEPENDS touchgrasp_grasp touchgrasp_core)

@@ -1,3 +1,3 @@
 touchgrasp_unit_test(test_plan
-  SOURCES test_point_index.cpp test_collision_checker.cpp test_approach_planner.cpp
+  SOURCES point_index_test.cpp collision_checker_test.cpp approach_planner_test.cpp
   DEPENDS touchgrasp_plan)
