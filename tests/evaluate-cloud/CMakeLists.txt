@@ -4,12 +4,10 @@
 # world mesh; bad input.
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
-# Input paths are absolute and differ between checkouts: not compared.
-set(compare --ignore /cloud --ignore /mesh --ignore /scene)
 touchgrasp_golden_test(NAME evaluate-cloud.sphere-scene
   COMMAND evaluate-cloud ${data}/sphere_contacts.ply --scene ${PROJECT_SOURCE_DIR}/data/scenes/sphere.json
           -o report.json --radius 0.01
-  OUTPUT report.json GOLDEN golden/sphere-scene.report.json COMPARE_ARGS ${compare})
+  OUTPUT report.json GOLDEN golden/sphere-scene.report.json)
 touchgrasp_determinism_test(NAME evaluate-cloud.deterministic
   COMMAND evaluate-cloud ${data}/sphere_contacts.ply --scene ${PROJECT_SOURCE_DIR}/data/scenes/sphere.json -o report.json
   OUTPUT report.json)

@@ -11,19 +11,23 @@ set_tests_properties(execute-grasp.tool-checks PROPERTIES LABELS "tool" TIMEOUT 
 # best affordance lifts the box by the full 10 cm; with friction 0 (the same
 # scene with physics.friction 0) it slips. The whole result is compared,
 # trajectory included: the simulation is deterministic for a seed, so any
-# change of the physics or the controller shows here; the input paths are not
-# compared (they name the test's folders).
+# change of the physics or the controller shows here. Each test also checks
+# the outcome its name claims on the result itself (EXPECT): lifted means
+# success and the object risen by at least half the 10 cm lift, slipped means
+# the ground-truth reason slipped.
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 set(execute_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set(execute_compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9 --ignore /inputs)
+set(execute_compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9)
+set(lifts EXPECT "result.json /success == true" "result.json /object_rise > 0.05")
+set(slips EXPECT "result.json /success == false" "result.json /reason == slipped")
 touchgrasp_golden_test(NAME execute-grasp.box-lifts
   COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/box.json ${execute_data}/box-contacts.ply
           ${execute_data}/box.grasps.json -o result.json --seed 3 --no-timings
-  OUTPUT result.json GOLDEN golden/box-lifts.result.json COMPARE_ARGS ${execute_compare})
+  OUTPUT result.json GOLDEN golden/box-lifts.result.json COMPARE_ARGS ${execute_compare} ${lifts})
 touchgrasp_golden_test(NAME execute-grasp.box-friction-0-slips
   COMMAND execute-grasp ${execute_data}/box-friction0.json ${execute_data}/box-contacts.ply
           ${execute_data}/box.grasps.json -o result.json --seed 3 --no-timings
-  OUTPUT result.json GOLDEN golden/box-friction-0-slips.result.json COMPARE_ARGS ${execute_compare})
+  OUTPUT result.json GOLDEN golden/box-friction-0-slips.result.json COMPARE_ARGS ${execute_compare} ${slips})
 
 # An explored receiver (simulate-explore data/scenes/receiver.json --seed 2,
 # the paper's 2000 control steps; extract-faces, filter-grasps defaults). The
@@ -34,8 +38,8 @@ touchgrasp_golden_test(NAME execute-grasp.box-friction-0-slips
 touchgrasp_golden_test(NAME execute-grasp.receiver-explored-lifts
   COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
           ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings
-  OUTPUT result.json GOLDEN golden/receiver-explored-lifts.result.json COMPARE_ARGS ${execute_compare})
+  OUTPUT result.json GOLDEN golden/receiver-explored-lifts.result.json COMPARE_ARGS ${execute_compare} ${lifts})
 touchgrasp_golden_test(NAME execute-grasp.receiver-explored-index-on-top-slips
   COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
           ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --off-face-angle 3.14159265
-  OUTPUT result.json GOLDEN golden/receiver-explored-index-on-top-slips.result.json COMPARE_ARGS ${execute_compare})
+  OUTPUT result.json GOLDEN golden/receiver-explored-index-on-top-slips.result.json COMPARE_ARGS ${execute_compare} ${slips})

@@ -2,10 +2,10 @@ touchgrasp_unit_test(extract_faces_objects_test SOURCES objects_test.cpp
   DEPENDS touchgrasp_faces touchgrasp_surface touchgrasp_core)
 
 # Golden files of the tool on clouds sampled from data/objects (data/README.md
-# says how each input was made). Paths of inputs are not compared.
+# says how each input was made).
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set(compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9 --ignore /source)
+set(compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9)
 foreach(case box box-noisy cylinder receiver sphere empty three line)
   touchgrasp_golden_test(NAME extract-faces.${case}
     COMMAND extract-faces ${data}/${case}.ply -o faces.json

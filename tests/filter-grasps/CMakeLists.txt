@@ -6,7 +6,7 @@ touchgrasp_unit_test(filter_grasps_objects_test SOURCES objects_test.cpp
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 set(faces ${PROJECT_SOURCE_DIR}/tests/extract-faces/golden)
 set(hand ${PROJECT_SOURCE_DIR}/data/hands/frh4.json)
-set(compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9 --ignore /source_faces --ignore /hand_profile)
+set(compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9)
 foreach(case box box-noisy cylinder receiver sphere)
   touchgrasp_golden_test(NAME filter-grasps.${case}
     COMMAND filter-grasps ${faces}/${case}.faces.json --hand ${hand} -o grasps.json
@@ -16,10 +16,12 @@ endforeach()
 # valid, empty results, exit 0; the second without --hand (FRH-4 default).
 touchgrasp_golden_test(NAME filter-grasps.box-narrow-hand
   COMMAND filter-grasps ${faces}/box.faces.json --hand ${CMAKE_CURRENT_SOURCE_DIR}/data/narrow-hand.json -o grasps.json
-  OUTPUT grasps.json GOLDEN golden/box-narrow-hand.grasps.json COMPARE_ARGS ${compare})
+  OUTPUT grasps.json GOLDEN golden/box-narrow-hand.grasps.json COMPARE_ARGS ${compare}
+  EXPECT "grasps.json /valid_count == 0")
 touchgrasp_golden_test(NAME filter-grasps.empty-default-hand
   COMMAND filter-grasps ${faces}/empty.faces.json -o grasps.json
-  OUTPUT grasps.json GOLDEN golden/empty.grasps.json COMPARE_ARGS ${compare})
+  OUTPUT grasps.json GOLDEN golden/empty.grasps.json COMPARE_ARGS ${compare}
+  EXPECT "grasps.json /affordance_count == 0" "grasps.json /hand == FRH-4")
 touchgrasp_determinism_test(NAME filter-grasps.deterministic
   COMMAND filter-grasps ${faces}/receiver.faces.json -o grasps.json OUTPUT grasps.json)
 touchgrasp_exit_test(NAME filter-grasps.not-a-faces-document EXIT_CODE 2 NO_FILES_CREATED

@@ -1,27 +1,23 @@
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 
 set(objects ${PROJECT_SOURCE_DIR}/data/objects)
-# Absolute paths differ between machines: not compared.
-set(paths --ignore /file)
 
 touchgrasp_golden_test(NAME inspect.box-off
   COMMAND inspect ${objects}/box.off -o summary.json
-  OUTPUT summary.json GOLDEN golden/box-off.json COMPARE_ARGS ${paths})
+  OUTPUT summary.json GOLDEN golden/box-off.json)
 touchgrasp_golden_test(NAME inspect.bunny-ply
   COMMAND inspect ${objects}/bunny.ply -o summary.json
-  OUTPUT summary.json GOLDEN golden/bunny-ply.json COMPARE_ARGS ${paths})
+  OUTPUT summary.json GOLDEN golden/bunny-ply.json)
 touchgrasp_golden_test(NAME inspect.contacts
   COMMAND inspect ${CMAKE_CURRENT_SOURCE_DIR}/cases/contacts.ply -o summary.json
-  OUTPUT summary.json GOLDEN golden/contacts.json COMPARE_ARGS ${paths})
+  OUTPUT summary.json GOLDEN golden/contacts.json)
 # Default output is stdout.
 touchgrasp_golden_test(NAME inspect.contacts-stdout
   COMMAND inspect ${CMAKE_CURRENT_SOURCE_DIR}/cases/contacts.ply STDOUT summary.json
-  OUTPUT summary.json GOLDEN golden/contacts.json COMPARE_ARGS ${paths})
+  OUTPUT summary.json GOLDEN golden/contacts.json)
 touchgrasp_golden_test(NAME inspect.receiver-scene
   COMMAND inspect ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json -o summary.json
-  OUTPUT summary.json GOLDEN golden/receiver-scene.json
-  COMPARE_ARGS ${paths} --ignore /scene/document/object/mesh --ignore /scene/document/robot/urdf
-               --ignore /scene/document/robot/hand_profile)
+  OUTPUT summary.json GOLDEN golden/receiver-scene.json)
 
 # Every bundled scene and hand profile is valid for its reader, and its mesh loads.
 file(GLOB scenes ${PROJECT_SOURCE_DIR}/data/scenes/*.json)

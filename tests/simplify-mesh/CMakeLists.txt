@@ -7,8 +7,7 @@ touchgrasp_golden_test(NAME simplify-mesh.sphere-500
   COMMAND simplify-mesh ${objects}/sphere.off -o simple.ply --target-triangles 500 --deviation-samples 20000
           --report deviation.json --ascii
   OUTPUT simple.ply deviation.json
-  GOLDEN golden/sphere-500.ply golden/sphere-500.deviation.json
-  COMPARE_ARGS --ignore /original/path)
+  GOLDEN golden/sphere-500.ply golden/sphere-500.deviation.json)
 
 touchgrasp_determinism_test(NAME simplify-mesh.deterministic
   COMMAND simplify-mesh ${objects}/bunny.ply -o simple.ply --target-triangles 3000 --deviation-samples 10000

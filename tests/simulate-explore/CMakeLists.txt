@@ -2,11 +2,10 @@
 # golden cloud and log, determinism, the out-of-reach ending, bad input.
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 set(scenes ${PROJECT_SOURCE_DIR}/data/scenes)
-# The log holds wall-clock timings and the scene's resolved absolute paths:
-# not compared. Everything else (counts, sources, reconfigurations, options)
-# is. Physics is deterministic on one build; 1e-6 m absorbs float32 rounding.
-set(log_ignores --ignore /timing --ignore /scene/object/mesh --ignore /scene/robot/urdf
-    --ignore /scene/robot/hand_profile)
+# The log holds wall-clock timings: not compared. Everything else (counts,
+# sources, reconfigurations, options, the scene's resolved paths) is. Physics
+# is deterministic on one build; 1e-6 m absorbs float32 rounding.
+set(log_ignores --ignore /timing)
 touchgrasp_golden_test(NAME simulate-explore.sphere-300
   COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --log explore-log.json --steps 300 --seed 1
           --log-interval 50 --gap-interval 50
@@ -22,7 +21,7 @@ touchgrasp_golden_test(NAME simulate-explore.out-of-reach
           --unreachable-budget 150
   OUTPUT contacts.ply explore-log.json
   GOLDEN golden/out-of-reach.contacts.ply golden/out-of-reach.explore-log.json
-  COMPARE_ARGS ${log_ignores})
+  COMPARE_ARGS ${log_ignores} EXPECT "explore-log.json /status == unreachable")
 touchgrasp_exit_test(NAME simulate-explore.out-of-reach-message EXIT_CODE 0
   COMMAND simulate-explore ${CMAKE_CURRENT_SOURCE_DIR}/data/far_sphere.json -o contacts.ply --unreachable-budget 150
   STDERR_MATCHES "object out of reach")

@@ -3,7 +3,7 @@
 # mesh, a note on stderr and exit 0.
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 set(data ${PROJECT_SOURCE_DIR}/tests/extract-faces/data)
-set(compare --tolerance-position 1e-9 --tolerance-relative 1e-6 --tolerance-absolute 1e-12 --ignore /source)
+set(compare --tolerance-position 1e-9 --tolerance-relative 1e-6 --tolerance-absolute 1e-12)
 foreach(case box-sparse patch-strays no-normals empty three line)
   touchgrasp_golden_test(NAME triangulate.${case}
     COMMAND triangulate ${data}/${case}.ply -o surface.ply --ascii --largest 10 --centres centres.json
