@@ -16,4 +16,8 @@ std::string read_file(const std::string& path, std::size_t max_bytes = std::size
 // nothing is left behind on failure.
 void write_file_atomically(const std::string& path, const std::string& contents);
 
+// The extension of a path's file name, lower-case and without the dot, ""
+// when it has none: "data/Bunny.PLY" -> "ply".
+std::string lower_extension(const std::string& path);
+
 }  // namespace tg

@@ -100,7 +100,7 @@ std::optional<std::uint64_t> parse_count(const std::string& text) {
 }
 
 PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) {
-  if (!(bytes.compare(0, 4, "ply\n") == 0 || bytes.compare(0, 5, "ply\r\n") == 0)) {
+  if (!has_ply_magic(bytes)) {
     throw InputError(source + ": header line 1: expected the magic \"ply\" (not a PLY file)");
   }
   PlyHeader header;
@@ -844,6 +844,32 @@ void write_mesh_ply(const TriangleMesh& mesh, const std::string& path, PlyEncodi
     throw WorkError((path == "-" ? std::string("<stdout>") : path) + ": " + e.what());
   }
   write_file_atomically(path, bytes);
+}
+
+const char* ply_encoding_name(PlyEncoding encoding) {
+  return encoding == PlyEncoding::ascii ? "ascii" : "binary_little_endian";
+}
+
+bool has_ply_magic(const std::string& bytes) {
+  return bytes.compare(0, 4, "ply\n") == 0 || bytes.compare(0, 5, "ply\r\n") == 0;
+}
+
+std::uint64_t PlyLayout::count(const std::string& element) const {
+  for (const PlyLayoutElement& declared : elements)
+    if (declared.name == element) return declared.count;
+  return 0;
+}
+
+PlyLayout parse_ply_layout(const std::string& bytes, const std::string& source) {
+  const PlyHeader header = parse_ply_header(bytes, source);
+  PlyLayout layout;
+  layout.encoding = header.encoding;
+  for (const PlyElement& element : header.elements) {
+    PlyLayoutElement described{element.name, element.count, {}};
+    for (const PlyProperty& property : element.properties) described.properties.push_back(property.name);
+    layout.elements.push_back(std::move(described));
+  }
+  return layout;
 }
 
 }  // namespace tg

@@ -7,6 +7,7 @@
 // hold: counts are checked against the file size before anything is reserved.
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,27 @@
 namespace tg {
 
 enum class PlyEncoding { ascii, binary_little_endian };
+// The word of the header's format line: "ascii", "binary_little_endian".
+const char* ply_encoding_name(PlyEncoding encoding);
+
+// True when the bytes start with the PLY magic line ("ply", LF or CRLF).
+bool has_ply_magic(const std::string& bytes);
+
+// What a PLY header declares, without reading the data: for tools that
+// classify or describe a file (inspect, compare-outputs). The header is
+// parsed by the readers' own parser, so the checks and messages are theirs.
+struct PlyLayoutElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<std::string> properties;  // names, in header order
+};
+struct PlyLayout {
+  PlyEncoding encoding = PlyEncoding::ascii;
+  std::vector<PlyLayoutElement> elements;
+  // The count of the first element of that name, 0 when there is none.
+  std::uint64_t count(const std::string& element) const;
+};
+PlyLayout parse_ply_layout(const std::string& bytes, const std::string& source);
 
 // Reads an oriented cloud: vertex properties x y z (required, float or
 // double), nx ny nz or normal_x normal_y normal_z (optional, all three or

@@ -1,7 +1,5 @@
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 
-touchgrasp_unit_test(compare-outputs_test SOURCES compare_test.cpp DEPENDS touchgrasp_compare_outputs)
-
 # The command line: exit 0 same, 1 different (stderr names what), 2 bad input.
 set(cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 function(compare_case name exit_code stderr_regex)

@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "compare.h"
+#include "compare/compare.h"
 #include "core/tool.h"
 
 int main(int argc, char** argv) {

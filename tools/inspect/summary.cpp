@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <filesystem>
 #include <limits>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -29,68 +27,15 @@ std::string folder_of(const std::string& path) {
   return parent.empty() ? "." : parent;
 }
 
-bool starts_with(const std::string& text, const std::string& prefix) {
-  return text.size() >= prefix.size() && text.compare(0, prefix.size(), prefix) == 0;
-}
-
-bool ends_with_ignoring_case(const std::string& text, const std::string& suffix) {
-  if (text.size() < suffix.size()) return false;
-  for (std::size_t i = 0; i < suffix.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(text[text.size() - suffix.size() + i])) != suffix[i]) return false;
-  return true;
-}
-
-// The header lines of a PLY file (up to end_header), for what the typed
-// reader does not keep: the encoding and the property list.
-std::vector<std::string> ply_header_lines(const std::string& bytes) {
-  std::vector<std::string> lines;
-  std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), 65536)));
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-    if (line == "end_header") break;
-  }
-  return lines;
-}
-
-long long ply_element_count(const std::vector<std::string>& header, const std::string& element) {
-  for (const std::string& line : header) {
-    std::istringstream words(line);
-    std::string keyword, name;
-    long long count = 0;
-    if (words >> keyword >> name >> count && keyword == "element" && name == element) return count;
-  }
-  return 0;
-}
-
-Json ply_header_summary(const std::vector<std::string>& header) {
-  Json summary = Json::object();
+// What the typed readers do not keep of a PLY header: the encoding and the
+// vertex properties.
+Json ply_header_summary(const PlyLayout& layout) {
   Json vertex_properties = Json::array();
-  bool in_vertex = false;
-  for (const std::string& line : header) {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "format") {
-      std::string encoding;
-      words >> encoding;
-      summary["encoding"] = encoding;
-    } else if (keyword == "element") {
-      std::string name;
-      words >> name;
-      in_vertex = name == "vertex";
-    } else if (keyword == "property" && in_vertex) {
-      std::string type, name;
-      words >> type;
-      if (type == "list") {
-        std::string count_type, item_type;
-        words >> count_type >> item_type;
-      }
-      words >> name;
-      vertex_properties.push_back(name);
-    }
-  }
+  for (const PlyLayoutElement& element : layout.elements)
+    if (element.name == "vertex")
+      for (const std::string& name : element.properties) vertex_properties.push_back(name);
+  Json summary = Json::object();
+  summary["encoding"] = ply_encoding_name(layout.encoding);
   summary["vertex_properties"] = vertex_properties;
   return summary;
 }
@@ -225,13 +170,13 @@ Json summarize_mesh(const TriangleMesh& mesh) {
 
 Json inspect_file(const std::string& path, InspectKind kind) {
   const std::string bytes = read_file(path);
-  const bool is_ply = starts_with(bytes, "ply\n") || starts_with(bytes, "ply\r\n");
+  const bool is_ply = has_ply_magic(bytes);
   if (kind == InspectKind::automatic) {
     const std::size_t first = bytes.find_first_not_of(" \t\r\n");
     if (is_ply) {
-      kind = ply_element_count(ply_header_lines(bytes), "face") > 0 ? InspectKind::mesh : InspectKind::cloud;
-    } else if (starts_with(bytes, "OFF") || ends_with_ignoring_case(path, ".off") ||
-               ends_with_ignoring_case(path, ".stl") || starts_with(bytes, "solid")) {
+      kind = parse_ply_layout(bytes, path).count("face") > 0 ? InspectKind::mesh : InspectKind::cloud;
+    } else if (bytes.compare(0, 3, "OFF") == 0 || lower_extension(path) == "off" ||
+               lower_extension(path) == "stl" || bytes.compare(0, 5, "solid") == 0) {
       kind = InspectKind::mesh;
     } else if (first != std::string::npos && bytes[first] == '{') {
       // The document's own "format" decides; a syntax error is reported as such.
@@ -255,13 +200,13 @@ Json inspect_file(const std::string& path, InspectKind kind) {
       summary["kind"] = "cloud";
       const OrientedCloud cloud = parse_cloud_ply(bytes, path);
       summary["cloud"] = summarize_cloud(cloud);
-      if (is_ply) summary["ply"] = ply_header_summary(ply_header_lines(bytes));
+      if (is_ply) summary["ply"] = ply_header_summary(parse_ply_layout(bytes, path));
       break;
     }
     case InspectKind::mesh: {
       summary["kind"] = "mesh";
       summary["mesh"] = summarize_mesh(parse_mesh(bytes, path));
-      if (is_ply) summary["ply"] = ply_header_summary(ply_header_lines(bytes));
+      if (is_ply) summary["ply"] = ply_header_summary(parse_ply_layout(bytes, path));
       break;
     }
     case InspectKind::scene:

@@ -67,6 +67,7 @@ Comparison compare_bytes(const std::string& golden, const std::string& actual, c
 
 // What a file holds, from its content: "ply" magic with a non-empty face
 // element = mesh, other PLY = cloud, OFF / STL = mesh, '{' or '[' = JSON.
+// InputError (naming `path`) for a PLY file whose header cannot be parsed.
 CompareKind detect_kind(const std::string& bytes, const std::string& path);
 
 }  // namespace tg

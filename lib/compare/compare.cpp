@@ -1,13 +1,11 @@
-#include "compare.h"
+#include "compare/compare.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <sstream>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -50,31 +48,6 @@ class Differences {
   std::size_t keep_;
   Comparison result_;
 };
-
-bool starts_with(const std::string& text, const std::string& prefix) {
-  return text.size() >= prefix.size() && text.compare(0, prefix.size(), prefix) == 0;
-}
-
-bool ends_with_ignoring_case(const std::string& text, const std::string& suffix) {
-  if (text.size() < suffix.size()) return false;
-  for (std::size_t i = 0; i < suffix.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(text[text.size() - suffix.size() + i])) != suffix[i]) return false;
-  return true;
-}
-
-// Number of `face` elements declared in a PLY header (0 when there is none).
-long long ply_face_count(const std::string& bytes) {
-  const std::size_t end = bytes.find("end_header");
-  std::istringstream header(bytes.substr(0, end == std::string::npos ? std::min<std::size_t>(bytes.size(), 65536) : end));
-  std::string line;
-  while (std::getline(header, line)) {
-    std::istringstream words(line);
-    std::string keyword, name;
-    long long count = 0;
-    if (words >> keyword >> name >> count && keyword == "element" && name == "face") return count;
-  }
-  return 0;
-}
 
 // Cell of a uniform hash grid over point positions.
 struct CellKey {
@@ -288,9 +261,8 @@ void CompareOptions::check() const {
 }
 
 CompareKind detect_kind(const std::string& bytes, const std::string& path) {
-  if (starts_with(bytes, "ply\n") || starts_with(bytes, "ply\r\n"))
-    return ply_face_count(bytes) > 0 ? CompareKind::mesh : CompareKind::cloud;
-  if (starts_with(bytes, "OFF") || ends_with_ignoring_case(path, ".off") || ends_with_ignoring_case(path, ".stl"))
+  if (has_ply_magic(bytes)) return parse_ply_layout(bytes, path).count("face") > 0 ? CompareKind::mesh : CompareKind::cloud;
+  if (bytes.compare(0, 3, "OFF") == 0 || lower_extension(path) == "off" || lower_extension(path) == "stl")
     return CompareKind::mesh;
   const std::size_t first = bytes.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (bytes[first] == '{' || bytes[first] == '[')) return CompareKind::json;

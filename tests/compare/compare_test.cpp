@@ -1,6 +1,6 @@
 // The comparator itself: it must fail on the changes a regression makes and
 // pass within its tolerances, or no golden test means anything.
-#include "compare.h"
+#include "compare/compare.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,1 @@
+touchgrasp_unit_test(compare_test SOURCES compare_test.cpp DEPENDS touchgrasp_compare)
