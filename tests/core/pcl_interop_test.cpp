@@ -1,4 +1,4 @@
-// Clouds we write must load in PCL (DESIGN.md: researchers open our PLY files
+// Clouds we write must load in PCL (docs/design.md: researchers open our PLY files
 // in PCL, MeshLab, Open3D, CloudCompare), with the same points and normals.
 
 #include <gtest/gtest.h>
