@@ -326,15 +326,6 @@ TriangleMesh parse_ascii_stl(const std::string& text, const std::string& source)
 
 enum class MeshFormat { ply, off, ascii_stl, binary_stl, unknown };
 
-std::string lower_extension(const std::string& source) {
-  const std::size_t dot = source.find_last_of('.');
-  const std::size_t slash = source.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string extension = source.substr(dot + 1);
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension;
-}
-
 MeshFormat detect_format(const std::string& bytes, const std::string& source) {
   if (bytes.compare(0, 4, "ply\n") == 0 || bytes.compare(0, 5, "ply\r\n") == 0) return MeshFormat::ply;
   // Binary STL headers may begin with "solid" too: the exact size decides.
