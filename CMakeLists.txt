@@ -42,6 +42,7 @@ find_package(ompl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(urdfdom REQUIRED)
+find_package(tinyobjloader REQUIRED CONFIG)  # Debian's libtinyobjloader-dev: the OBJ reader
 if(TOUCHGRASP_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

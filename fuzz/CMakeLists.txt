@@ -18,11 +18,12 @@ endfunction()
 
 touchgrasp_fuzz_target(cloud_ply DEPENDS touchgrasp_core)
 touchgrasp_fuzz_target(mesh DEPENDS touchgrasp_core)
+touchgrasp_fuzz_target(obj DEPENDS touchgrasp_core)
 touchgrasp_fuzz_target(scene DEPENDS touchgrasp_scene touchgrasp_core)
 touchgrasp_fuzz_target(faces DEPENDS touchgrasp_faces touchgrasp_core)
 touchgrasp_fuzz_target(grasps DEPENDS touchgrasp_grasp touchgrasp_core)
 touchgrasp_fuzz_target(hand_profile DEPENDS touchgrasp_hand touchgrasp_core)
 touchgrasp_fuzz_target(urdf DEPENDS touchgrasp_robot touchgrasp_hand touchgrasp_core)
 
-add_custom_target(fuzz_targets DEPENDS fuzz_cloud_ply fuzz_mesh fuzz_scene fuzz_faces
+add_custom_target(fuzz_targets DEPENDS fuzz_cloud_ply fuzz_mesh fuzz_obj fuzz_scene fuzz_faces
                                        fuzz_grasps fuzz_hand_profile fuzz_urdf)

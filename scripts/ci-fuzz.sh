@@ -16,7 +16,7 @@ source_dir=$(pwd)
 build_dir=${BUILD_DIR:-build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
 jobs=${FUZZ_JOBS:-2}
-targets=${FUZZ_TARGETS:-"cloud_ply mesh scene faces grasps hand_profile urdf"}
+targets=${FUZZ_TARGETS:-"cloud_ply mesh obj scene faces grasps hand_profile urdf"}
 
 # The libraries get coverage instrumentation (fuzzer-no-link) and the
 # sanitizers; the fuzz targets themselves link the libFuzzer driver.
@@ -36,7 +36,9 @@ seeds_of() {
     cloud_ply) ls tests/extract-faces/data/*.ply tests/malformed/files/cloud_*.ply \
                   tests/compare-outputs/cases/cloud*.ply tests/inspect/cases/*.ply data/recorded/*/contacts.ply ;;
     mesh) ls data/objects/*.off data/objects/*.stl tests/malformed/files/mesh_* \
-             tests/compare-outputs/cases/tetra*.ply tests/triangulate/golden/*.surface.ply ;;
+             tests/compare-outputs/cases/tetra*.ply tests/triangulate/golden/*.surface.ply \
+             fuzz/seeds/*.obj ;;
+    obj) ls tests/malformed/files/mesh_obj_* fuzz/seeds/*.obj ;;
     scene) ls data/scenes/*.json data/recorded/*/scene.json tests/malformed/files/scene_*.json ;;
     faces) ls tests/extract-faces/golden/*.faces.json ;;
     grasps) ls tests/filter-grasps/golden/*.grasps.json ;;
@@ -46,12 +48,13 @@ seeds_of() {
 }
 
 # The mesh target reads its first byte as the source name's extension
-# (0 .off, 1 .ply, 2 .stl, 3 none), so its seeds get that byte prepended.
+# (0 .off, 1 .ply, 2 .stl, 3 none, 4 .obj), so its seeds get that byte prepended.
 mesh_prefix() {
   case $1 in
     *.off) printf '\000' ;;
     *.ply) printf '\001' ;;
     *.stl) printf '\002' ;;
+    *.obj) printf '\004' ;;
     *) printf '\003' ;;
   esac
 }

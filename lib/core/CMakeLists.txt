@@ -3,3 +3,5 @@ touchgrasp_module(core
   DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)
 # Printed by --version and written into PLY comments.
 target_compile_definitions(touchgrasp_core PRIVATE TOUCHGRASP_VERSION_STRING="${TOUCHGRASP_VERSION_STRING}")
+# The OBJ reader (mesh_io.cpp) only; the double-precision build of tinyobjloader.
+target_link_libraries(touchgrasp_core PRIVATE tinyobjloader::tinyobjloader_double)

@@ -6,9 +6,14 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
+#include <filesystem>
 #include <optional>
+#include <variant>
+
+#include <tiny_obj_loader.h>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -322,9 +327,145 @@ TriangleMesh parse_ascii_stl(const std::string& text, const std::string& source)
   return mesh;
 }
 
+// ---------------------------------------------------------------- OBJ
+
+// A material library an OBJ file names ("mtllib FILE"), with its line.
+struct MaterialLibrary {
+  std::string name;
+  int line = 0;
+};
+
+// One corner of an OBJ face, "v", "v/vt", "v//vn" or "v/vt/vn": a vertex
+// index from 1, or negative counting back from the last vertex read so far.
+// Returns the 0-based vertex index, or an error text.
+std::variant<int, std::string> obj_corner(std::string_view corner, long long vertices, long long texcoords,
+                                          long long normals) {
+  std::array<std::string_view, 3> parts{};
+  std::size_t count = 0;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t slash = corner.find('/', start);
+    if (count == 3) return "\"" + std::string(corner) + "\" has more than three parts (expected v, v/vt, v//vn or v/vt/vn)";
+    parts[count++] = corner.substr(start, slash == std::string_view::npos ? std::string_view::npos : slash - start);
+    if (slash == std::string_view::npos) break;
+    start = slash + 1;
+  }
+  const long long counts[3] = {vertices, texcoords, normals};
+  const char* const names[3] = {"vertex", "texture coordinate", "normal"};
+  int vertex = -1;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (k == 1 && count == 3 && parts[k].empty()) continue;  // "v//vn"
+    const auto index = parse_integer(parts[k]);
+    if (!index || *index == 0) {
+      return "\"" + std::string(corner) + "\": \"" + std::string(parts[k]) + "\" is not a " + names[k] +
+             " index (a whole number, from 1, or negative from the last)";
+    }
+    const long long resolved = *index > 0 ? *index - 1 : counts[k] + *index;
+    if (resolved < 0 || resolved >= counts[k]) {
+      return std::string(names[k]) + " index " + std::to_string(*index) + " out of range (" +
+             std::to_string(counts[k]) + " read so far)";
+    }
+    if (k == 0) vertex = static_cast<int>(resolved);
+  }
+  return vertex;
+}
+
+// Checks every line tinyobjloader would read leniently (it reads a word or
+// "nan" as 0 and only warns about an index out of range), naming the line:
+// "v x y z [w | r g b]" with finite numbers, "f" with at least three
+// corners, all in range. Positive indices refer to elements read before the
+// face, as every exporter writes them. Nothing is allocated from a count in
+// the file: OBJ has none, and each element is a line of the file.
+// Returns the vertex and triangle count the triangulated mesh will have.
+std::pair<std::size_t, std::size_t> check_obj(const std::string& text, const std::string& source,
+                                              std::vector<MaterialLibrary>& libraries) {
+  LineReader lines(text, true);
+  std::vector<std::string_view> words;
+  const auto fail = [&](const std::string& what) {
+    throw InputError(source + ": line " + std::to_string(lines.line()) + ": " + what);
+  };
+  long long vertices = 0, texcoords = 0, normals = 0;
+  std::size_t triangles = 0;
+  while (lines.next(words)) {
+    const std::string_view keyword = words[0];
+    if (keyword == "v") {
+      if (words.size() < 4 || words.size() > 8) fail("expected \"v x y z\" (optionally w, or r g b)");
+      for (std::size_t k = 1; k < words.size(); ++k) {
+        const auto value = parse_double(words[k]);
+        if (!value) fail("vertex " + std::to_string(vertices + 1) + ": \"" + std::string(words[k]) + "\" is not a number");
+        if (!std::isfinite(*value)) fail("vertex " + std::to_string(vertices + 1) + ": non-finite coordinate");
+      }
+      if (vertices == INT_MAX) fail("too many vertices");
+      ++vertices;
+    } else if (keyword == "vt" || keyword == "vn") {
+      if (words.size() < 2) fail("expected numbers after \"" + std::string(keyword) + "\"");
+      for (std::size_t k = 1; k < words.size(); ++k) {
+        const auto value = parse_double(words[k]);
+        if (!value || !std::isfinite(*value)) fail("\"" + std::string(words[k]) + "\" is not a finite number");
+      }
+      ++(keyword == "vt" ? texcoords : normals);
+    } else if (keyword == "f") {
+      if (words.size() < 4) fail("a face needs at least 3 corners, found " + std::to_string(words.size() - 1));
+      for (std::size_t k = 1; k < words.size(); ++k) {
+        const auto corner = obj_corner(words[k], vertices, texcoords, normals);
+        if (const std::string* error = std::get_if<std::string>(&corner)) fail("face corner " + std::to_string(k) + ": " + *error);
+      }
+      triangles += words.size() - 3;
+    } else if (keyword == "mtllib") {
+      for (std::size_t k = 1; k < words.size(); ++k) libraries.push_back({std::string(words[k]), lines.line()});
+    }
+    // Groups (g, o), smoothing (s), materials (usemtl), lines (l), points (p),
+    // free-form geometry: not part of the triangle surface, ignored.
+  }
+  return {static_cast<std::size_t>(vertices), triangles};
+}
+
+// Wavefront OBJ through tinyobjloader, which parses the corner forms and
+// triangulates polygons (quads along their shorter diagonal, n-gons by ear
+// clipping). Materials are not read: geometry only.
+TriangleMesh parse_obj(const std::string& text, const std::string& source, std::vector<MaterialLibrary>& libraries) {
+  const auto [expected_vertices, expected_triangles] = check_obj(text, source, libraries);
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromString(text, std::string(), config)) {
+    throw InputError(source + ": not a readable OBJ file: " + reader.Error());
+  }
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  // The check above and tinyobjloader must agree on what a vertex line is
+  // (they split lines alike); if they do not, refuse rather than guess.
+  if (attrib.vertices.size() != 3 * expected_vertices) {
+    throw InputError(source + ": OBJ vertex lines that could not be read consistently (" +
+                     std::to_string(attrib.vertices.size() / 3) + " read, " + std::to_string(expected_vertices) +
+                     " expected)");
+  }
+  TriangleMesh mesh;
+  mesh.vertices.reserve(expected_vertices);
+  for (std::size_t i = 0; i < expected_vertices; ++i) {
+    mesh.vertices.emplace_back(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
+  }
+  mesh.triangles.reserve(expected_triangles);
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const std::vector<tinyobj::index_t>& indices = shape.mesh.indices;
+    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
+      std::array<int, 3> triangle{};
+      for (int c = 0; c < 3; ++c) {
+        const int index = indices[i + c].vertex_index;
+        if (index < 0 || static_cast<std::size_t>(index) >= expected_vertices) {
+          throw InputError(source + ": OBJ face index " + std::to_string(index) + " out of range after triangulation");
+        }
+        triangle[c] = index;
+      }
+      mesh.triangles.push_back(triangle);
+    }
+  }
+  return mesh;
+}
+
 // ---------------------------------------------------------------- dispatch
 
-enum class MeshFormat { ply, off, ascii_stl, binary_stl, unknown };
+enum class MeshFormat { ply, off, ascii_stl, binary_stl, obj, unknown };
 
 std::string lower_extension(const std::string& source) {
   const std::size_t dot = source.find_last_of('.');
@@ -362,12 +503,14 @@ MeshFormat detect_format(const std::string& bytes, const std::string& source) {
   if (extension == "ply") return MeshFormat::ply;
   if (extension == "off") return MeshFormat::off;
   if (extension == "stl") return MeshFormat::binary_stl;  // its parser explains the size mismatch
+  // OBJ has no magic word: by its extension, or by a first keyword only OBJ uses.
+  if (extension == "obj" || word == "v" || word == "mtllib" || word == "o" || word == "g") return MeshFormat::obj;
   return MeshFormat::unknown;
 }
 
-}  // namespace
-
-TriangleMesh parse_mesh(const std::string& bytes, const std::string& source) {
+// Parses any supported format; the material libraries an OBJ file names are
+// collected into `libraries` (other formats have none).
+TriangleMesh parse_any_mesh(const std::string& bytes, const std::string& source, std::vector<MaterialLibrary>& libraries) {
   TriangleMesh mesh;
   switch (detect_format(bytes, source)) {
     case MeshFormat::ply:
@@ -382,15 +525,38 @@ TriangleMesh parse_mesh(const std::string& bytes, const std::string& source) {
     case MeshFormat::binary_stl:
       mesh = parse_binary_stl(bytes, source);
       break;
+    case MeshFormat::obj:
+      mesh = parse_obj(bytes, source, libraries);
+      break;
     case MeshFormat::unknown:
-      throw InputError(source + ": unknown mesh format (expected OFF, PLY or STL, by content or extension)");
+      throw InputError(source + ": unknown mesh format (expected OFF, PLY, STL or OBJ, by content or extension)");
   }
   require_triangles(mesh, source);
   return mesh;
 }
 
+}  // namespace
+
+TriangleMesh parse_mesh(const std::string& bytes, const std::string& source) {
+  std::vector<MaterialLibrary> libraries;
+  return parse_any_mesh(bytes, source, libraries);
+}
+
 TriangleMesh read_mesh(const std::string& path) {
-  return parse_mesh(read_file(path), path == "-" ? std::string("<stdin>") : path);
+  if (path == "-") return parse_mesh(read_file(path), "<stdin>");
+  std::vector<MaterialLibrary> libraries;
+  TriangleMesh mesh = parse_any_mesh(read_file(path), path, libraries);
+  // Downloaded OBJ files often name a material file they came without; the
+  // geometry does not need it.
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  for (const MaterialLibrary& library : libraries) {
+    std::error_code error;
+    if (!std::filesystem::exists(folder / library.name, error)) {
+      std::fprintf(stderr, "note: %s: line %d: material file \"%s\" not found; ignored (only the geometry is read)\n",
+                   path.c_str(), library.line, library.name.c_str());
+    }
+  }
+  return mesh;
 }
 
 }  // namespace tg

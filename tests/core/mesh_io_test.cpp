@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -238,7 +239,21 @@ const std::string kTri = "0 0 0\n1 0 0\n0 1 0\n";
 
 INSTANTIATE_TEST_SUITE_P(CoreCases, CoreMalformedMeshTest,
     ::testing::Values(
-        MalformedMesh{"unknown", "m.obj", "v 0 0 0\n", "unknown mesh format"},
+        MalformedMesh{"unknown", "m.xyz", "0 0 0\n", "unknown mesh format"},
+        MalformedMesh{"obj_index_range", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "line 4: face corner 3: vertex index 4 out of range (3 read so far)"},
+        MalformedMesh{"obj_negative_range", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", "line 4: face corner 3: vertex index -4 out of range"},
+        MalformedMesh{"obj_forward_reference", "m.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n", "line 3: face corner 3: vertex index 3 out of range"},
+        MalformedMesh{"obj_zero_index", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "line 4: face corner 1: \"0\": \"0\" is not a vertex index"},
+        MalformedMesh{"obj_nan", "m.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n", "line 2: vertex 2: non-finite coordinate"},
+        MalformedMesh{"obj_word", "m.obj", "v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n", "line 2: vertex 2: \"x\" is not a number"},
+        MalformedMesh{"obj_short_vertex", "m.obj", "v 0 0\n", "line 1: expected \"v x y z\""},
+        MalformedMesh{"obj_two_corners", "m.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n", "line 3: a face needs at least 3 corners, found 2"},
+        MalformedMesh{"obj_texcoord_range", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n", "line 5: face corner 2: texture coordinate index 2 out of range (1 read so far)"},
+        MalformedMesh{"obj_normal_range", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n", "line 4: face corner 1: normal index 1 out of range (0 read so far)"},
+        MalformedMesh{"obj_four_parts", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n", "line 4: face corner 1: \"1/1/1/1\" has more than three parts"},
+        MalformedMesh{"obj_trailing_slash", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1/ 2/1 3/1\n", "line 5: face corner 1: \"1/1/\": \"\" is not a normal index"},
+        MalformedMesh{"obj_bad_normal", "m.obj", "vn 0 inf 1\n", "line 1: \"inf\" is not a finite number"},
+        MalformedMesh{"obj_no_faces", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n", "empty mesh"},
         MalformedMesh{"empty_off", "m.off", "", "line 1: expected the keyword OFF"},
         MalformedMesh{"four_d", "m.off", "4OFF\n", "line 1: expected the keyword OFF"},
         MalformedMesh{"binary_off", "m.off", "OFF BINARY\n", "line 1: binary OFF"},
@@ -275,6 +290,86 @@ INSTANTIATE_TEST_SUITE_P(CoreCases, CoreMalformedMeshTest,
         MalformedMesh{"ascii_stl_nan", "m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 nan 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid\n", "line 5: non-finite coordinate"},
         MalformedMesh{"ascii_stl_empty", "m.stl", "solid x\nendsolid x\n", "empty mesh"}),
     [](const ::testing::TestParamInfo<MalformedMesh>& info) { return std::string(info.param.name); });
+
+// ---------------------------------------------------------------- OBJ
+
+const std::string kObjCubeVertices =
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n";
+
+// The unit cube as six outward quads (1-based corners of unit_cube()).
+const std::string kObjCubeQuads = "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+
+void expect_closed_unit_cube(const TriangleMesh& mesh) {
+  EXPECT_EQ(mesh.vertex_count(), 8u);
+  EXPECT_EQ(mesh.triangle_count(), 12u);
+  EXPECT_DOUBLE_EQ(surface_area(mesh), 6.0);
+  expect_outward(mesh);
+}
+
+TEST(CoreObj, QuadsAreTriangulatedOutward) {
+  expect_closed_unit_cube(parse_mesh(kObjCubeVertices + kObjCubeQuads, "cube.obj"));
+}
+
+TEST(CoreObj, NegativeIndicesCountBackFromTheLastVertex) {
+  // Each face written right after its own four vertices, with -4..-1.
+  std::string text;
+  const std::array<std::array<int, 4>, 6> quads{{{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
+  for (const auto& quad : quads) {
+    for (int corner : quad) text += "v " + std::to_string(corner & 1) + " " + std::to_string((corner >> 1) & 1) + " " + std::to_string((corner >> 2) & 1) + "\n";
+    text += "f -4 -3 -2 -1\n";
+  }
+  const TriangleMesh mesh = parse_mesh(text, "cube.obj");
+  EXPECT_EQ(mesh.vertex_count(), 24u);  // OBJ vertices are kept as written, not merged
+  EXPECT_EQ(mesh.triangle_count(), 12u);
+  EXPECT_DOUBLE_EQ(surface_area(mesh), 6.0);
+  expect_outward(mesh);
+}
+
+TEST(CoreObj, CornerFormsWithTextureCoordinatesAndNormals) {
+  const std::string text = kObjCubeVertices + "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 -1\nvn 0 0 1\n" +
+                           "f 1/1/1 3/2/1 4/3/1 2/4/1\nf 5//2 6//2 8//2 7//2\nf 1/1 2/2 6/3 5/4\n" +
+                           "f 3/1 7/2 8/3 4/4\nf 1 5 7 3\nf 2/1/1 4/2/1 8/3/2 6/4/2\n";
+  expect_closed_unit_cube(parse_mesh(text, "cube.obj"));
+}
+
+TEST(CoreObj, NGonsAreTriangulatedWithTheirArea) {
+  // A regular hexagon (area 3 sqrt(3) / 2 for unit radius), and a concave L-shaped hexagon (area 3).
+  std::string hexagon;
+  for (int k = 0; k < 6; ++k) hexagon += "v " + std::to_string(std::cos(k * M_PI / 3)) + " " + std::to_string(std::sin(k * M_PI / 3)) + " 0\n";
+  const TriangleMesh regular = parse_mesh(hexagon + "f 1 2 3 4 5 6\n", "hexagon.obj");
+  EXPECT_EQ(regular.triangle_count(), 4u);
+  EXPECT_NEAR(surface_area(regular), 3.0 * std::sqrt(3.0) / 2.0, 1e-5);
+  const TriangleMesh l_shape = parse_mesh("v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n", "l.obj");
+  EXPECT_EQ(l_shape.triangle_count(), 4u);
+  EXPECT_NEAR(surface_area(l_shape), 3.0, 1e-12);  // ear clipping, not a fan over the reflex corner
+  for (std::size_t t = 0; t < l_shape.triangle_count(); ++t) EXPECT_GT(triangle_normal(l_shape, t).z(), 0.0);
+}
+
+TEST(CoreObj, CrlfCommentsGroupsAndMaterialsAreReadAsGeometry) {
+  std::string text = "# exported\nmtllib cube.mtl\no cube\ng\ng empty_group\ns off\nusemtl red\n" + kObjCubeVertices +
+                     "# the faces\ng sides\n" + kObjCubeQuads + "g\n";
+  std::string crlf;
+  for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  expect_closed_unit_cube(parse_mesh(text, "cube.obj"));
+  expect_closed_unit_cube(parse_mesh(crlf, "cube.obj"));
+  // Found by content too (no extension).
+  expect_closed_unit_cube(parse_mesh(kObjCubeVertices + kObjCubeQuads, "cube"));
+}
+
+TEST(CoreObj, AMissingMaterialFileIsANoteNotAnError) {
+  testing::TempFolder folder;
+  testing::write_bytes(folder.file("cube.obj"), "mtllib missing.mtl\n" + kObjCubeVertices + kObjCubeQuads);
+  ::testing::internal::CaptureStderr();
+  const TriangleMesh mesh = read_mesh(folder.file("cube.obj"));
+  const std::string note = ::testing::internal::GetCapturedStderr();
+  expect_closed_unit_cube(mesh);
+  EXPECT_NE(note.find("cube.obj: line 1: material file \"missing.mtl\" not found; ignored"), std::string::npos) << note;
+  // A material file that is there gets no note.
+  testing::write_bytes(folder.file("missing.mtl"), "newmtl red\n");
+  ::testing::internal::CaptureStderr();
+  read_mesh(folder.file("cube.obj"));
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
 
 TEST(CoreReadMesh, MissingFileNamesIt) {
   TG_EXPECT_THROW_WITH(read_mesh("/nonexistent/box.off"), InputError, "/nonexistent/box.off: cannot read");

@@ -76,6 +76,22 @@ def main():
           "solid broken\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0\n"
           "   vertex 0 1 0\n  endloop\n endfacet\nendsolid broken\n")
 
+    # Wavefront OBJ: a tetrahedron with one thing wrong each (the valid forms,
+    # quads, n-gons, v/vt/vn, negative indices, CRLF, no .mtl, are unit tests
+    # in tests/core/mesh_io_test.cpp).
+    tetra = "mtllib absent.mtl\nv 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\n"
+    faces = "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+    write("mesh_obj_index_out_of_range.obj", tetra + faces.replace("f 2 3 4", "f 2 3 5"))
+    write("mesh_obj_negative_out_of_range.obj", tetra + "f -4 -2 -3\nf -4 -3 -1\nf -4 -1 -2\nf -3 -2 -5\n")
+    write("mesh_obj_nan.obj", tetra.replace("v 0.1 0 0", "v 0.1 nan 0") + faces)
+    write("mesh_obj_zero_index.obj", tetra + faces.replace("f 1 3 2", "f 0 3 2"))
+    write("mesh_obj_two_corners.obj", tetra + faces.replace("f 1 3 2", "f 1 3"))
+    write("mesh_obj_bad_corner.obj", tetra + faces.replace("f 1 3 2", "f 1/x 3 2"))
+    write("mesh_obj_texcoord_out_of_range.obj", tetra + "vt 0 0\n" + faces.replace("f 1 3 2", "f 1/1 3/2 2/1"))
+    write("mesh_obj_short_vertex.obj", tetra.replace("v 0 0 0.1", "v 0 0") + faces)
+    write("mesh_obj_no_faces.obj", tetra + "l 1 2\nl 2 3\n")
+    write("mesh_obj_crlf_nan.obj", (tetra.replace("v 0 0 0.1", "v 0 0 NaN") + faces).replace("\n", "\r\n"))
+
     # --- scenes read by inspect --kind scene ---------------------------------------
     write("scene_syntax_error.json",
           '{"format": "scene", "version": 1,\n "object": {"mesh": "../../../data/objects/box.off",\n'

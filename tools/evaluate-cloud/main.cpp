@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   tg::CloudEvaluationOptions options;
   tool.add_input(cloud_path, "CONTACTS", "contact cloud (PLY, world frame)");
   tool.add_input(mesh_path, "MESH",
-                 "true object mesh (OFF/PLY/STL): in world coordinates, or in object coordinates with --scene; "
+                 "true object mesh (OFF/PLY/STL/OBJ): in world coordinates, or in object coordinates with --scene; "
                  "optional with --scene (then the scene's own mesh)")
       ->required(false);
   tool.add_output(output_path, "report (JSON, format cloud-report; '-' for stdout)");

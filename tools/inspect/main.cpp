@@ -10,7 +10,7 @@
 
 int main(int argc, char** argv) {
   tg::Tool tool("inspect",
-                "Validates a touchgrasp file (cloud PLY, mesh OFF/PLY/STL, scene, hand profile, any JSON document) "
+                "Validates a touchgrasp file (cloud PLY, mesh OFF/PLY/STL/OBJ, scene, hand profile, any JSON document) "
                 "and prints a JSON summary.");
   std::string path;
   std::string output = "-";

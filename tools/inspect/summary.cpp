@@ -231,7 +231,8 @@ Json inspect_file(const std::string& path, InspectKind kind) {
     if (is_ply) {
       kind = ply_element_count(ply_header_lines(bytes), "face") > 0 ? InspectKind::mesh : InspectKind::cloud;
     } else if (starts_with(bytes, "OFF") || ends_with_ignoring_case(path, ".off") ||
-               ends_with_ignoring_case(path, ".stl") || starts_with(bytes, "solid")) {
+               ends_with_ignoring_case(path, ".stl") || ends_with_ignoring_case(path, ".obj") ||
+               starts_with(bytes, "solid")) {
       kind = InspectKind::mesh;
     } else if (first != std::string::npos && bytes[first] == '{') {
       // The document's own "format" decides; a syntax error is reported as such.
@@ -244,7 +245,7 @@ Json inspect_file(const std::string& path, InspectKind kind) {
              : format == "hand-profile" ? InspectKind::hand_profile
                                         : InspectKind::json;
     } else {
-      throw InputError(path + ": not a file inspect knows: expected PLY, OFF, STL or a JSON document");
+      throw InputError(path + ": not a file inspect knows: expected PLY, OFF, STL, OBJ or a JSON document");
     }
   }
 

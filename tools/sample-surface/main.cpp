@@ -17,7 +17,7 @@
 
 int main(int argc, char** argv) {
   tg::Tool tool("sample-surface",
-                "Area-weighted random points on a mesh (OFF/PLY/STL) with the true outward face normals, "
+                "Area-weighted random points on a mesh (OFF/PLY/STL/OBJ) with the true outward face normals, "
                 "written as an oriented PLY cloud.");
   std::string mesh_path;
   std::string cloud_path;
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   bool ascii = false;
   std::string scene_path;
   tg::SurfaceSamplingOptions options;
-  tool.add_input(mesh_path, "MESH", "triangle mesh (OFF, PLY or STL)");
+  tool.add_input(mesh_path, "MESH", "triangle mesh (OFF, PLY, STL or OBJ)");
   tool.add_output(cloud_path, "oriented cloud (PLY; '-' for stdout)");
   tool.add_seed(seed);
   CLI::App& app = tool.app();

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   bool ascii = false;
   tg::SimplifyOptions options;
   tg::DeviationOptions deviation_options;
-  tool.add_input(mesh_path, "MESH", "triangle mesh (OFF, PLY or STL)");
+  tool.add_input(mesh_path, "MESH", "triangle mesh (OFF, PLY, STL or OBJ)");
   tool.add_output(output_path, "simplified mesh (PLY; '-' for stdout)");
   tool.add_seed(seed);
   CLI::App& app = tool.app();
