@@ -66,7 +66,7 @@ Eigen::Quaterniond quaternion_from_rpy(const Eigen::Vector3d& rpy) {
 }
 
 SceneObject read_object(const JsonView& view, const std::string& base_folder) {
-  refuse_unknown_keys(view, {"mesh", "position", "rpy", "quaternion", "scale", "density"});
+  refuse_unknown_keys(view, {"mesh", "position", "rpy", "quaternion", "scale", "density", "mass"});
   SceneObject object;
   object.mesh = resolved_path(view.at("mesh"), base_folder);
   object.position = view.at("position").vector3();
@@ -85,6 +85,7 @@ SceneObject read_object(const JsonView& view, const std::string& base_folder) {
   }
   object.scale = number_in(view, "scale", object.scale, 0.0, true, kInfinity, true);
   object.density = number_in(view, "density", object.density, 0.0, true, kInfinity, true);
+  if (view.has("mass")) object.mass = number_in(view, "mass", 0.0, 0.0, true, kInfinity, true);
   return object;
 }
 
@@ -177,6 +178,7 @@ Json scene_to_json(const Scene& scene) {
       {"scale", scene.object.scale},
       {"density", scene.object.density},
   };
+  if (scene.object.mass) document["object"]["mass"] = *scene.object.mass;
   Json estimate = {
       {"position_error", scene.estimate.position_error},
       {"size_error", scene.estimate.size_error},

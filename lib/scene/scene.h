@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/cloud.h"
@@ -16,11 +17,14 @@
 namespace tg {
 
 struct SceneObject {
-  std::string mesh;                               // resolved path of the OFF/PLY/STL model
+  std::string mesh;                               // resolved path of the OFF/PLY/STL/OBJ model
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // of the mesh origin, world frame (m)
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // from "rpy" or "quaternion"
   double scale = 1.0;                             // applied to the mesh before the pose
   double density = 500.0;                         // kg/m^3, for execution (dynamic body)
+  // The object's mass (kg) when the scene gives it ("mass"): it wins over
+  // the density, and is what an open scan (no enclosed volume) needs.
+  std::optional<double> mass;
 };
 
 // The rough initial estimate of Sec. IV-A: the true bounding box of the

@@ -2,6 +2,10 @@
 
 #include <Eigen/Geometry>
 
+#include "core/error.h"
+#include "surface/mesh_topology.h"
+#include "surface/simplify.h"
+
 namespace tg {
 
 MassProperties mass_properties(const TriangleMesh& mesh, double density) {
@@ -59,6 +63,31 @@ MassProperties mass_properties(const TriangleMesh& mesh, double density) {
   const double zx = integral[9] - v * c.z() * c.x();
   result.inertia << yy + zz, -xy, -zx, -xy, zz + xx, -yz, -zx, -yz, xx + yy;
   result.inertia *= density;
+  return result;
+}
+
+ObjectMass object_mass(const TriangleMesh& scaled_mesh, const SceneObject& object) {
+  ObjectMass result;
+  const MeshTopology topology = mesh_topology(scaled_mesh);
+  if (topology.outward()) {
+    result.basis = "mesh";
+    result.properties = mass_properties(scaled_mesh, object.density);
+  } else {
+    result.basis = "convex hull";
+    result.properties = mass_properties(convex_hull(scaled_mesh), object.density);
+    result.warnings.push_back(object.mesh + ": " + topology_problems(topology) +
+                              "; its mass, centre of mass and inertia are the convex hull's" +
+                              (object.mass ? std::string(" shape, scaled to the scene's mass") : std::string(" at the scene's density")));
+  }
+  if (!(result.properties.mass > 0.0)) {
+    throw InputError(object.mesh + ": neither the object mesh nor its convex hull encloses a volume (flat or empty), so "
+                     "it cannot be a dynamic body for execution");
+  }
+  if (object.mass) {
+    const double factor = *object.mass / result.properties.mass;
+    result.properties.mass = *object.mass;
+    result.properties.inertia *= factor;
+  }
   return result;
 }
 

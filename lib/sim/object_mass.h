@@ -5,7 +5,11 @@
 
 #include <Eigen/Core>
 
+#include <string>
+#include <vector>
+
 #include "core/mesh.h"
+#include "scene/scene.h"
 
 namespace tg {
 
@@ -17,5 +21,17 @@ struct MassProperties {
 };
 
 MassProperties mass_properties(const TriangleMesh& mesh, double density);
+
+// The object's mass for the simulation, from the mesh as the scene scales it:
+// a closed outward mesh gives its own volume; any other (an open or
+// non-manifold scan) its convex hull's, with a warning. The scene's "mass",
+// when given, wins over its density (same centre of mass, inertia scaled).
+struct ObjectMass {
+  MassProperties properties;
+  std::string basis;                  // "mesh" or "convex hull"
+  std::vector<std::string> warnings;  // what was assumed, one sentence each
+};
+// Throws InputError naming object.mesh when not even the hull has a volume.
+ObjectMass object_mass(const TriangleMesh& scaled_mesh, const SceneObject& object);
 
 }  // namespace tg

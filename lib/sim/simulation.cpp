@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <iomanip>
 #include <sstream>
@@ -12,10 +13,10 @@
 #include "core/mesh_io.h"
 #include "robot/kinematics.h"
 #include "sim/object_mass.h"
-#include "surface/deviation.h"
 #include "surface/mesh_distance.h"
 #include "surface/mesh_topology.h"
 #include "surface/simplify.h"
+#include "surface/simulation_copy.h"
 
 namespace tg {
 
@@ -551,14 +552,11 @@ void Simulation::World::build_object(const TriangleMesh& mesh_in) {
   TriangleMesh mesh = mesh_in;
   for (Eigen::Vector3d& v : mesh.vertices) v *= scene.object.scale;
   if (options.max_object_triangles > 0 && static_cast<int>(mesh.triangle_count()) > options.max_object_triangles) {
-    SimplifyOptions simplify;
-    simplify.target_triangles = static_cast<std::size_t>(options.max_object_triangles);
-    TriangleMesh simplified = simplify_mesh(mesh, simplify, scene.object.mesh);
-    DeviationOptions deviation_options;
-    deviation_options.samples = 20000;
-    deviation_options.seed = scene.seed;
-    simplification_error = measure_deviation(simplified, mesh, deviation_options).hausdorff();
-    mesh = std::move(simplified);
+    SimulationCopy copy = simulation_copy(mesh, static_cast<std::size_t>(options.max_object_triangles),
+                                          scene.object.mesh, scene.seed);
+    simplification_error = copy.hausdorff;
+    if (!copy.note.empty()) std::fprintf(stderr, "note: %s\n", copy.note.c_str());
+    mesh = std::move(copy.mesh);
   }
   object_mesh_O = mesh;
   object_triangle_normals_O.clear();
@@ -577,11 +575,9 @@ void Simulation::World::build_object(const TriangleMesh& mesh_in) {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();   // vertex shift into the geom frame
   MassProperties mass;
   if (options.object_mode == ObjectMode::fixture) {
-    mass = mass_properties(mesh, scene.object.density);
-    if (!(mass.mass > 0.0)) {
-      throw InputError(scene.object.mesh + ": the object mesh encloses no volume (open or inside-out), so it cannot be "
-                       "a dynamic body for execution");
-    }
+    const ObjectMass object = object_mass(mesh, scene.object);
+    for (const std::string& warning : object.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    mass = object.properties;
     object_com_O = mass.com;
     offset = -mass.com;
   }

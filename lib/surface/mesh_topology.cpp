@@ -67,4 +67,19 @@ MeshTopology mesh_topology(const TriangleMesh& mesh) {
   return topology;
 }
 
+std::string topology_problems(const MeshTopology& topology) {
+  std::string text;
+  const auto add = [&](const std::string& part) { text += (text.empty() ? "" : "; ") + part; };
+  if (topology.edges == 0) return "no edges (an empty mesh)";
+  if (topology.boundary_edges > 0) add("not closed: " + std::to_string(topology.boundary_edges) + " boundary edges (holes)");
+  if (topology.non_manifold_edges > 0) {
+    add("not manifold: " + std::to_string(topology.non_manifold_edges) + " edges shared by three or more triangles");
+  }
+  if (topology.inconsistent_edges > 0) {
+    add("not consistently oriented: " + std::to_string(topology.inconsistent_edges) + " edges with a flipped neighbour");
+  }
+  if (topology.closed() && !topology.outward()) add("inside out (the normals point inward)");
+  return text;
+}
+
 }  // namespace tg

@@ -4,6 +4,7 @@
 // `inspect` reports for any mesh.
 
 #include <cstddef>
+#include <string>
 
 #include "core/mesh.h"
 
@@ -28,6 +29,11 @@ struct MeshTopology {
 };
 
 MeshTopology mesh_topology(const TriangleMesh& mesh);
+
+// What keeps a mesh from being a closed outward solid, in words ("not
+// closed: 42 boundary edges (holes); not manifold: 3 edges of three or more
+// triangles"); empty when it is one.
+std::string topology_problems(const MeshTopology& topology);
 
 // Signed volume enclosed by the triangles (sum of tetrahedra with the origin).
 double signed_volume(const TriangleMesh& mesh);

@@ -1,10 +1,11 @@
 // The only CGAL translation unit of lib/surface (a CGAL TU costs ~19 s and
-// 1 GB to compile; keep it out of headers).
+// 1 GB to compile; keep it out of headers): simplification and the convex hull.
 #include "surface/simplify.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_placement.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "surface/mesh_topology.h"
 
 namespace tg {
 
@@ -37,6 +39,29 @@ class TriangleCountStop {
  private:
   std::size_t target_;
 };
+
+// CGAL's surface mesh as ours: vertices renumbered 0..n-1 in CGAL's order.
+TriangleMesh to_triangle_mesh(const SurfaceMesh& surface) {
+  TriangleMesh result;
+  result.vertices.reserve(surface.number_of_vertices());
+  for (SurfaceMesh::Vertex_index v : surface.vertices()) {
+    const Point& p = surface.point(v);
+    result.vertices.emplace_back(p.x(), p.y(), p.z());
+  }
+  result.triangles.reserve(surface.number_of_faces());
+  for (SurfaceMesh::Face_index f : surface.faces()) {
+    std::array<int, 3> tri{};
+    int corner = 0;
+    for (SurfaceMesh::Vertex_index v : CGAL::vertices_around_face(surface.halfedge(f), surface)) {
+      TG_DEMAND(corner < 3);
+      tri[corner++] = static_cast<int>(v.idx());
+    }
+    TG_DEMAND(corner == 3);
+    result.triangles.push_back(tri);
+  }
+  return result;
+}
+
 }  // namespace
 
 void SimplifyOptions::check() const {
@@ -67,23 +92,20 @@ TriangleMesh simplify_mesh(const TriangleMesh& mesh, const SimplifyOptions& opti
                      CGAL::parameters::get_cost(cost).get_placement(placement));
   surface.collect_garbage();
 
-  TriangleMesh result;
-  result.vertices.reserve(surface.number_of_vertices());
-  for (SurfaceMesh::Vertex_index v : surface.vertices()) {
-    const Point& p = surface.point(v);
-    result.vertices.emplace_back(p.x(), p.y(), p.z());
-  }
-  result.triangles.reserve(surface.number_of_faces());
-  for (SurfaceMesh::Face_index f : surface.faces()) {
-    std::array<int, 3> tri{};
-    int corner = 0;
-    for (SurfaceMesh::Vertex_index v : CGAL::vertices_around_face(surface.halfedge(f), surface)) {
-      TG_DEMAND(corner < 3);
-      tri[corner++] = static_cast<int>(v.idx());
-    }
-    TG_DEMAND(corner == 3);
-    result.triangles.push_back(tri);
-  }
+  return to_triangle_mesh(surface);
+}
+
+TriangleMesh convex_hull(const TriangleMesh& mesh) {
+  std::vector<Point> points;
+  points.reserve(mesh.vertex_count());
+  for (const Eigen::Vector3d& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  SurfaceMesh hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  // Points on a plane (or fewer than four) make no solid: CGAL then gives a
+  // polygon or nothing, which is no hull here.
+  if (hull.number_of_faces() == 0 || !CGAL::is_triangle_mesh(hull)) return TriangleMesh();
+  TriangleMesh result = to_triangle_mesh(hull);
+  if (!(signed_volume(result) > 0.0)) return TriangleMesh();
   return result;
 }
 

@@ -1,0 +1,1 @@
+touchgrasp_tool(make-shape SOURCES main.cpp DEPENDS touchgrasp_surface)
