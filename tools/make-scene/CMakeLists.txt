@@ -1,1 +1,1 @@
-touchgrasp_tool(make-scene SOURCES main.cpp DEPENDS touchgrasp_viz touchgrasp_scene touchgrasp_core)
+touchgrasp_tool(make-scene SOURCES main.cpp DEPENDS touchgrasp_viz touchgrasp_explore touchgrasp_hand touchgrasp_scene touchgrasp_core)
