@@ -133,7 +133,7 @@ SimulationCopy simulation_copy(const TriangleMesh& mesh, std::size_t target_tria
     try {
       if (std::filesystem::exists(entry) && decode(read_file(entry), copy)) {
         copy.simplified = copy.from_cache = true;
-        copy.note = source + ": " + describe(copy, mesh.triangle_count()) + " (cached in " + entry + ")";
+        copy.note = source + ": " + describe(copy, mesh.triangle_count()) + " (read from the cache " + entry + ")";
         return copy;
       }
     } catch (const std::exception&) {

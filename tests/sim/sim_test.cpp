@@ -575,6 +575,44 @@ TEST(ObjectMassTest, CubeOfUnitDensity) {
   EXPECT_LT(mass_properties(cube, 1000.0).volume, 0.0);
 }
 
+// A closed mesh gives its own mass; an open one (a scan with a hole) its
+// convex hull's, with a warning; the scene's mass wins over the density.
+TEST(ObjectMassTest, OpenMeshFallsBackToTheHullAndSceneMassWins) {
+  TriangleMesh cube;
+  for (int i = 0; i < 8; ++i) cube.vertices.emplace_back(i & 1 ? 0.1 : 0.0, i & 2 ? 0.1 : 0.0, i & 4 ? 0.1 : 0.0);
+  cube.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                    {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  SceneObject object;
+  object.mesh = "cube.obj";
+  object.density = 1000.0;
+  const ObjectMass closed = object_mass(cube, object);
+  EXPECT_EQ(closed.basis, "mesh");
+  EXPECT_TRUE(closed.warnings.empty());
+  EXPECT_NEAR(closed.properties.mass, 1.0, 1e-12);
+
+  TriangleMesh open = cube;
+  open.triangles.resize(10);  // the +x side removed
+  const ObjectMass hull = object_mass(open, object);
+  EXPECT_EQ(hull.basis, "convex hull");
+  EXPECT_NEAR(hull.properties.mass, 1.0, 1e-12);
+  EXPECT_LT((hull.properties.com - Eigen::Vector3d(0.05, 0.05, 0.05)).norm(), 1e-12);
+  ASSERT_EQ(hull.warnings.size(), 1u);
+  EXPECT_NE(hull.warnings[0].find("cube.obj: not closed: 4 boundary edges (holes); its mass, centre of mass and inertia "
+                                  "are the convex hull's at the scene's density"),
+            std::string::npos) << hull.warnings[0];
+
+  object.mass = 0.25;
+  const ObjectMass given = object_mass(open, object);
+  EXPECT_NEAR(given.properties.mass, 0.25, 1e-15);
+  EXPECT_NEAR(given.properties.inertia(0, 0), 0.25 * 0.01 / 6, 1e-12);
+  EXPECT_NE(given.warnings[0].find("scaled to the scene's mass"), std::string::npos);
+
+  TriangleMesh flat;
+  flat.vertices = {{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}};
+  flat.triangles = {{0, 1, 2}};
+  EXPECT_THROW(object_mass(flat, object), InputError);
+}
+
 TEST(SnapshotTest, MeshCoversRobotAndObject) {
   Simulation sim(sphere_scene(Eigen::Vector3d(0.4, 0, 0.2)), robot(), SimulationOptions{});
   const ColoredMesh picture = robot_mesh(sim);
