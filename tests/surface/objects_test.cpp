@@ -2,6 +2,7 @@
 // solid with its origin at its bounding-box centre and the documented size.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "core/mesh_io.h"
@@ -65,6 +66,52 @@ INSTANTIATE_TEST_SUITE_P(
         if (c == '.') c = '_';
       return name;
     });
+
+// The procedural development and test shapes (docs/objects.md): closed,
+// outward, modest, centred (float PLY: to a few nanometres), each with a
+// scene of the same name.
+TEST(ShapeSets, EveryShapeIsAClosedOutwardSolidWithAScene) {
+  const std::filesystem::path data = std::filesystem::path(TOUCHGRASP_SOURCE_DIR) / "data";
+  std::size_t dev = 0, test = 0;
+  for (const char* set : {"dev", "test"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(data / "objects" / set)) {
+      SCOPED_TRACE(entry.path().string());
+      const TriangleMesh mesh = read_mesh(entry.path().string());
+      const MeshTopology topology = mesh_topology(mesh);
+      EXPECT_TRUE(topology.outward());
+      EXPECT_EQ(topology.degenerate_triangles, 0u);
+      EXPECT_LT(mesh.triangle_count(), 5000u);
+      Eigen::Vector3d lo, hi;
+      bounding_box(mesh, lo, hi);
+      EXPECT_LT((0.5 * (lo + hi)).norm(), 1e-7);
+      EXPECT_LE((hi - lo).minCoeff(), 0.10);  // hand-sized: some extent fits the span
+      EXPECT_TRUE(std::filesystem::is_regular_file(data / "scenes" / set / (entry.path().stem().string() + ".json")));
+      ++(std::string(set) == "dev" ? dev : test);
+    }
+  }
+  EXPECT_GE(dev, 20u);
+  EXPECT_GE(test, 5u);
+}
+
+// The YCB scans (data/objects/ycb/README.md): read from OBJ, closed, under
+// 1.5 MB, with the documented extents (1 mm).
+TEST(YcbObjects, ReadClosedSmallWithTheirExtents) {
+  const std::filesystem::path folder = std::filesystem::path(TOUCHGRASP_SOURCE_DIR) / "data/objects/ycb";
+  const std::pair<const char*, Eigen::Vector3d> objects[] = {
+      {"tomato_soup_can.obj", {0.068, 0.068, 0.102}}, {"foam_brick.obj", {0.075, 0.090, 0.054}},
+      {"mustard_bottle.obj", {0.096, 0.058, 0.192}},  {"banana.obj", {0.196, 0.079, 0.038}},
+      {"cracker_box.obj", {0.072, 0.164, 0.213}}};
+  for (const auto& [file, extent] : objects) {
+    SCOPED_TRACE(file);
+    EXPECT_LT(std::filesystem::file_size(folder / file), 1500000u);
+    const TriangleMesh mesh = read_mesh((folder / file).string());
+    EXPECT_EQ(mesh.triangle_count(), 15728u);
+    EXPECT_TRUE(mesh_topology(mesh).outward());
+    Eigen::Vector3d lo, hi;
+    bounding_box(mesh, lo, hi);
+    EXPECT_LT(((hi - lo) - extent).cwiseAbs().maxCoeff(), 1e-3);
+  }
+}
 
 }  // namespace
 }  // namespace tg
