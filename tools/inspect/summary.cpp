@@ -176,7 +176,7 @@ Json inspect_file(const std::string& path, InspectKind kind) {
     if (is_ply) {
       kind = parse_ply_layout(bytes, path).count("face") > 0 ? InspectKind::mesh : InspectKind::cloud;
     } else if (bytes.compare(0, 3, "OFF") == 0 || lower_extension(path) == "off" ||
-               lower_extension(path) == "stl" || bytes.compare(0, 5, "solid") == 0) {
+               lower_extension(path) == "stl" || lower_extension(path) == "obj" || bytes.compare(0, 5, "solid") == 0) {
       kind = InspectKind::mesh;
     } else if (first != std::string::npos && bytes[first] == '{') {
       // The document's own "format" decides; a syntax error is reported as such.
@@ -189,7 +189,7 @@ Json inspect_file(const std::string& path, InspectKind kind) {
              : format == "hand-profile" ? InspectKind::hand_profile
                                         : InspectKind::json;
     } else {
-      throw InputError(path + ": not a file inspect knows: expected PLY, OFF, STL or a JSON document");
+      throw InputError(path + ": not a file inspect knows: expected PLY, OFF, STL, OBJ or a JSON document");
     }
   }
 
