@@ -1,3 +1,6 @@
 touchgrasp_module(grasp
-  SOURCES grasp.cpp grasps_io.cpp
+  SOURCES grasp.cpp grasps_io.cpp quality.cpp antipodal.cpp planner.cpp
   DEPENDS touchgrasp_faces touchgrasp_hand touchgrasp_geometry touchgrasp_core)
+# qhull (reentrant C library, Debian libqhull-dev) computes the 6D wrench hull in quality.cpp only.
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
+target_link_libraries(touchgrasp_grasp PRIVATE ${QHULL_R_LIBRARY})

@@ -45,6 +45,7 @@
 
 #include "core/json_io.h"
 #include "faces/faces.h"
+#include "grasp/quality.h"
 #include "hand/hand_profile.h"
 
 namespace tg {
@@ -105,11 +106,23 @@ struct Grasp {
 Grasp grasp_for_pair(const Face& face_1, const Face& face_2, const Eigen::Vector3d& principal_component,
                      const GraspGeometryParameters& parameters);
 
+// Where an affordance comes from: a pair of planar faces (the paper) or an
+// antipodal pair of cloud patches (grasp/antipodal.h).
+enum class AffordanceSource { planar_faces, antipodal };
+const char* affordance_source_name(AffordanceSource source);  // "planar_faces", "antipodal"
+
 struct Affordance {
-  int face_1 = 0;  // id; face_1 comes before face_2 in the faces' order (larger area)
+  AffordanceSource source = AffordanceSource::planar_faces;
+  int face_1 = 0;  // id; face_1 comes before face_2 in the faces' order (larger area); -1 for antipodal
   int face_2 = 0;
-  FilterOutputs filters;
+  int point_1 = -1;  // antipodal: cloud indices of the two patch seeds; -1 for planar faces
+  int point_2 = -1;
+  FilterOutputs filters;       // with quality on, score and valid include the fifth filter
   std::optional<Grasp> grasp;  // for valid affordances only
+  // The fifth filter (grasp/planner.h): quality of the contacts at the
+  // planned finger targets, for the affordances it was computed for.
+  std::optional<GraspQuality> quality;
+  double quality_filter = 0.0;  // 0 without force closure, else 1 + min(epsilon / k_epsilon, 0.1)
 };
 
 struct GraspSet {
@@ -122,6 +135,10 @@ struct GraspSet {
   Eigen::Vector3d principal_component = Eigen::Vector3d::UnitX();
   std::size_t face_count = 0;
   std::vector<Affordance> affordances;  // by decreasing score, equal scores by (face_1, face_2) ids
+  // Set when a mechanism beyond the paper was used (grasp/planner.h): the
+  // options, written as "planning"; the affordances then carry source and
+  // quality fields. Null for the paper's pipeline, whose document is unchanged.
+  Json planning;
 
   std::size_t valid_count() const;
 };

@@ -52,7 +52,36 @@ Grasp grasp_from_json(const JsonView& v) {
   return g;
 }
 
+Json quality_to_json(const std::optional<GraspQuality>& q) {
+  if (!q) return Json(nullptr);
+  return Json{{"force_closure", q->force_closure},
+              {"epsilon", q->epsilon},
+              {"wrench_rank", q->wrench_rank},
+              {"contacts", q->contact_count}};
+}
+
+std::optional<GraspQuality> quality_from_json(const JsonView& v) {
+  if (v.is_null()) return std::nullopt;
+  GraspQuality q;
+  q.force_closure = v.at("force_closure").boolean();
+  q.epsilon = v.at("epsilon").number();
+  q.wrench_rank = static_cast<int>(v.at("wrench_rank").integer());
+  q.contact_count = static_cast<int>(v.at("contacts").integer());
+  return q;
+}
+
+AffordanceSource source_from_json(const JsonView& v) {
+  const std::string name = v.string();
+  if (name == affordance_source_name(AffordanceSource::planar_faces)) return AffordanceSource::planar_faces;
+  if (name == affordance_source_name(AffordanceSource::antipodal)) return AffordanceSource::antipodal;
+  v.fail("unknown affordance source \"" + name + "\" (expected planar_faces or antipodal)");
+}
+
 }  // namespace
+
+const char* affordance_source_name(AffordanceSource source) {
+  return source == AffordanceSource::antipodal ? "antipodal" : "planar_faces";
+}
 
 Json grasps_to_json(const GraspSet& set) {
   Json document = make_document("grasps", kGraspsVersion);
@@ -72,10 +101,12 @@ Json grasps_to_json(const GraspSet& set) {
   document["face_count"] = set.face_count;
   document["affordance_count"] = set.affordances.size();
   document["valid_count"] = set.valid_count();
+  const bool beyond_paper = !set.planning.is_null();
+  if (beyond_paper) document["planning"] = set.planning;
   Json affordances = Json::array();
   for (const Affordance& a : set.affordances) {
     const FilterOutputs& f = a.filters;
-    affordances.push_back(Json{{"faces", Json::array({a.face_1, a.face_2})},
+    Json entry{{"faces", Json::array({a.face_1, a.face_2})},
                                {"phi", f.phi},
                                {"parallelism", f.parallelism},
                                {"smaller_area", f.smaller_area},
@@ -86,7 +117,14 @@ Json grasps_to_json(const GraspSet& set) {
                                {"face_distance", f.face_distance},
                                {"score", f.score},
                                {"valid", f.valid},
-                               {"grasp", a.grasp ? grasp_to_json(*a.grasp) : Json(nullptr)}});
+                               {"grasp", a.grasp ? grasp_to_json(*a.grasp) : Json(nullptr)}};
+    if (beyond_paper) {
+      entry["source"] = affordance_source_name(a.source);
+      entry["points"] = a.source == AffordanceSource::antipodal ? Json::array({a.point_1, a.point_2}) : Json(nullptr);
+      entry["quality"] = quality_to_json(a.quality);
+      entry["quality_filter"] = a.quality_filter;
+    }
+    affordances.push_back(std::move(entry));
   }
   document["affordances"] = std::move(affordances);
   return document;
@@ -111,12 +149,22 @@ GraspSet grasps_from_json(const JsonDocument& document) {
   set.cloud_centroid = cloud.at("centroid").vector3();
   set.principal_component = cloud.at("principal_component").vector3();
   set.face_count = static_cast<std::size_t>(root.integer_or("face_count", 0));
+  if (const std::optional<JsonView> planning = root.find("planning")) set.planning = planning->json();
   for (const JsonView& entry : root.at("affordances").elements()) {
     Affordance a;
     const std::vector<JsonView> ids = entry.at("faces").elements();
     if (ids.size() != 2) entry.at("faces").fail("expected two face ids");
     a.face_1 = static_cast<int>(ids[0].integer());
     a.face_2 = static_cast<int>(ids[1].integer());
+    if (const std::optional<JsonView> source = entry.find("source")) a.source = source_from_json(*source);
+    if (a.source == AffordanceSource::antipodal) {
+      const std::vector<JsonView> points = entry.at("points").elements();
+      if (points.size() != 2) entry.at("points").fail("expected two cloud indices");
+      a.point_1 = static_cast<int>(points[0].integer());
+      a.point_2 = static_cast<int>(points[1].integer());
+    }
+    if (const std::optional<JsonView> quality = entry.find("quality")) a.quality = quality_from_json(*quality);
+    a.quality_filter = entry.number_or("quality_filter", 0.0);
     FilterOutputs& f = a.filters;
     f.phi = entry.at("phi").number();
     f.parallelism = entry.at("parallelism").number();

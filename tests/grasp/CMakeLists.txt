@@ -1,1 +1,4 @@
 touchgrasp_unit_test(grasp_test SOURCES test_grasp.cpp DEPENDS touchgrasp_grasp touchgrasp_core)
+touchgrasp_unit_test(grasp_quality_test SOURCES test_quality.cpp DEPENDS touchgrasp_grasp touchgrasp_core)
+touchgrasp_unit_test(grasp_antipodal_test SOURCES test_antipodal.cpp
+  DEPENDS touchgrasp_grasp touchgrasp_faces touchgrasp_core)

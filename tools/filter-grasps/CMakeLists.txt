@@ -1,1 +1,1 @@
-touchgrasp_tool(filter-grasps SOURCES main.cpp DEPENDS touchgrasp_grasp touchgrasp_hand touchgrasp_core)
+touchgrasp_tool(filter-grasps SOURCES main.cpp DEPENDS touchgrasp_grasp touchgrasp_faces touchgrasp_hand touchgrasp_core)

@@ -1,7 +1,20 @@
-// filter-grasps FACES.json [--hand HAND.json] -o GRASPS.json
+// filter-grasps FACES.json [--hand HAND.json] [--cloud CLOUD.ply] [--preset default|paper] -o GRASPS.json
+#include "core/error.h"
+#include "core/ply_io.h"
 #include "core/tool.h"
+#include "faces/faces.h"
 #include "grasp/grasp.h"
+#include "grasp/planner.h"
 #include "hand/hand_profile.h"
+
+namespace {
+
+// "on" / "off" override the preset; "preset" keeps the preset's choice.
+bool switch_value(const std::string& value, bool preset_value) {
+  return value == "preset" ? preset_value : value == "on";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   tg::Tool tool("filter-grasps",
@@ -9,18 +22,69 @@ int main(int argc, char** argv) {
                 "(parallelism of n1 and -n2, minimum face size, mutual visibility in the grasping plane,\n"
                 "face distance); valid when the score is >= 4; sorted by score. Each valid affordance\n"
                 "gets the grasp of IV-B.3 (centre, approach, TCP target mirrored to the top, finger\n"
-                "targets). Parameters come from the hand profile. No valid pair is a valid, empty result.");
-  std::string input, output, hand_path;
+                "targets). Parameters come from the hand profile. No valid pair is a valid, empty result.\n"
+                "Beyond the paper (preset default, docs/planning.md): antipodal pairs of cloud patches on\n"
+                "curved surfaces, and the grasp quality (force closure, Ferrari-Canny L1 epsilon) at the\n"
+                "planned finger contacts as a fifth filter; these read the cloud. --preset paper is the\n"
+                "paper's pipeline and its unchanged document.");
+  std::string input, output, hand_path, cloud_path;
+  std::string preset = "default", antipodal = "preset", quality = "preset", rank_by = "preset";
+  tg::GraspPlanningOptions options;
   tool.add_input(input, "FACES", "faces document (JSON, from extract-faces)");
   tool.add_output(output, "grasps document (JSON; '-' for stdout)");
   tool.app().add_option("--hand", hand_path, "hand profile (JSON); default: the FRH-4 profile in data/hands/");
+  tool.app().add_option("--cloud", cloud_path,
+                        "oriented cloud the faces came from (PLY); default: the faces document's source");
+  tool.app().add_option("--preset", preset, "default (antipodal pairs and quality on) or paper (both off, rank by score)")
+      ->check(CLI::IsMember({"default", "paper"}));
+  tool.app().add_option("--antipodal", antipodal, "antipodal patch pairs: on, off, or preset")
+      ->check(CLI::IsMember({"on", "off", "preset"}));
+  tool.app().add_option("--quality", quality, "fifth filter, force closure and epsilon: on, off, or preset")
+      ->check(CLI::IsMember({"on", "off", "preset"}));
+  tool.app().add_option("--rank-by", rank_by, "ranking key: score, quality (epsilon first), or preset (score)")
+      ->check(CLI::IsMember({"score", "quality", "preset"}));
+  tool.app().add_option("--friction", options.quality_options.friction, "friction coefficient mu");
+  tool.app().add_option("--cone-edges", options.quality_options.cone_edges, "edges m of each friction cone");
+  tool.app().add_option("--torsional-friction", options.quality_options.torsional_friction,
+                   "soft-finger torsion per unit normal force (m); 0: hard point contacts");
+  tool.app().add_option("--contact-radius", options.quality_options.contact_radius,
+                   "cloud points within this distance (m) of a finger target give its contact");
+  tool.app().add_option("--k-epsilon", options.k_epsilon, "normalisation of the fifth filter");
+  tool.app().add_option("--patch-radius", options.antipodal_options.patch_radius, "radius of an antipodal patch (m)");
+  tool.app().add_option("--seed-spacing", options.antipodal_options.seed_spacing, "distance between patch seeds (m)");
+  tool.app().add_option("--patch-normal-angle", options.antipodal_options.normal_angle,
+                   "largest angle of a member normal from the patch's smoothed normal (rad)");
+  tool.app().add_option("--patch-min-points", options.antipodal_options.min_points, "fewest points of a patch");
+  tool.app().add_option("--patch-a-min", options.antipodal_options.a_min,
+                        "smallest patch and patch intersection area of antipodal pairs (m^2)");
+  tool.app().add_option("--max-antipodal", options.antipodal_options.max_affordances,
+                   "most antipodal affordances kept");
   return tool.run(argc, argv, [&] {
     if (hand_path.empty()) hand_path = tg::default_hand_profile_path();
     const tg::HandProfile hand = tg::read_hand_profile(hand_path);
     tg::check_filter_parameters(hand.filters, hand_path);
     tg::check_geometry_parameters(hand.geometry, hand_path);
+    const tg::GraspPlanningOptions preset_options =
+        preset == "paper" ? tg::GraspPlanningOptions::paper() : tg::GraspPlanningOptions{};
+    options.antipodal = switch_value(antipodal, preset_options.antipodal);
+    options.quality = switch_value(quality, preset_options.quality);
+    options.rank_by = rank_by == "preset" ? preset_options.rank_by : rank_by;
+    options.check("filter-grasps");
     const tg::FaceSet faces = tg::read_faces(input);
-    tg::GraspSet grasps = tg::plan_grasps(faces, hand.filters, hand.geometry);
+    tg::OrientedCloud cloud;
+    if (options.beyond_paper()) {
+      if (cloud_path.empty()) cloud_path = faces.source;
+      cloud = tg::read_cloud_ply(cloud_path);
+      if (faces.normals == "estimated" || !cloud.has_normals()) {
+        // The faces were made with normals from the geometry: the same here.
+        cloud.normals = tg::estimate_normals(cloud.positions, tg::FaceExtractionOptions{}.normal_neighbours);
+      }
+    }
+    tg::GraspSet grasps = tg::plan_grasps_on_cloud(faces, cloud, hand.filters, hand.geometry, options);
+    if (options.beyond_paper()) {
+      grasps.planning["preset"] = preset;
+      grasps.planning["cloud"] = cloud_path;
+    }
     grasps.source_faces = input;
     grasps.hand = hand.name;
     grasps.hand_profile = hand_path;

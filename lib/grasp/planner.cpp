@@ -1,0 +1,128 @@
+// Planning beyond the paper: antipodal pairs, quality filter, ranking; see grasp/planner.h.
+#include "grasp/planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace tg {
+namespace {
+
+void add_target(const OrientedCloud& cloud, const Eigen::Vector3d& target, double radius,
+                std::vector<GraspContact>& contacts) {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if ((cloud.positions[i] - target).squaredNorm() > radius * radius) continue;
+    position += cloud.positions[i];
+    normal += cloud.normals[i].normalized();
+    ++count;
+  }
+  if (count == 0 || normal.norm() < 1e-9) return;
+  contacts.push_back(GraspContact{position / count, normal.normalized()});
+}
+
+double bounding_radius(const OrientedCloud& cloud, const Eigen::Vector3d& centroid) {
+  double radius = 0.0;
+  for (const Eigen::Vector3d& p : cloud.positions) radius = std::max(radius, (p - centroid).norm());
+  return radius;
+}
+
+Eigen::Vector3d centroid_of(const OrientedCloud& cloud) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : cloud.positions) sum += p;
+  return cloud.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(cloud.size()));
+}
+
+}  // namespace
+
+GraspPlanningOptions GraspPlanningOptions::paper() {
+  GraspPlanningOptions options;
+  options.antipodal = false;
+  options.quality = false;
+  options.rank_by = "score";
+  return options;
+}
+
+void GraspPlanningOptions::check(const std::string& source) const {
+  if (rank_by != "score" && rank_by != "quality")
+    throw InputError(source + ": option rank-by: must be score or quality, not \"" + rank_by + "\"");
+  if (rank_by == "quality" && !quality)
+    throw InputError(source + ": option rank-by: quality needs the quality filter (--quality on)");
+  if (!(k_epsilon > 0.0 && std::isfinite(k_epsilon))) throw InputError(source + ": option k-epsilon: must be > 0");
+  quality_options.check(source);
+  antipodal_options.check(source);
+}
+
+Json GraspPlanningOptions::to_json() const {
+  return Json{{"antipodal", antipodal},
+              {"quality", quality},
+              {"rank_by", rank_by},
+              {"k_epsilon", k_epsilon},
+              {"friction", quality_options.friction},
+              {"cone_edges", quality_options.cone_edges},
+              {"torsional_friction", quality_options.torsional_friction},
+              {"contact_radius", quality_options.contact_radius},
+              {"patch_radius", antipodal_options.patch_radius},
+              {"seed_spacing", antipodal_options.seed_spacing},
+              {"patch_normal_angle", antipodal_options.normal_angle},
+              {"patch_min_points", antipodal_options.min_points},
+              {"patch_a_min", antipodal_options.a_min},
+              {"max_antipodal", antipodal_options.max_affordances}};
+}
+
+double quality_filter(const GraspQuality& quality, double k_epsilon) {
+  if (!quality.force_closure) return 0.0;
+  return 1.0 + std::min(quality.epsilon / k_epsilon, 0.1);
+}
+
+std::vector<GraspContact> contacts_at_targets(const OrientedCloud& cloud, const Grasp& grasp, double contact_radius) {
+  std::vector<GraspContact> contacts;
+  add_target(cloud, grasp.thumb, contact_radius, contacts);
+  add_target(cloud, grasp.index, contact_radius, contacts);
+  add_target(cloud, grasp.middle, contact_radius, contacts);
+  if (grasp.ring) add_target(cloud, *grasp.ring, contact_radius, contacts);
+  if (grasp.pinkie) add_target(cloud, *grasp.pinkie, contact_radius, contacts);
+  return contacts;
+}
+
+GraspSet plan_grasps_on_cloud(const FaceSet& faces, const OrientedCloud& cloud, const GraspFilterParameters& filters,
+                              const GraspGeometryParameters& geometry, const GraspPlanningOptions& options) {
+  TG_DEMAND(cloud.has_normals() || cloud.empty());
+  GraspSet set = plan_grasps(faces, filters, geometry);
+  if (!options.beyond_paper()) return set;
+  set.planning = options.to_json();
+  if (options.antipodal && !cloud.empty()) {
+    std::vector<Affordance> antipodal = antipodal_affordances(cloud, faces.principal_component, filters, geometry,
+                                                              options.quality_options.friction,
+                                                              options.antipodal_options);
+    set.affordances.insert(set.affordances.end(), std::make_move_iterator(antipodal.begin()),
+                           std::make_move_iterator(antipodal.end()));
+  }
+  if (options.quality) {
+    const Eigen::Vector3d centroid = centroid_of(cloud);
+    const double torque_length = bounding_radius(cloud, centroid);
+    for (Affordance& a : set.affordances) {
+      if (!a.grasp) continue;  // the fifth filter only where a grasp is planned: the four already rejected the rest
+      a.quality = torque_length > 0.0
+                      ? grasp_quality(contacts_at_targets(cloud, *a.grasp, options.quality_options.contact_radius),
+                                      centroid, torque_length, options.quality_options)
+                      : GraspQuality{};
+      a.quality_filter = quality_filter(*a.quality, options.k_epsilon);
+      a.filters.score += a.quality_filter;
+      a.filters.valid = a.filters.valid && a.quality_filter > 0.0;
+      if (!a.filters.valid) a.grasp.reset();
+    }
+  }
+  const auto epsilon = [](const Affordance& a) { return a.quality ? a.quality->epsilon : 0.0; };
+  std::stable_sort(set.affordances.begin(), set.affordances.end(), [&](const Affordance& x, const Affordance& y) {
+    if (x.filters.valid != y.filters.valid) return x.filters.valid;
+    if (options.rank_by == "quality" && epsilon(x) != epsilon(y)) return epsilon(x) > epsilon(y);
+    return x.filters.score > y.filters.score;
+  });
+  return set;
+}
+
+}  // namespace tg

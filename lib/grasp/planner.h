@@ -1,0 +1,63 @@
+#pragma once
+// Grasp planning beyond the paper (issue 16): antipodal affordances on
+// curved surfaces (grasp/antipodal.h) beside the planar face pairs, the grasp
+// quality of the planned finger contacts as a fifth filter (grasp/quality.h),
+// and the ranking key. Preset "paper" switches all of them off: plan_grasps
+// alone, the paper's Sec. IV-B.
+//
+// Quality of an affordance's grasp: for each planned finger target (thumb,
+// index, middle, and ring / pinkie when present) the cloud points within
+// contact_radius give the contact: their mean position and normalised mean
+// normal; a finger with no point near its target gives no contact. Torques
+// about the cloud centroid, divided by the cloud's bounding radius (largest
+// distance of a point from the centroid). The fifth filter is
+//   0 without force closure, else 1 + min(epsilon / k_epsilon, 0.1),
+// added to the score; valid when all five accept (score >= 5).
+//
+// Ranking: "score" sorts by decreasing score (planar pairs before antipodal
+// ones of equal score); "quality" puts the valid affordances first by
+// decreasing epsilon, then by score. The order of the document is the order
+// in which execute-grasp tries the affordances.
+
+#include <string>
+
+#include "core/cloud.h"
+#include "core/json_io.h"
+#include "grasp/antipodal.h"
+#include "grasp/grasp.h"
+#include "grasp/quality.h"
+
+namespace tg {
+
+struct GraspPlanningOptions {
+  // Antipodal patch pairs beside the planar face pairs.
+  bool antipodal = true;
+  // The fifth filter: force closure and epsilon at the planned contacts.
+  bool quality = true;
+  // "score" or "quality" (needs quality on).
+  std::string rank_by = "score";
+  // Normalisation k_epsilon of the fifth filter.
+  double k_epsilon = 1.0;
+  GraspQualityOptions quality_options;
+  AntipodalOptions antipodal_options;
+
+  // The paper's pipeline: every mechanism off.
+  static GraspPlanningOptions paper();
+  bool beyond_paper() const { return antipodal || quality || rank_by != "score"; }
+  // Throws InputError naming the option and `source`.
+  void check(const std::string& source) const;
+  Json to_json() const;
+};
+
+// Fifth filter of the header comment.
+double quality_filter(const GraspQuality& quality, double k_epsilon);
+
+// The contacts at the grasp's planned finger targets (header comment).
+std::vector<GraspContact> contacts_at_targets(const OrientedCloud& cloud, const Grasp& grasp, double contact_radius);
+
+// plan_grasps on the faces, then the mechanisms of `options` on the cloud
+// (with normals) the faces were extracted from; `planning` records options.
+GraspSet plan_grasps_on_cloud(const FaceSet& faces, const OrientedCloud& cloud, const GraspFilterParameters& filters,
+                              const GraspGeometryParameters& geometry, const GraspPlanningOptions& options);
+
+}  // namespace tg
