@@ -113,6 +113,18 @@ std::vector<Face> antipodal_patches(const OrientedCloud& cloud, const AntipodalO
   return patches;
 }
 
+double patch_curvature(const OrientedCloud& cloud, const Face& patch) {
+  const Eigen::Matrix3d tangential = Eigen::Matrix3d::Identity() - patch.normal * patch.normal.transpose();
+  double numerator = 0.0, denominator = 0.0;
+  for (int i : patch.members) {
+    const Eigen::Vector3d dp = tangential * (cloud.positions[i] - patch.centroid);
+    const Eigen::Vector3d dn = tangential * (cloud.normals[i].normalized() - patch.normal);
+    numerator += dn.dot(dp);
+    denominator += dp.dot(dp);
+  }
+  return denominator > 0.0 ? numerator / denominator : 0.0;
+}
+
 std::vector<Affordance> antipodal_affordances(const OrientedCloud& cloud, const Eigen::Vector3d& principal_component,
                                               const GraspFilterParameters& filters,
                                               const GraspGeometryParameters& geometry, double friction,

@@ -66,6 +66,13 @@ struct AntipodalOptions {
 std::vector<Face> antipodal_patches(const OrientedCloud& cloud, const AntipodalOptions& options,
                                     std::vector<int>* seeds = nullptr);
 
+// Mean normal curvature (1/m) of a patch from its members' normals: the
+// least-squares kappa of n_i - n ~ kappa (p_i - c) in the patch's tangent
+// plane (both differences projected into it), kappa = sum(dn . dp) / sum(dp . dp).
+// On a sphere n(p) = (p - o) / R, so kappa = 1 / R; a plane gives 0. Zero-mean
+// normal noise averages out of the numerator. 0 for a patch without extent.
+double patch_curvature(const OrientedCloud& cloud, const Face& patch);
+
 // Valid antipodal affordances with their grasps, by decreasing score, equal
 // scores by seed indices; source antipodal, faces -1, points the seeds.
 std::vector<Affordance> antipodal_affordances(const OrientedCloud& cloud, const Eigen::Vector3d& principal_component,

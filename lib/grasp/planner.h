@@ -1,9 +1,9 @@
 #pragma once
 // Grasp planning beyond the paper (issue 16): antipodal affordances on
-// curved surfaces (grasp/antipodal.h) beside the planar face pairs, the grasp
-// quality of the planned finger contacts as a fifth filter (grasp/quality.h),
-// and the ranking key. Preset "paper" switches all of them off: plan_grasps
-// alone, the paper's Sec. IV-B.
+// curved surfaces (grasp/antipodal.h) beside the planar face pairs (on by
+// default), the grasp quality of the planned finger contacts as a fifth
+// filter (grasp/quality.h; off by default), and the ranking key. Preset
+// "paper" switches all of them off: plan_grasps alone, the paper's Sec. IV-B.
 //
 // Quality of an affordance's grasp: for each planned finger target (thumb,
 // index, middle, and ring / pinkie when present) the cloud points within
@@ -33,7 +33,9 @@ struct GraspPlanningOptions {
   // Antipodal patch pairs beside the planar face pairs.
   bool antipodal = true;
   // The fifth filter: force closure and epsilon at the planned contacts.
-  bool quality = true;
+  // Off by default: on explored clouds of dev seeds it did not raise the
+  // lifted rate (docs/planning.md).
+  bool quality = false;
   // "score" or "quality" (needs quality on).
   std::string rank_by = "score";
   // Normalisation k_epsilon of the fifth filter.

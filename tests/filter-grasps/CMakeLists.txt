@@ -5,7 +5,7 @@ touchgrasp_unit_test(filter_grasps_objects_test SOURCES test_objects.cpp
 # sampled from data/objects); without --hand the FRH-4 profile is used.
 # --preset paper: the paper's pipeline, whose documents are those of before
 # the mechanisms of issue 16 (golden/<case>.grasps.json, unchanged); the
-# default preset (antipodal pairs and the quality filter) reads the cloud:
+# default preset (antipodal pairs on, quality off) reads the cloud:
 # golden/<case>.default.grasps.json.
 include(${PROJECT_SOURCE_DIR}/tests/golden.cmake)
 set(faces ${PROJECT_SOURCE_DIR}/tests/extract-faces/golden)
@@ -21,9 +21,16 @@ foreach(case box box-noisy cylinder receiver sphere)
     COMMAND filter-grasps ${faces}/${case}.faces.json --cloud ${clouds}/${case}.ply --hand ${hand} -o grasps.json
     OUTPUT grasps.json GOLDEN golden/${case}.default.grasps.json COMPARE_ARGS ${compare_default})
 endforeach()
-# Rank by quality, antipodal pairs only (quality on, no planar pairs valid on the sphere).
+# The fifth filter (quality) on the box and the receiver; ranked by quality on
+# the sphere (antipodal pairs only: no planar pair of the sphere is valid).
+foreach(case box receiver)
+  touchgrasp_golden_test(NAME filter-grasps.${case}-quality
+    COMMAND filter-grasps ${faces}/${case}.faces.json --cloud ${clouds}/${case}.ply --quality on -o grasps.json
+    OUTPUT grasps.json GOLDEN golden/${case}.quality.grasps.json COMPARE_ARGS ${compare_default})
+endforeach()
 touchgrasp_golden_test(NAME filter-grasps.sphere-rank-by-quality
-  COMMAND filter-grasps ${faces}/sphere.faces.json --cloud ${clouds}/sphere.ply --rank-by quality -o grasps.json
+  COMMAND filter-grasps ${faces}/sphere.faces.json --cloud ${clouds}/sphere.ply --quality on --rank-by quality
+    -o grasps.json
   OUTPUT grasps.json GOLDEN golden/sphere.rank-by-quality.grasps.json COMPARE_ARGS ${compare_default})
 touchgrasp_exit_test(NAME filter-grasps.missing-cloud EXIT_CODE 2 NO_FILES_CREATED
   COMMAND filter-grasps ${faces}/box.faces.json --cloud ${CMAKE_CURRENT_SOURCE_DIR}/no-such-cloud.ply -o grasps.json

@@ -105,6 +105,31 @@ TEST(Antipodal, PatchNormalsOnANoisySphereAreRadial) {
   }
 }
 
+TEST(Antipodal, PatchesOnASphereRecoverItsCurvature) {
+  // kappa = 1 / R: 25 / m for R = 4 cm, exact and with 1 mm / 5 degrees noise.
+  for (const double noise : {0.0, 1.0}) {
+    const OrientedCloud cloud = sphere_cloud(0.04, 3000, 0.001 * noise, 5.0 * noise, 6);
+    const std::vector<Face> patches = antipodal_patches(cloud, AntipodalOptions{});
+    ASSERT_GT(patches.size(), 100u);
+    double sum = 0.0;
+    for (const Face& patch : patches) {
+      const double kappa = patch_curvature(cloud, patch);
+      EXPECT_NEAR(kappa, 25.0, noise > 0.0 ? 6.0 : 0.5);
+      sum += kappa;
+    }
+    EXPECT_NEAR(sum / static_cast<double>(patches.size()), 25.0, noise > 0.0 ? 1.5 : 0.3);
+  }
+  // A plane: no curvature.
+  const OrientedCloud box = box_cloud(Eigen::Vector3d(0.03, 0.03, 0.03), 0.003);
+  int flat = 0;
+  for (const Face& patch : antipodal_patches(box, AntipodalOptions{})) {
+    if (patch.max_normal_deviation > 1e-9) continue;  // none: box edges are 90 degrees, beyond the patch angle
+    EXPECT_NEAR(patch_curvature(box, patch), 0.0, 1e-9);
+    ++flat;
+  }
+  EXPECT_GT(flat, 50);
+}
+
 TEST(Antipodal, NoPairsBeyondTheHandsSpan) {
   // A sphere of 8 cm radius: opposite patches are 16 cm apart, d_max 10 cm.
   const std::vector<Affordance> affordances =
@@ -158,6 +183,7 @@ TEST(Planner, QualityIsTheFifthFilterOnABox) {
   const FaceSet faces = box_faces(cloud);
   GraspPlanningOptions options;
   options.antipodal = false;
+  options.quality = true;
   const GraspSet set = plan_grasps_on_cloud(faces, cloud, GraspFilterParameters{}, GraspGeometryParameters{}, options);
   ASSERT_GT(set.valid_count(), 0u);
   EXPECT_FALSE(set.planning.is_null());
@@ -176,6 +202,7 @@ TEST(Planner, RankByQualityOrdersTheValidByEpsilon) {
   const OrientedCloud cloud = sphere_cloud(0.035, 2000, 0.001, 5.0, 5);
   const FaceSet faces = box_faces(cloud);
   GraspPlanningOptions options;
+  options.quality = true;
   options.rank_by = "quality";
   const GraspSet set = plan_grasps_on_cloud(faces, cloud, GraspFilterParameters{}, GraspGeometryParameters{}, options);
   ASSERT_GE(set.valid_count(), 2u);

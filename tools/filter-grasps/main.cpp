@@ -23,10 +23,10 @@ int main(int argc, char** argv) {
                 "face distance); valid when the score is >= 4; sorted by score. Each valid affordance\n"
                 "gets the grasp of IV-B.3 (centre, approach, TCP target mirrored to the top, finger\n"
                 "targets). Parameters come from the hand profile. No valid pair is a valid, empty result.\n"
-                "Beyond the paper (preset default, docs/planning.md): antipodal pairs of cloud patches on\n"
-                "curved surfaces, and the grasp quality (force closure, Ferrari-Canny L1 epsilon) at the\n"
-                "planned finger contacts as a fifth filter; these read the cloud. --preset paper is the\n"
-                "paper's pipeline and its unchanged document.");
+                "Beyond the paper (docs/planning.md): antipodal pairs of cloud patches on curved surfaces\n"
+                "(preset default: on), and the grasp quality (force closure, Ferrari-Canny L1 epsilon) at\n"
+                "the planned finger contacts as a fifth filter (--quality on); these read the cloud.\n"
+                "--preset paper is the paper's pipeline and its unchanged document.");
   std::string input, output, hand_path, cloud_path;
   std::string preset = "default", antipodal = "preset", quality = "preset", rank_by = "preset";
   tg::GraspPlanningOptions options;
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   tool.app().add_option("--hand", hand_path, "hand profile (JSON); default: the FRH-4 profile in data/hands/");
   tool.app().add_option("--cloud", cloud_path,
                         "oriented cloud the faces came from (PLY); default: the faces document's source");
-  tool.app().add_option("--preset", preset, "default (antipodal pairs and quality on) or paper (both off, rank by score)")
+  tool.app().add_option("--preset", preset, "default (antipodal pairs on, quality off, rank by score) or paper (both off)")
       ->check(CLI::IsMember({"default", "paper"}));
   tool.app().add_option("--antipodal", antipodal, "antipodal patch pairs: on, off, or preset")
       ->check(CLI::IsMember({"on", "off", "preset"}));
