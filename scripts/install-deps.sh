@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libpcl-dev libcgal-dev libcgal-demo libompl-dev libode-dev
   nlohmann-json3-dev libcli11-dev liburdfdom-dev liburdfdom-headers-dev
-  libgtest-dev libbenchmark-dev gnuplot-nox
+  libgtest-dev libbenchmark-dev gnuplot-nox libqhull-dev
   clang libclang-rt-14-dev
 )
 

@@ -94,6 +94,8 @@ Picture candidates_picture(const OrientedCloud& cloud_W, const FaceSet& faces, c
   for (const Affordance& affordance : grasps.affordances) {
     if (static_cast<int>(chosen.size()) == count) break;
     if (valid_only && !affordance.filters.valid) continue;
+    // Antipodal patch pairs (grasp/antipodal.h) have no faces to draw here.
+    if (affordance.source == AffordanceSource::antipodal) continue;
     chosen.push_back(&affordance);
   }
   // A face shared by several pairs takes the colour of its best pair.
@@ -147,17 +149,27 @@ Picture best_grasp_picture(const OrientedCloud& cloud_W, const FaceSet& faces, c
     return picture;
   }
   const Grasp& grasp = *best->grasp;
-  const Face& thumb_face = face_by_id(faces, grasp.thumb_face, faces_source);
-  const Face& finger_face = face_by_id(faces, grasp.finger_face, faces_source);
-  check_members(thumb_face, cloud_W, faces_source);
-  check_members(finger_face, cloud_W, faces_source);
-  std::vector<int> colour_of_point(cloud_W.size(), -1);
-  for (int member : thumb_face.members) colour_of_point[static_cast<std::size_t>(member)] = 0;
-  for (int member : finger_face.members) colour_of_point[static_cast<std::size_t>(member)] = 1;
   const std::vector<Rgb> palette = {Rgb{250, 170, 60}, Rgb{90, 190, 110}};
-  add_coloured_cloud(picture, cloud_W, colour_of_point, palette, colors.cloud, 1.0);
-  picture.add_outline(thumb_face.boundary, palette[0].scaled(0.7), 1.5);
-  picture.add_outline(finger_face.boundary, palette[1].scaled(0.7), 1.5);
+  if (best->source == AffordanceSource::antipodal) {
+    // A patch pair of the cloud, not faces: the cloud plain, the seeds marked.
+    picture.add_points(cloud_W.positions, cloud_W.normals, colors.cloud, 0.8);
+    picture.add_legend("antipodal pair, cloud points " + std::to_string(best->point_1) + " and " +
+                           std::to_string(best->point_2),
+                       palette[0]);
+  } else {
+    const Face& thumb_face = face_by_id(faces, grasp.thumb_face, faces_source);
+    const Face& finger_face = face_by_id(faces, grasp.finger_face, faces_source);
+    check_members(thumb_face, cloud_W, faces_source);
+    check_members(finger_face, cloud_W, faces_source);
+    std::vector<int> colour_of_point(cloud_W.size(), -1);
+    for (int member : thumb_face.members) colour_of_point[static_cast<std::size_t>(member)] = 0;
+    for (int member : finger_face.members) colour_of_point[static_cast<std::size_t>(member)] = 1;
+    add_coloured_cloud(picture, cloud_W, colour_of_point, palette, colors.cloud, 1.0);
+    picture.add_outline(thumb_face.boundary, palette[0].scaled(0.7), 1.5);
+    picture.add_outline(finger_face.boundary, palette[1].scaled(0.7), 1.5);
+    picture.add_legend("thumb face " + std::to_string(thumb_face.id), palette[0]);
+    picture.add_legend("finger face " + std::to_string(finger_face.id), palette[1]);
+  }
 
   picture.add_segment(grasp.tcp_target, grasp.centre, colors.tcp_target, 2.0);
   picture.add_segment(grasp.thumb, grasp.index, colors.finger_target.scaled(0.8), 1.0);
@@ -173,8 +185,6 @@ Picture best_grasp_picture(const OrientedCloud& cloud_W, const FaceSet& faces, c
       ++fingers;
     }
   }
-  picture.add_legend("thumb face " + std::to_string(thumb_face.id), palette[0]);
-  picture.add_legend("finger face " + std::to_string(finger_face.id), palette[1]);
   picture.add_legend("thumb target", colors.thumb_target, MarkerShape::triangle);
   picture.add_legend("finger targets (" + std::to_string(fingers) + " fingers)", colors.finger_target);
   picture.add_legend("TCP target, approach", colors.tcp_target);
