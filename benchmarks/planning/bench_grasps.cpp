@@ -1,5 +1,7 @@
 // plan_grasps over F faces: F (F - 1) / 2 affordances, each with all four
-// filters and, when valid, its grasp.
+// filters and, when valid, its grasp. Arguments: faces, threads.
+//   bench_grasps --benchmark_filter='faces:200/'
+
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -40,15 +42,17 @@ void BM_PlanGrasps(benchmark::State& state) {
   const tg::GraspGeometryParameters geometry;
   std::size_t valid = 0;
   for (auto _ : state) {
-    const tg::GraspSet grasps = tg::plan_grasps(faces, filters, geometry);
+    const tg::GraspSet grasps = tg::plan_grasps(faces, filters, geometry, static_cast<int>(state.range(1)));
     valid = grasps.valid_count();
     benchmark::DoNotOptimize(valid);
   }
   state.counters["pairs"] = static_cast<double>(state.range(0) * (state.range(0) - 1) / 2);
   state.counters["valid"] = static_cast<double>(valid);
-  state.SetComplexityN(state.range(0));
 }
 
-BENCHMARK(BM_PlanGrasps)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNSquared);
+BENCHMARK(BM_PlanGrasps)
+    ->ArgsProduct({{50, 100, 200, 400, 800, 3200}, {1, 2}})
+    ->ArgNames({"faces", "threads"})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

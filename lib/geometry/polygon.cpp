@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/error.h"
 
@@ -67,27 +68,66 @@ double signed_area(const Polygon2& polygon) {
 double polygon_area(const Polygon2& polygon) { return std::abs(signed_area(polygon)); }
 
 Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip) {
-  if (subject.size() < 3 || clip.size() < 3) return {};
-  Polygon2 output = subject;
-  for (std::size_t i = 0; i < clip.size() && !output.empty(); ++i) {
+  Polygon2 output;
+  ClipBuffers buffers;
+  intersect_convex(subject, clip, output, buffers);
+  return output;
+}
+
+void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers) {
+  output.clear();
+  if (subject.size() < 3 || clip.size() < 3) return;
+  output.assign(subject.begin(), subject.end());
+  // A disc around the subject, grown by a margin far beyond the rounding of
+  // a side test (1e-9 of the coordinates' magnitude, against rounding of
+  // about 1e-16 of it): the clipped polygon stays inside the disc, so a clip
+  // edge whose line has the whole disc on one side keeps every vertex (inner
+  // side) or none (outer side), exactly as visiting the vertices would
+  // decide. Such edges cost one side test instead of one per vertex.
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double magnitude = 1.0;
+  for (const Eigen::Vector2d& p : subject) {
+    centre += p;
+    magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  }
+  for (const Eigen::Vector2d& p : clip) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  centre /= static_cast<double>(subject.size());
+  double radius_squared = 0.0;
+  for (const Eigen::Vector2d& p : subject) radius_squared = std::max(radius_squared, (p - centre).squaredNorm());
+  const double disc_radius = std::sqrt(radius_squared) + 1e-9 * magnitude;
+  for (std::size_t i = 0; i < clip.size(); ++i) {
     const Eigen::Vector2d& a = clip[i];
-    const Eigen::Vector2d& b = clip[(i + 1) % clip.size()];
-    const Polygon2 input = std::move(output);
-    output.clear();
-    for (std::size_t j = 0; j < input.size(); ++j) {
+    const Eigen::Vector2d& b = clip[i + 1 == clip.size() ? 0 : i + 1];
+    // cross(a, b, centre) is |b - a| times the centre's distance from the line.
+    const double side_centre = cross(a, b, centre);
+    if (side_centre * side_centre > disc_radius * disc_radius * (b - a).squaredNorm()) {
+      if (side_centre > 0.0) continue;  // every vertex inside: the output is the input
+      output.clear();                   // every vertex outside: nothing is left
+      return;
+    }
+    std::swap(output, buffers.input);  // the last output is this edge's input
+    const Polygon2& input = buffers.input;
+    const std::size_t n = input.size();
+    output.resize(2 * n);  // each vertex adds at most itself and one crossing
+    std::size_t count = 0;
+    // Each vertex's side is computed once and reused as the next edge's start.
+    const double side_first = cross(a, b, input[0]);
+    double side_p = side_first;
+    for (std::size_t j = 0; j < n; ++j) {
       const Eigen::Vector2d& p = input[j];
-      const Eigen::Vector2d& q = input[(j + 1) % input.size()];
-      const double side_p = cross(a, b, p);
-      const double side_q = cross(a, b, q);
-      if (side_p >= 0.0) output.push_back(p);
+      const Eigen::Vector2d& q = input[j + 1 == n ? 0 : j + 1];
+      const double side_q = j + 1 == n ? side_first : cross(a, b, q);
+      if (side_p >= 0.0) output[count++] = p;
       if ((side_p >= 0.0) != (side_q >= 0.0)) {
         const double t = side_p / (side_p - side_q);
-        output.push_back(p + t * (q - p));
+        output[count++] = p + t * (q - p);
       }
+      side_p = side_q;
     }
+    output.resize(count);
+    if (count == 0) return;
   }
-  if (output.size() < 3) return {};
-  return output;
+  if (output.size() < 3) output.clear();
 }
 
 bool convex_contains(const Polygon2& polygon, const Eigen::Vector2d& p, double tolerance) {

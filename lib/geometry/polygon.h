@@ -44,6 +44,14 @@ double polygon_area(const Polygon2& polygon);
 // clipping of `subject` by every edge of `clip`). Empty when they do not
 // overlap or when either has fewer than 3 vertices.
 Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip);
+// Working space of intersect_convex, reused between calls.
+struct ClipBuffers {
+  Polygon2 input;
+};
+// The same intersection, bit for bit, written into `output` with `buffers` as
+// working space: no allocation once they have grown, for callers that clip
+// many pairs (the mutual-visibility filter clips every face pair).
+void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers);
 
 // True when p lies inside or on the boundary of a convex counter-clockwise
 // polygon (within `tolerance` metres of an edge line). A polygon of fewer

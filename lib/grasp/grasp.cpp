@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "core/error.h"
 #include "geometry/polygon.h"
@@ -19,14 +20,19 @@ void require_parameter(bool ok, const std::string& source, const std::string& na
   if (!ok) throw InputError(source + ": parameter " + name + ": " + what);
 }
 
-// A face's boundary in the plane of `frame`, counter-clockwise. The boundary
-// is convex (faces.h), and so is its projection; only its orientation flips
-// when the face looks away from the frame's normal.
+// A face's boundary in the plane of `frame`, counter-clockwise, into
+// `polygon`. The boundary is convex (faces.h), and so is its projection; only
+// its orientation flips when the face looks away from the frame's normal.
+void project_boundary(const Face& face, const PlaneFrame& frame, Polygon2& polygon) {
+  polygon.clear();
+  for (const Eigen::Vector3d& p : face.boundary) polygon.push_back(frame.to_plane(p));
+  if (signed_area(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());
+}
+
 Polygon2 projected_boundary(const Face& face, const PlaneFrame& frame) {
   Polygon2 polygon;
   polygon.reserve(face.boundary.size());
-  for (const Eigen::Vector3d& p : face.boundary) polygon.push_back(frame.to_plane(p));
-  if (signed_area(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());
+  project_boundary(face, frame, polygon);
   return polygon;
 }
 
@@ -36,6 +42,65 @@ double boundary_radius(const Face& face) {
   double radius = 0.0;
   for (const Eigen::Vector3d& p : face.boundary) radius = std::max(radius, (p - face.centroid).norm());
   return radius;
+}
+
+// What the filters need of a face that does not depend on its partner,
+// computed once per face rather than once per pair (bit for bit the same
+// values as computing them in each pair).
+struct PreparedFace {
+  explicit PreparedFace(const Face& f) : face(&f), unit_normal(f.normal.normalized()), radius(boundary_radius(f)) {}
+  const Face* face;
+  Eigen::Vector3d unit_normal;
+  double radius;
+};
+
+// The polygons of one visibility computation, reused from pair to pair so
+// the filter loop does not allocate.
+struct VisibilityBuffers {
+  Polygon2 first, second, intersection;
+  ClipBuffers clip;
+};
+
+double opposition_angle_of_units(const Eigen::Vector3d& u1, const Eigen::Vector3d& u2) {
+  return std::acos(std::clamp(-u1.dot(u2), -1.0, 1.0));
+}
+
+Eigen::Vector3d plane_normal_of_units(const Eigen::Vector3d& u1, const Eigen::Vector3d& u2) {
+  const Eigen::Vector3d sum = u1 - u2;
+  if (sum.norm() < kParallelTolerance) return u1;
+  return sum.normalized();
+}
+
+double visibility_area(const PreparedFace& a, const PreparedFace& b, VisibilityBuffers& buffers) {
+  const Face& face_1 = *a.face;
+  const Face& face_2 = *b.face;
+  const Eigen::Vector3d midpoint = 0.5 * (face_1.centroid + face_2.centroid);
+  const PlaneFrame frame = make_plane_frame(midpoint, plane_normal_of_units(a.unit_normal, b.unit_normal));
+  // Exact shortcut: projections whose bounding discs are apart do not meet.
+  const double reach = a.radius + b.radius;
+  if ((frame.to_plane(face_1.centroid) - frame.to_plane(face_2.centroid)).squaredNorm() > reach * reach) return 0.0;
+  project_boundary(face_1, frame, buffers.first);
+  project_boundary(face_2, frame, buffers.second);
+  intersect_convex(buffers.first, buffers.second, buffers.intersection, buffers.clip);
+  return polygon_area(buffers.intersection);
+}
+
+FilterOutputs evaluate_prepared(const PreparedFace& a, const PreparedFace& b, const GraspFilterParameters& p,
+                                VisibilityBuffers& buffers) {
+  const Face& face_1 = *a.face;
+  const Face& face_2 = *b.face;
+  FilterOutputs o;
+  o.phi = opposition_angle_of_units(a.unit_normal, b.unit_normal);
+  o.parallelism = parallelism_filter(o.phi, p);
+  o.smaller_area = std::min(face_1.area, face_2.area);
+  o.face_size = face_size_filter(face_1.area, face_2.area, p);
+  o.intersection_area = visibility_area(a, b, buffers);
+  o.mutual_visibility = mutual_visibility_filter(o.intersection_area, p);
+  o.distance = (face_1.centroid - face_2.centroid).norm();
+  o.face_distance = face_distance_filter(o.distance, p);
+  o.score = o.parallelism + o.face_size + o.mutual_visibility + o.face_distance;
+  o.valid = o.score >= 4.0;
+  return o;
 }
 
 }  // namespace
@@ -77,37 +142,21 @@ double face_distance_filter(double distance, const GraspFilterParameters& p) {
 }
 
 double opposition_angle(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2) {
-  return std::acos(std::clamp(-n1.normalized().dot(n2.normalized()), -1.0, 1.0));
+  return opposition_angle_of_units(n1.normalized(), n2.normalized());
 }
 
 Eigen::Vector3d grasping_plane_normal(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2) {
-  const Eigen::Vector3d sum = n1.normalized() - n2.normalized();
-  if (sum.norm() < kParallelTolerance) return n1.normalized();
-  return sum.normalized();
+  return plane_normal_of_units(n1.normalized(), n2.normalized());
 }
 
 double mutual_visibility_area(const Face& face_1, const Face& face_2) {
-  const Eigen::Vector3d midpoint = 0.5 * (face_1.centroid + face_2.centroid);
-  const PlaneFrame frame = make_plane_frame(midpoint, grasping_plane_normal(face_1.normal, face_2.normal));
-  // Exact shortcut: projections whose bounding discs are apart do not meet.
-  const double reach = boundary_radius(face_1) + boundary_radius(face_2);
-  if ((frame.to_plane(face_1.centroid) - frame.to_plane(face_2.centroid)).squaredNorm() > reach * reach) return 0.0;
-  return polygon_area(intersect_convex(projected_boundary(face_1, frame), projected_boundary(face_2, frame)));
+  VisibilityBuffers buffers;
+  return visibility_area(PreparedFace(face_1), PreparedFace(face_2), buffers);
 }
 
 FilterOutputs evaluate_pair(const Face& face_1, const Face& face_2, const GraspFilterParameters& p) {
-  FilterOutputs o;
-  o.phi = opposition_angle(face_1.normal, face_2.normal);
-  o.parallelism = parallelism_filter(o.phi, p);
-  o.smaller_area = std::min(face_1.area, face_2.area);
-  o.face_size = face_size_filter(face_1.area, face_2.area, p);
-  o.intersection_area = mutual_visibility_area(face_1, face_2);
-  o.mutual_visibility = mutual_visibility_filter(o.intersection_area, p);
-  o.distance = (face_1.centroid - face_2.centroid).norm();
-  o.face_distance = face_distance_filter(o.distance, p);
-  o.score = o.parallelism + o.face_size + o.mutual_visibility + o.face_distance;
-  o.valid = o.score >= 4.0;
-  return o;
+  VisibilityBuffers buffers;
+  return evaluate_prepared(PreparedFace(face_1), PreparedFace(face_2), p, buffers);
 }
 
 Grasp grasp_for_pair(const Face& face_1, const Face& face_2, const Eigen::Vector3d& principal_component,
@@ -161,7 +210,8 @@ std::size_t GraspSet::valid_count() const {
 }
 
 GraspSet plan_grasps(const FaceSet& faces, const GraspFilterParameters& filters,
-                     const GraspGeometryParameters& geometry) {
+                     const GraspGeometryParameters& geometry, int threads) {
+  TG_DEMAND(threads >= 1);
   GraspSet set;
   set.source_faces = faces.source;
   set.filters = filters;
@@ -171,34 +221,57 @@ GraspSet plan_grasps(const FaceSet& faces, const GraspFilterParameters& filters,
   set.face_count = faces.faces.size();
   const std::size_t n = faces.faces.size();
   // Filters for all pairs first; grasps only for the valid ones, once sorted.
-  struct Scored {
+  std::vector<PreparedFace> prepared;
+  prepared.reserve(n);
+  for (const Face& face : faces.faces) prepared.emplace_back(face);
+  // Every pair has its own slot (row i's pairs start at first_of_row(i)), so
+  // the result does not depend on which thread evaluated which row.
+  const std::size_t pair_count = n * (n > 0 ? n - 1 : 0) / 2;
+  std::vector<FilterOutputs> outputs(pair_count);
+  const auto first_of_row = [n](std::size_t i) { return i * n - i * (i + 1) / 2; };
+  const auto evaluate_rows = [&](std::size_t first_row, std::size_t row_step) {
+    VisibilityBuffers buffers;
+    for (std::size_t i = first_row; i < n; i += row_step) {
+      FilterOutputs* slot = outputs.data() + first_of_row(i);
+      for (std::size_t j = i + 1; j < n; ++j) *slot++ = evaluate_prepared(prepared[i], prepared[j], filters, buffers);
+    }
+  };
+  // Rows interleaved between the threads: row i has n - 1 - i pairs, so
+  // interleaving balances the work.
+  const std::size_t thread_count = std::min<std::size_t>(static_cast<std::size_t>(threads), n > 1 ? n - 1 : 1);
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < thread_count; ++t) workers.emplace_back(evaluate_rows, t, thread_count);
+  evaluate_rows(0, thread_count);
+  for (std::thread& worker : workers) worker.join();
+
+  // The ranking sorts small keys, not the filter outputs.
+  struct Ranked {
     double score;
     int face_1, face_2;
-    std::size_t i, j;
-    FilterOutputs filters;
+    std::size_t pair, i, j;
   };
-  std::vector<Scored> scored;
-  scored.reserve(n * (n > 0 ? n - 1 : 0) / 2);
-  for (std::size_t i = 0; i < n; ++i) {
+  std::vector<Ranked> ranked;
+  ranked.reserve(pair_count);
+  for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
-      const FilterOutputs o = evaluate_pair(faces.faces[i], faces.faces[j], filters);
-      scored.push_back(Scored{o.score, faces.faces[i].id, faces.faces[j].id, i, j, o});
+      const std::size_t pair = first_of_row(i) + (j - i - 1);
+      ranked.push_back(Ranked{outputs[pair].score, faces.faces[i].id, faces.faces[j].id, pair, i, j});
     }
-  }
-  std::sort(scored.begin(), scored.end(), [](const Scored& x, const Scored& y) {
+  std::sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) {
     if (x.score != y.score) return x.score > y.score;
     if (x.face_1 != y.face_1) return x.face_1 < y.face_1;
-    return x.face_2 < y.face_2;
+    if (x.face_2 != y.face_2) return x.face_2 < y.face_2;
+    return x.pair < y.pair;  // only for repeated face ids
   });
-  set.affordances.resize(scored.size());
-  for (std::size_t k = 0; k < scored.size(); ++k) {
+  set.affordances.resize(ranked.size());
+  for (std::size_t k = 0; k < ranked.size(); ++k) {
     Affordance& affordance = set.affordances[k];
-    const Scored& s = scored[k];
-    affordance.face_1 = s.face_1;
-    affordance.face_2 = s.face_2;
-    affordance.filters = s.filters;
-    if (s.filters.valid) {
-      affordance.grasp = grasp_for_pair(faces.faces[s.i], faces.faces[s.j], faces.principal_component, geometry);
+    const Ranked& r = ranked[k];
+    affordance.face_1 = r.face_1;
+    affordance.face_2 = r.face_2;
+    affordance.filters = outputs[r.pair];
+    if (affordance.filters.valid) {
+      affordance.grasp = grasp_for_pair(faces.faces[r.i], faces.faces[r.j], faces.principal_component, geometry);
     }
   }
   return set;

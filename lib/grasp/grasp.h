@@ -126,9 +126,11 @@ struct GraspSet {
   std::size_t valid_count() const;
 };
 
-// All pairs, filtered and scored, with the grasps of the valid ones.
+// All pairs, filtered and scored, with the grasps of the valid ones. The
+// pairs' filters are evaluated on `threads` threads (>= 1); the result is the
+// same, bit for bit, for every thread count.
 GraspSet plan_grasps(const FaceSet& faces, const GraspFilterParameters& filters,
-                     const GraspGeometryParameters& geometry);
+                     const GraspGeometryParameters& geometry, int threads = 1);
 
 // The `grasps` document, version 1.
 Json grasps_to_json(const GraspSet& grasps);

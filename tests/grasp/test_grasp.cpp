@@ -3,8 +3,12 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "core/error.h"
+#include "core/random.h"
+#include "geometry/polygon.h"
 #include "grasp/grasp.h"
 
 namespace tg {
@@ -215,6 +219,59 @@ TEST(PlanGrasps, NoFacesOrOneFaceGiveAnEmptyResult) {
   EXPECT_TRUE(plan_grasps(set, frh4(), GraspGeometryParameters{}).affordances.empty());
   set.faces.clear();
   EXPECT_TRUE(plan_grasps(set, frh4(), GraspGeometryParameters{}).affordances.empty());
+}
+
+// `count` faces tangent to a 5 cm sphere, each a 12-gon of radius 0.5 to
+// 2.5 cm (as in benchmarks/planning/bench_grasps.cpp): many opposing and
+// overlapping pairs.
+FaceSet sphere_faces(int count, std::uint64_t seed) {
+  Random random(seed);
+  FaceSet set;
+  set.principal_component = Z;
+  for (int i = 0; i < count; ++i) {
+    Face face;
+    face.id = i;
+    face.normal = random.unit_vector();
+    face.centroid = Eigen::Vector3d(0.4, 0.0, 0.2) + 0.05 * face.normal;
+    const PlaneFrame frame = make_plane_frame(face.centroid, face.normal);
+    const double radius = random.uniform(0.005, 0.025);
+    for (int k = 0; k < 12; ++k) {
+      const double a = 2.0 * 3.14159265358979 * k / 12.0;
+      face.boundary.push_back(frame.to_world(Eigen::Vector2d(radius * std::cos(a), radius * std::sin(a))));
+    }
+    face.area = 3.0 * radius * radius;  // the 12-gon's area
+    set.faces.push_back(std::move(face));
+  }
+  return set;
+}
+
+TEST(PlanGrasps, TheThreadCountDoesNotChangeTheResult) {
+  const FaceSet faces = sphere_faces(60, 3);
+  const GraspSet one = plan_grasps(faces, frh4(), GraspGeometryParameters{}, 1);
+  ASSERT_EQ(one.affordances.size(), 60u * 59u / 2u);
+  ASSERT_GT(one.valid_count(), 10u);
+  const std::string expected = format_json(grasps_to_json(one));
+  for (int threads : {2, 3, 8}) {
+    EXPECT_EQ(format_json(grasps_to_json(plan_grasps(faces, frh4(), GraspGeometryParameters{}, threads))), expected)
+        << threads << " threads";
+  }
+}
+
+TEST(PlanGrasps, EveryPairHasTheFiltersOfEvaluatePairBitForBit) {
+  const FaceSet faces = sphere_faces(40, 4);
+  const GraspSet grasps = plan_grasps(faces, frh4(), GraspGeometryParameters{}, 2);
+  std::size_t overlapping = 0;
+  for (const Affordance& a : grasps.affordances) {
+    const FilterOutputs expected = evaluate_pair(faces.faces[a.face_1], faces.faces[a.face_2], frh4());
+    EXPECT_EQ(a.filters.phi, expected.phi);
+    EXPECT_EQ(a.filters.intersection_area, expected.intersection_area);
+    EXPECT_EQ(a.filters.intersection_area, mutual_visibility_area(faces.faces[a.face_1], faces.faces[a.face_2]));
+    EXPECT_EQ(a.filters.distance, expected.distance);
+    EXPECT_EQ(a.filters.score, expected.score);
+    EXPECT_EQ(a.filters.valid, expected.valid);
+    overlapping += a.filters.intersection_area > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(overlapping, 100u);
 }
 
 TEST(PlanGrasps, ParametersAreChecked) {

@@ -1,4 +1,4 @@
-// filter-grasps FACES.json [--hand HAND.json] -o GRASPS.json
+// filter-grasps FACES.json [--hand HAND.json] [--threads N] -o GRASPS.json
 #include "core/tool.h"
 #include "grasp/grasp.h"
 #include "hand/hand_profile.h"
@@ -14,13 +14,17 @@ int main(int argc, char** argv) {
   tool.add_input(input, "FACES", "faces document (JSON, from extract-faces)");
   tool.add_output(output, "grasps document (JSON; '-' for stdout)");
   tool.app().add_option("--hand", hand_path, "hand profile (JSON); default: the FRH-4 profile in data/hands/");
+  int threads = 1;
+  tool.app()
+      .add_option("--threads", threads, "threads evaluating the pairs; the output is the same for every count")
+      ->check(CLI::Range(1, 64));
   return tool.run(argc, argv, [&] {
     if (hand_path.empty()) hand_path = tg::default_hand_profile_path();
     const tg::HandProfile hand = tg::read_hand_profile(hand_path);
     tg::check_filter_parameters(hand.filters, hand_path);
     tg::check_geometry_parameters(hand.geometry, hand_path);
     const tg::FaceSet faces = tg::read_faces(input);
-    tg::GraspSet grasps = tg::plan_grasps(faces, hand.filters, hand.geometry);
+    tg::GraspSet grasps = tg::plan_grasps(faces, hand.filters, hand.geometry, threads);
     grasps.source_faces = input;
     grasps.hand = hand.name;
     grasps.hand_profile = hand_path;
