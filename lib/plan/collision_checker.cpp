@@ -108,8 +108,11 @@ double CloudCollisionChecker::shape_clearance(const CollisionShape& shape, const
   if (!obstacles_.nearest(origin, nearest, nearest_distance)) return std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d X_SW = X_WS.inverse();
   double best = shape.signed_distance(X_SW * obstacles_.point(nearest));
-  for (std::size_t i : obstacles_.within(origin, std::max(best, 0.0) + shape.bounding_radius()))
+  // A minimum does not depend on the order of the points.
+  obstacles_.visit_within(origin, std::max(best, 0.0) + shape.bounding_radius(), [&](std::size_t i) {
     best = std::min(best, shape.signed_distance(X_SW * obstacles_.point(i)));
+    return true;
+  });
   return best;
 }
 
@@ -118,12 +121,13 @@ bool CloudCollisionChecker::is_valid(const Eigen::Isometry3d& X_WH) const {
   for (const CollisionShape& shape : hand_.shapes) {
     const Eigen::Isometry3d X_WS = X_WH * shape.X_HS;
     if (options_.check_ground && ground_clearance(shape, X_WS) <= margin) return false;
-    const Eigen::Vector3d origin = X_WS.translation();
-    const double reach = shape.bounding_radius() + margin;
-    if (!obstacles_.any_within(origin, reach)) continue;
     const Eigen::Isometry3d X_SW = X_WS.inverse();
-    for (std::size_t i : obstacles_.within(origin, reach))
-      if (shape.signed_distance(X_SW * obstacles_.point(i)) <= margin) return false;
+    bool colliding = false;  // some point within the margin; found in any order
+    obstacles_.visit_within(X_WS.translation(), shape.bounding_radius() + margin, [&](std::size_t i) {
+      colliding = shape.signed_distance(X_SW * obstacles_.point(i)) <= margin;
+      return !colliding;
+    });
+    if (colliding) return false;
   }
   if (inside_test_active())
     for (const CollisionShape& shape : hand_.shapes)
@@ -162,15 +166,17 @@ ClearanceReport CloudCollisionChecker::report(const Eigen::Isometry3d& X_WH) con
 
 bool CloudCollisionChecker::inside_cloud(const Eigen::Vector3d& p_W) const {
   if (normals_.empty()) return false;
-  const std::vector<std::size_t> neighbours =
-      cloud_.k_nearest(p_W, static_cast<std::size_t>(options_.inside_neighbours));
-  if (neighbours.empty()) return false;
-  if ((cloud_.point(neighbours.front()) - p_W).norm() > options_.inside_range) return false;
+  // The cheap refusals first: each is decided without the k neighbours.
   // Beyond the explored extent the normals of the nearest points are those
   // of the neighbouring explored faces, behind whose planes every point of an
   // unexplored side lies: there the cloud cannot tell inside from outside.
   const Eigen::Vector3d p_A = extent_axes_.axes.transpose() * (p_W - extent_axes_.centroid);
   if ((p_A.array() < extent_min_.array()).any() || (p_A.array() > extent_max_.array()).any()) return false;
+  std::size_t nearest = 0;
+  double nearest_distance = 0.0;
+  if (!cloud_.nearest(p_W, nearest, nearest_distance) || nearest_distance > options_.inside_range) return false;
+  const std::vector<std::size_t> neighbours =
+      cloud_.k_nearest(p_W, static_cast<std::size_t>(options_.inside_neighbours));
   // Each neighbour votes with the cosine between its outward normal and the
   // direction from it to the point: behind the surface is negative.
   double vote = 0.0;

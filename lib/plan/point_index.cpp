@@ -9,13 +9,6 @@ namespace {
 
 constexpr std::size_t kLeafSize = 8;
 
-// Squared distance from q to the axis-aligned box [lo, hi].
-double box_distance_squared(const Eigen::Vector3d& q, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  const Eigen::Vector3d below = (lo - q).cwiseMax(0.0);
-  const Eigen::Vector3d above = (q - hi).cwiseMax(0.0);
-  return (below + above).squaredNorm();
-}
-
 // (distance squared, index) ordered lexicographically: deterministic ties.
 using Candidate = std::pair<double, std::size_t>;
 
@@ -63,9 +56,33 @@ int PointIndex::build(std::size_t begin, std::size_t end) {
 }
 
 bool PointIndex::nearest(const Eigen::Vector3d& query, std::size_t& index, double& distance) const {
-  const std::vector<std::size_t> found = k_nearest(query, 1);
-  if (found.empty()) return false;
-  index = found.front();
+  // k_nearest(query, 1) without its allocations: the same visiting order and
+  // the same (distance squared, index) ordering, so the same answer.
+  if (root_ < 0) return false;
+  Candidate best{std::numeric_limits<double>::infinity(), std::numeric_limits<std::size_t>::max()};
+  bool found = false;
+  int stack[kStackSize];
+  int top = 0;
+  stack[top++] = root_;
+  while (top > 0) {
+    const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (box_distance_squared(query, node.box_min, node.box_max) > (found ? best.first : std::numeric_limits<double>::infinity())) continue;
+    if (node.axis < 0) {
+      for (std::size_t i = node.begin; i < node.end; ++i) {
+        const Candidate c{(points_[order_[i]] - query).squaredNorm(), order_[i]};
+        if (!found || c < best) {
+          best = c;
+          found = true;
+        }
+      }
+      continue;
+    }
+    const bool query_left = query[node.axis] < node.split;
+    stack[top++] = query_left ? node.right : node.left;
+    stack[top++] = query_left ? node.left : node.right;
+  }
+  if (!found) return false;
+  index = best.second;
   distance = (points_[index] - query).norm();
   return true;
 }
@@ -76,10 +93,12 @@ std::vector<std::size_t> PointIndex::k_nearest(const Eigen::Vector3d& query, std
   const auto worst = [&]() {
     return best.size() < k ? std::numeric_limits<double>::infinity() : best.back().first;
   };
-  std::vector<int> stack{root_};
-  while (!stack.empty()) {
-    const Node& node = nodes_[stack.back()];
-    stack.pop_back();
+  best.reserve(k + 1);
+  int stack[kStackSize];
+  int top = 0;
+  stack[top++] = root_;
+  while (top > 0) {
+    const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
     if (box_distance_squared(query, node.box_min, node.box_max) > worst()) continue;
     if (node.axis < 0) {
       for (std::size_t i = node.begin; i < node.end; ++i) {
@@ -92,8 +111,8 @@ std::vector<std::size_t> PointIndex::k_nearest(const Eigen::Vector3d& query, std
     }
     // Visit the near side first (pushed last).
     const bool query_left = query[node.axis] < node.split;
-    stack.push_back(query_left ? node.right : node.left);
-    stack.push_back(query_left ? node.left : node.right);
+    stack[top++] = query_left ? node.right : node.left;
+    stack[top++] = query_left ? node.left : node.right;
   }
   std::vector<std::size_t> indices;
   indices.reserve(best.size());
@@ -103,43 +122,21 @@ std::vector<std::size_t> PointIndex::k_nearest(const Eigen::Vector3d& query, std
 
 std::vector<std::size_t> PointIndex::within(const Eigen::Vector3d& query, double radius) const {
   std::vector<std::size_t> found;
-  if (root_ < 0 || radius < 0.0) return found;
-  const double r2 = radius * radius;
-  std::vector<int> stack{root_};
-  while (!stack.empty()) {
-    const Node& node = nodes_[stack.back()];
-    stack.pop_back();
-    if (box_distance_squared(query, node.box_min, node.box_max) > r2) continue;
-    if (node.axis < 0) {
-      for (std::size_t i = node.begin; i < node.end; ++i)
-        if ((points_[order_[i]] - query).squaredNorm() <= r2) found.push_back(order_[i]);
-      continue;
-    }
-    stack.push_back(node.left);
-    stack.push_back(node.right);
-  }
+  visit_within(query, radius, [&found](std::size_t i) {
+    found.push_back(i);
+    return true;
+  });
   std::sort(found.begin(), found.end());
   return found;
 }
 
 bool PointIndex::any_within(const Eigen::Vector3d& query, double radius) const {
-  if (root_ < 0 || radius < 0.0) return false;
-  const double r2 = radius * radius;
-  std::vector<int> stack{root_};
-  while (!stack.empty()) {
-    const Node& node = nodes_[stack.back()];
-    stack.pop_back();
-    if (box_distance_squared(query, node.box_min, node.box_max) > r2) continue;
-    if (node.axis < 0) {
-      for (std::size_t i = node.begin; i < node.end; ++i)
-        if ((points_[order_[i]] - query).squaredNorm() <= r2) return true;
-      continue;
-    }
-    const bool query_left = query[node.axis] < node.split;
-    stack.push_back(query_left ? node.right : node.left);
-    stack.push_back(query_left ? node.left : node.right);
-  }
-  return false;
+  bool any = false;
+  visit_within(query, radius, [&any](std::size_t) {
+    any = true;
+    return false;
+  });
+  return any;
 }
 
 }  // namespace tg

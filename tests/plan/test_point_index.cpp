@@ -43,6 +43,16 @@ TEST(PointIndex, QueriesMatchBruteForce) {
     std::sort(expected.begin(), expected.end());
     EXPECT_EQ(index.within(query, radius), expected);
     EXPECT_EQ(index.any_within(query, radius), !expected.empty());
+    std::vector<std::size_t> visited;
+    index.visit_within(query, radius, [&visited](std::size_t i) {
+      visited.push_back(i);
+      return true;
+    });
+    std::sort(visited.begin(), visited.end());
+    EXPECT_EQ(visited, expected);
+    std::size_t calls = 0;
+    index.visit_within(query, radius, [&calls](std::size_t) { return ++calls < 2; });
+    EXPECT_EQ(calls, std::min<std::size_t>(expected.size(), 2));  // stops when told
   }
 }
 
