@@ -74,33 +74,45 @@ Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip) {
   return output;
 }
 
-void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers) {
+double PolygonBound::reach(const Eigen::Vector2d& direction) const {
+  const double along = direction.dot(axis);
+  const double across = direction.x() * -axis.y() + direction.y() * axis.x();
+  return std::sqrt(major * major * along * along + minor * minor * across * across) + slab * std::abs(across);
+}
+
+void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers,
+                      const PolygonBound* subject_bound) {
   output.clear();
   if (subject.size() < 3 || clip.size() < 3) return;
   output.assign(subject.begin(), subject.end());
-  // A disc around the subject, grown by a margin far beyond the rounding of
-  // a side test (1e-9 of the coordinates' magnitude, against rounding of
-  // about 1e-16 of it): the clipped polygon stays inside the disc, so a clip
-  // edge whose line has the whole disc on one side keeps every vertex (inner
+  // The clipped polygon stays inside the subject's bound, so a clip edge
+  // whose line has the whole bound, grown by a margin far beyond the
+  // rounding of a side test (1e-9 of the coordinates' magnitude, against
+  // rounding of about 1e-16 of it), on one side keeps every vertex (inner
   // side) or none (outer side), exactly as visiting the vertices would
   // decide. Such edges cost one side test instead of one per vertex.
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   double magnitude = 1.0;
-  for (const Eigen::Vector2d& p : subject) {
-    centre += p;
-    magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
-  }
+  for (const Eigen::Vector2d& p : subject) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
   for (const Eigen::Vector2d& p : clip) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
-  centre /= static_cast<double>(subject.size());
-  double radius_squared = 0.0;
-  for (const Eigen::Vector2d& p : subject) radius_squared = std::max(radius_squared, (p - centre).squaredNorm());
-  const double disc_radius = std::sqrt(radius_squared) + 1e-9 * magnitude;
+  const double margin = 1e-9 * magnitude;
+  PolygonBound disc;
+  if (subject_bound == nullptr) {
+    for (const Eigen::Vector2d& p : subject) disc.centre += p;
+    disc.centre /= static_cast<double>(subject.size());
+    double radius_squared = 0.0;
+    for (const Eigen::Vector2d& p : subject) radius_squared = std::max(radius_squared, (p - disc.centre).squaredNorm());
+    disc.major = disc.minor = std::sqrt(radius_squared);
+    subject_bound = &disc;
+  }
   for (std::size_t i = 0; i < clip.size(); ++i) {
     const Eigen::Vector2d& a = clip[i];
     const Eigen::Vector2d& b = clip[i + 1 == clip.size() ? 0 : i + 1];
-    // cross(a, b, centre) is |b - a| times the centre's distance from the line.
-    const double side_centre = cross(a, b, centre);
-    if (side_centre * side_centre > disc_radius * disc_radius * (b - a).squaredNorm()) {
+    // cross(a, b, centre) is |b - a| times the centre's distance from the
+    // line; (-dy, dx) is the edge's inward normal times |b - a|.
+    const Eigen::Vector2d d = b - a;
+    const double side_centre = cross(a, b, subject_bound->centre);
+    const double reach = subject_bound->reach(Eigen::Vector2d(-d.y(), d.x())) + margin * (std::abs(d.x()) + std::abs(d.y()));
+    if (std::abs(side_centre) > reach) {
       if (side_centre > 0.0) continue;  // every vertex inside: the output is the input
       output.clear();                   // every vertex outside: nothing is left
       return;

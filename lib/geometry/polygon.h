@@ -48,10 +48,24 @@ Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip);
 struct ClipBuffers {
   Polygon2 input;
 };
+// A region known to contain a polygon: the ellipse about `centre` with
+// semi-axes `major` along the unit `axis` and `minor` across it, widened
+// across the axis by `slab` on each side. A disc of radius r is
+// {centre, any axis, r, r, 0}.
+struct PolygonBound {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
+  double major = 0.0, minor = 0.0, slab = 0.0;
+  // The region's extent along `direction` from the centre, times |direction|.
+  double reach(const Eigen::Vector2d& direction) const;
+};
 // The same intersection, bit for bit, written into `output` with `buffers` as
 // working space: no allocation once they have grown, for callers that clip
-// many pairs (the mutual-visibility filter clips every face pair).
-void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers);
+// many pairs (the mutual-visibility filter clips every face pair). A clip
+// edge whose line has the whole `subject_bound` (default: the subject's
+// bounding disc) on one side is decided without visiting the vertices.
+void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers,
+                      const PolygonBound* subject_bound = nullptr);
 
 // True when p lies inside or on the boundary of a convex counter-clockwise
 // polygon (within `tolerance` metres of an edge line). A polygon of fewer

@@ -48,11 +48,38 @@ double boundary_radius(const Face& face) {
 // computed once per face rather than once per pair (bit for bit the same
 // values as computing them in each pair).
 struct PreparedFace {
-  explicit PreparedFace(const Face& f) : face(&f), unit_normal(f.normal.normalized()), radius(boundary_radius(f)) {}
+  explicit PreparedFace(const Face& f) : face(&f), unit_normal(f.normal.normalized()), radius(boundary_radius(f)) {
+    for (const Eigen::Vector3d& p : f.boundary)
+      out_of_plane = std::max(out_of_plane, std::abs((p - f.centroid).dot(unit_normal)));
+  }
   const Face* face;
   Eigen::Vector3d unit_normal;
   double radius;
+  double out_of_plane = 0.0;  // largest distance of a boundary corner from the face's plane
 };
+
+// Where the projection of a face into the plane of `frame` can lie: the
+// boundary is within `radius` of the centroid and within `out_of_plane` of
+// the face's plane, so its projection lies in the ellipse of semi-axes
+// radius (along n x n_frame, which the projection keeps) and
+// radius * |n . n_frame| (across), widened across by out_of_plane times
+// the projected length of n.
+PolygonBound projection_bound(const PreparedFace& prepared, const PlaneFrame& frame) {
+  PolygonBound bound;
+  bound.centre = frame.to_plane(prepared.face->centroid);
+  const double cosine = prepared.unit_normal.dot(frame.normal);
+  const Eigen::Vector3d kept = frame.normal.cross(prepared.unit_normal);
+  const double kept_length = kept.norm();
+  bound.major = prepared.radius;
+  if (kept_length > 1e-6) {
+    bound.axis = Eigen::Vector2d(kept.dot(frame.u), kept.dot(frame.v)) / kept_length;
+    bound.minor = prepared.radius * std::abs(cosine);
+  } else {
+    bound.minor = prepared.radius;  // the face lies in the plane: a disc
+  }
+  bound.slab = prepared.out_of_plane * std::sqrt(std::max(0.0, 1.0 - cosine * cosine));
+  return bound;
+}
 
 // The polygons of one visibility computation, reused from pair to pair so
 // the filter loop does not allocate.
@@ -81,7 +108,8 @@ double visibility_area(const PreparedFace& a, const PreparedFace& b, VisibilityB
   if ((frame.to_plane(face_1.centroid) - frame.to_plane(face_2.centroid)).squaredNorm() > reach * reach) return 0.0;
   project_boundary(face_1, frame, buffers.first);
   project_boundary(face_2, frame, buffers.second);
-  intersect_convex(buffers.first, buffers.second, buffers.intersection, buffers.clip);
+  const PolygonBound bound = projection_bound(a, frame);
+  intersect_convex(buffers.first, buffers.second, buffers.intersection, buffers.clip, &bound);
   return polygon_area(buffers.intersection);
 }
 

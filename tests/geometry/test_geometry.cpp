@@ -37,6 +37,73 @@ TEST(Polygon, IntersectionOfConvexPolygons) {
   EXPECT_TRUE(intersect_convex(a, {{0, 0}, {1, 1}}).empty());
 }
 
+// Sutherland-Hodgman as written before the shortcuts: every vertex against
+// every clip edge, a new polygon per edge. The reference of the test below.
+Polygon2 clip_every_vertex(const Polygon2& subject, const Polygon2& clip) {
+  Polygon2 output = subject;
+  for (std::size_t i = 0; i < clip.size() && !output.empty(); ++i) {
+    const Eigen::Vector2d& a = clip[i];
+    const Eigen::Vector2d& b = clip[(i + 1) % clip.size()];
+    const Polygon2 input = std::move(output);
+    output.clear();
+    for (std::size_t j = 0; j < input.size(); ++j) {
+      const Eigen::Vector2d& p = input[j];
+      const Eigen::Vector2d& q = input[(j + 1) % input.size()];
+      const double side_p = (b.x() - a.x()) * (p.y() - a.y()) - (b.y() - a.y()) * (p.x() - a.x());
+      const double side_q = (b.x() - a.x()) * (q.y() - a.y()) - (b.y() - a.y()) * (q.x() - a.x());
+      if (side_p >= 0.0) output.push_back(p);
+      if ((side_p >= 0.0) != (side_q >= 0.0)) output.push_back(p + side_p / (side_p - side_q) * (q - p));
+    }
+  }
+  if (output.size() < 3) return {};
+  return output;
+}
+
+// A counter-clockwise polygon on the ellipse of `bound` (its corners on the
+// boundary of the bound: the tightest case for the shortcut).
+Polygon2 polygon_on(const PolygonBound& bound, int corners, double phase) {
+  const Eigen::Vector2d across(-bound.axis.y(), bound.axis.x());
+  Polygon2 polygon;
+  for (int k = 0; k < corners; ++k) {
+    const double t = phase + 2.0 * 3.14159265358979 * k / corners;
+    polygon.push_back(bound.centre + bound.major * std::cos(t) * bound.axis + bound.minor * std::sin(t) * across);
+  }
+  return polygon;
+}
+
+TEST(Polygon, IntersectionShortcutsGiveTheSameBitsAsClippingEveryVertex) {
+  Random random(11);
+  ClipBuffers buffers;
+  Polygon2 output;
+  int contained = 0, apart = 0, cut = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    PolygonBound bound;
+    bound.centre = Eigen::Vector2d(random.uniform(-0.02, 0.02), random.uniform(-0.02, 0.02));
+    const double angle = random.uniform(0.0, 6.3);
+    bound.axis = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    bound.major = random.uniform(0.002, 0.03);
+    bound.minor = bound.major * random.uniform(0.0, 1.0);
+    const Polygon2 subject = polygon_on(bound, 3 + trial % 14, random.uniform(0.0, 1.0));
+    PolygonBound other = bound;
+    other.centre = Eigen::Vector2d(random.uniform(-0.03, 0.03), random.uniform(-0.03, 0.03));
+    other.major = random.uniform(0.002, 0.04);
+    other.minor = other.major * random.uniform(0.05, 1.0);
+    const Polygon2 clip = polygon_on(other, 3 + trial % 11, random.uniform(0.0, 1.0));
+    const Polygon2 expected = clip_every_vertex(subject, clip);
+    intersect_convex(subject, clip, output, buffers, &bound);
+    ASSERT_EQ(output, expected) << "trial " << trial;
+    ASSERT_EQ(intersect_convex(subject, clip), expected) << "trial " << trial;  // the disc of the subject
+    const double area = polygon_area(expected);
+    if (area == 0.0) ++apart;
+    else if (area == polygon_area(subject)) ++contained;
+    else ++cut;
+  }
+  // All three kinds occur often enough to be tested.
+  EXPECT_GT(contained, 100);
+  EXPECT_GT(apart, 100);
+  EXPECT_GT(cut, 100);
+}
+
 TEST(Polygon, Containment) {
   const Polygon2 square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   EXPECT_TRUE(convex_contains(square, {0.5, 0.5}));
