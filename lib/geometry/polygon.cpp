@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/error.h"
 
@@ -67,27 +68,78 @@ double signed_area(const Polygon2& polygon) {
 double polygon_area(const Polygon2& polygon) { return std::abs(signed_area(polygon)); }
 
 Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip) {
-  if (subject.size() < 3 || clip.size() < 3) return {};
-  Polygon2 output = subject;
-  for (std::size_t i = 0; i < clip.size() && !output.empty(); ++i) {
+  Polygon2 output;
+  ClipBuffers buffers;
+  intersect_convex(subject, clip, output, buffers);
+  return output;
+}
+
+double PolygonBound::reach(const Eigen::Vector2d& direction) const {
+  const double along = direction.dot(axis);
+  const double across = direction.x() * -axis.y() + direction.y() * axis.x();
+  return std::sqrt(major * major * along * along + minor * minor * across * across) + slab * std::abs(across);
+}
+
+void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers,
+                      const PolygonBound* subject_bound) {
+  output.clear();
+  if (subject.size() < 3 || clip.size() < 3) return;
+  output.assign(subject.begin(), subject.end());
+  // The clipped polygon stays inside the subject's bound, so a clip edge
+  // whose line has the whole bound, grown by a margin far beyond the
+  // rounding of a side test (1e-9 of the coordinates' magnitude, against
+  // rounding of about 1e-16 of it), on one side keeps every vertex (inner
+  // side) or none (outer side), exactly as visiting the vertices would
+  // decide. Such edges cost one side test instead of one per vertex.
+  double magnitude = 1.0;
+  for (const Eigen::Vector2d& p : subject) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  for (const Eigen::Vector2d& p : clip) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  const double margin = 1e-9 * magnitude;
+  PolygonBound disc;
+  if (subject_bound == nullptr) {
+    for (const Eigen::Vector2d& p : subject) disc.centre += p;
+    disc.centre /= static_cast<double>(subject.size());
+    double radius_squared = 0.0;
+    for (const Eigen::Vector2d& p : subject) radius_squared = std::max(radius_squared, (p - disc.centre).squaredNorm());
+    disc.major = disc.minor = std::sqrt(radius_squared);
+    subject_bound = &disc;
+  }
+  for (std::size_t i = 0; i < clip.size(); ++i) {
     const Eigen::Vector2d& a = clip[i];
-    const Eigen::Vector2d& b = clip[(i + 1) % clip.size()];
-    const Polygon2 input = std::move(output);
-    output.clear();
-    for (std::size_t j = 0; j < input.size(); ++j) {
+    const Eigen::Vector2d& b = clip[i + 1 == clip.size() ? 0 : i + 1];
+    // cross(a, b, centre) is |b - a| times the centre's distance from the
+    // line; (-dy, dx) is the edge's inward normal times |b - a|.
+    const Eigen::Vector2d d = b - a;
+    const double side_centre = cross(a, b, subject_bound->centre);
+    const double reach = subject_bound->reach(Eigen::Vector2d(-d.y(), d.x())) + margin * (std::abs(d.x()) + std::abs(d.y()));
+    if (std::abs(side_centre) > reach) {
+      if (side_centre > 0.0) continue;  // every vertex inside: the output is the input
+      output.clear();                   // every vertex outside: nothing is left
+      return;
+    }
+    std::swap(output, buffers.input);  // the last output is this edge's input
+    const Polygon2& input = buffers.input;
+    const std::size_t n = input.size();
+    output.resize(2 * n);  // each vertex adds at most itself and one crossing
+    std::size_t count = 0;
+    // Each vertex's side is computed once and reused as the next edge's start.
+    const double side_first = cross(a, b, input[0]);
+    double side_p = side_first;
+    for (std::size_t j = 0; j < n; ++j) {
       const Eigen::Vector2d& p = input[j];
-      const Eigen::Vector2d& q = input[(j + 1) % input.size()];
-      const double side_p = cross(a, b, p);
-      const double side_q = cross(a, b, q);
-      if (side_p >= 0.0) output.push_back(p);
+      const Eigen::Vector2d& q = input[j + 1 == n ? 0 : j + 1];
+      const double side_q = j + 1 == n ? side_first : cross(a, b, q);
+      if (side_p >= 0.0) output[count++] = p;
       if ((side_p >= 0.0) != (side_q >= 0.0)) {
         const double t = side_p / (side_p - side_q);
-        output.push_back(p + t * (q - p));
+        output[count++] = p + t * (q - p);
       }
+      side_p = side_q;
     }
+    output.resize(count);
+    if (count == 0) return;
   }
-  if (output.size() < 3) return {};
-  return output;
+  if (output.size() < 3) output.clear();
 }
 
 bool convex_contains(const Polygon2& polygon, const Eigen::Vector2d& p, double tolerance) {

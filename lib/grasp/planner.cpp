@@ -91,7 +91,7 @@ std::vector<GraspContact> contacts_at_targets(const OrientedCloud& cloud, const 
 GraspSet plan_grasps_on_cloud(const FaceSet& faces, const OrientedCloud& cloud, const GraspFilterParameters& filters,
                               const GraspGeometryParameters& geometry, const GraspPlanningOptions& options) {
   TG_DEMAND(cloud.has_normals() || cloud.empty());
-  GraspSet set = plan_grasps(faces, filters, geometry);
+  GraspSet set = plan_grasps(faces, filters, geometry, options.threads);
   if (!options.beyond_paper()) return set;
   set.planning = options.to_json();
   if (options.antipodal && !cloud.empty()) {

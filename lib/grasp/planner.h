@@ -42,6 +42,9 @@ struct GraspPlanningOptions {
   double k_epsilon = 1.0;
   GraspQualityOptions quality_options;
   AntipodalOptions antipodal_options;
+  // Threads evaluating the face pairs (plan_grasps); the result is the same
+  // for every count, so it is not part of to_json().
+  int threads = 1;
 
   // The paper's pipeline: every mechanism off.
   static GraspPlanningOptions paper();

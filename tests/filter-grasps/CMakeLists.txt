@@ -41,7 +41,13 @@ touchgrasp_exit_test(NAME filter-grasps.rank-by-quality-without-quality EXIT_COD
 # No valid pair (the box for a hand of 3 cm span) and no face at all:
 # valid, empty results, exit 0; the second without --hand (FRH-4 default).
 touchgrasp_golden_test(NAME filter-grasps.box-narrow-hand
-set(compare --tolerance-relative 1e-6 --tolerance-absolute 1e-9)
+  COMMAND filter-grasps ${faces}/box.faces.json --hand ${CMAKE_CURRENT_SOURCE_DIR}/data/narrow-hand.json --preset paper -o grasps.json
+  OUTPUT grasps.json GOLDEN golden/box-narrow-hand.grasps.json COMPARE_ARGS ${compare}
+  EXPECT "grasps.json /valid_count == 0")
+touchgrasp_golden_test(NAME filter-grasps.empty-default-hand
+  COMMAND filter-grasps ${faces}/empty.faces.json --preset paper -o grasps.json
+  OUTPUT grasps.json GOLDEN golden/empty.grasps.json COMPARE_ARGS ${compare}
+  EXPECT "grasps.json /affordance_count == 0" "grasps.json /hand == FRH-4")
 touchgrasp_determinism_test(NAME filter-grasps.deterministic
   COMMAND filter-grasps ${faces}/receiver.faces.json --cloud ${clouds}/receiver.ply -o grasps.json OUTPUT grasps.json)
 touchgrasp_exit_test(NAME filter-grasps.not-a-faces-document EXIT_CODE 2 NO_FILES_CREATED

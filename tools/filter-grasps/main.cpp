@@ -1,4 +1,4 @@
-// filter-grasps FACES.json [--hand HAND.json] [--cloud CLOUD.ply] [--preset default|paper] -o GRASPS.json
+// filter-grasps FACES.json [--hand HAND.json] [--cloud CLOUD.ply] [--preset default|paper] [--threads N] -o GRASPS.json
 #include "core/error.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
                         "smallest patch and patch intersection area of antipodal pairs (m^2)");
   tool.app().add_option("--max-antipodal", options.antipodal_options.max_affordances,
                    "most antipodal affordances kept");
+  tool.app()
+      .add_option("--threads", options.threads, "threads evaluating the pairs; the output is the same for every count")
+      ->check(CLI::Range(1, 64));
   return tool.run(argc, argv, [&] {
     if (hand_path.empty()) hand_path = tg::default_hand_profile_path();
     const tg::HandProfile hand = tg::read_hand_profile(hand_path);
