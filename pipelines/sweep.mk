@@ -45,6 +45,9 @@ $(1)/status: tg-force
 	  if cmp -s $$@.new $$@; then rm -f $$@.new; else mv -f $$@.new $$@; fi; fi
 endef
 
+# Execute params of a run: {"seed": S} plus flags (starting with $(comma)).
+tg_execute = {"seed": $(1)$(2)}
+
 # $(call tg_manifest,FILE,COLUMNS,ROWS): a tab-separated manifest with the
 # header "dir COLUMNS" and one row per word of ROWS, a row being
 # dir|value|value... (no spaces inside values).
@@ -52,3 +55,28 @@ tg_manifest_text = dir$(tab)$(subst $(space),$(tab),$(strip $(1)))$(subst $(spac
 define tg_manifest
 $(call tg_text_rule,$(1),$(call tg_manifest_text,$(2),$(3)))
 endef
+
+# $(call tg_preset_runs,DIR,BASE_SCENE,MAKE_SCENE_ARGS,EXPLORE_PARAMS,SEED,EXECUTE_FLAGS,PRESETS,TARGETS)
+# One exploration, executed once per executor preset: DIR/explore/ holds the
+# exploration (a run of its own, with its status), DIR/<preset>/ a run whose
+# cloud is a copy of it, planned and executed with {"seed": SEED, "preset":
+# "<preset>" EXECUTE_FLAGS} (tg_execute, tg_preset_flag; flags start with
+# $(comma)). A preset's run waits for the
+# exploration's status, so parallel presets never simulate it twice.
+define tg_preset_runs
+$(call tg_run,$(1)/explore,$(2),$(3),$(4),{},contacts.ply explore-log.json)
+$(foreach p,$(7),$(eval $(call tg_preset_run,$(1),$(p),$(2),$(3),$(4),$(call tg_execute,$(5),$(call tg_preset_flag,$(p))$(6)),$(8))))
+endef
+define tg_preset_run
+$(call tg_run,$(1)/$(2),$(3),$(4),$(5),$(6),$(7))
+$(1)/$(2)/status: $(1)/explore/status
+$(1)/$(2)/contacts.ply: $(1)/explore/contacts.ply
+	@mkdir -p $$(@D)
+	cp $$< $$@
+endef
+# The "preset" key of a preset's execute params. An executor without
+# --preset (before the presets landed) runs what is today's default, so
+# "default" is then left out; any other preset is passed on and fails
+# loudly rather than run under a wrong name.
+tg_has_presets := $(if $(shell "$(BIN)/execute-grasp" --help 2> /dev/null | grep -e --preset),yes)
+tg_preset_flag = $(if $(or $(tg_has_presets),$(filter-out default,$(1))),$(comma) "preset": "$(1)")

@@ -20,6 +20,18 @@ struct BarChart {
   std::vector<double> values;        // bar heights
   std::vector<double> errors;        // empty, or one per bar: a symmetric error bar
   std::vector<Rgb> colors;           // one per bar
+  // Empty, or one per bar each: an interval drawn as an error bar from low
+  // to high (absolute values, e.g. a Wilson interval of a rate).
+  std::vector<double> interval_low, interval_high;
+  // Stacked bars instead of `values`/`colors` when not empty: each segment
+  // one value per bar, stacked from the first upwards, coloured and named
+  // in the legend (e.g. the outcomes of the benchmark).
+  struct Segment {
+    std::string label;
+    Rgb color;
+    std::vector<double> values;
+  };
+  std::vector<Segment> stack;
   std::vector<LegendEntry> legend;   // explains the colours (may be empty)
   std::string title, xlabel, ylabel;
   std::optional<double> ymax;        // top of the y range; automatic when absent
@@ -28,8 +40,12 @@ struct BarChart {
 struct LineSeries {
   std::string label;
   std::vector<double> x, y;          // same length
+  std::vector<double> errors;        // empty, or one per point: a symmetric error bar
   Rgb color;
 };
+
+// Colours of successive line series (coverage curves, affordances over steps).
+const std::vector<Rgb>& line_palette();
 
 struct LinePlot {
   std::vector<LineSeries> series;

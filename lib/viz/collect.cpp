@@ -33,6 +33,11 @@ struct RunStatus {
   std::string message;
 };
 
+std::string optional_string(const JsonView& parent, const std::string& key) {
+  const auto value = parent.find(key);
+  return value && !value->is_null() ? value->string() : std::string();
+}
+
 RunStatus read_status(const std::string& dir) {
   RunStatus status;
   std::ifstream in(dir + "/status");
@@ -59,7 +64,12 @@ std::vector<std::string> collected_numeric_columns(const CollectOptions& options
 }
 
 std::vector<std::string> collected_rate_columns(const CollectOptions& options) {
-  if (options.with_result) return {"success"};
+  if (options.with_result) return {"success", "best_success", "sensed_success", "sensed_disagrees"};
+  return {};
+}
+
+std::vector<std::string> collected_category_columns(const CollectOptions& options) {
+  if (options.with_result) return {"best_reason", "reason"};
   return {};
 }
 
@@ -68,8 +78,10 @@ Table collect_results(const Table& manifest, const CollectOptions& options) {
   table.columns = manifest.columns;
   for (const std::string& c : collected_numeric_columns(options)) table.columns.push_back(c);
   if (options.with_result) {
-    table.columns.push_back("success");
-    table.columns.push_back("reason");
+    for (const char* c : {"success", "reason", "best_success", "best_reason", "attempts", "sensed_success",
+                          "sensed_reason", "sensed_disagrees"}) {
+      table.columns.push_back(c);
+    }
   }
   table.columns.push_back("status");
   for (const auto& row : manifest.rows) {
@@ -110,13 +122,36 @@ Table collect_results(const Table& manifest, const CollectOptions& options) {
       if (available("result.json")) {
         const JsonDocument result = JsonDocument::read(dir + "/result.json", "result", 1);
         const JsonView root = result.root();
-        out.push_back(root.at("success").boolean() ? "true" : "false");
-        const auto reason = root.find("reason");
-        out.push_back(reason && !reason->is_null() ? reason->string() : std::string());
+        const bool success = root.at("success").boolean();
+        const std::string reason = optional_string(root, "reason");
+        out.push_back(success ? "true" : "false");
+        out.push_back(reason);
+        // The best candidate is the first attempt; a run that found no valid
+        // affordance made none, and its verdict is the best candidate's.
+        const auto attempts_field = root.find("attempts");
+        const std::vector<JsonView> attempts =
+            attempts_field && !attempts_field->is_null() ? attempts_field->elements() : std::vector<JsonView>();
+        const std::size_t attempt_count = attempts.size();
+        if (attempt_count > 0) {
+          const JsonView& best = attempts.front();
+          out.push_back(best.at("success").boolean() ? "true" : "false");
+          out.push_back(optional_string(best, "reason"));
+        } else {
+          out.push_back(success ? "true" : "false");
+          out.push_back(reason);
+        }
+        out.push_back(std::to_string(attempt_count));
+        const auto sensed = root.find("sensed_success");
+        if (sensed && !sensed->is_null()) {
+          out.push_back(sensed->boolean() ? "true" : "false");
+          out.push_back(optional_string(root, "sensed_reason"));
+          out.push_back(sensed->boolean() != success ? "true" : "false");
+        } else {
+          out.insert(out.end(), 3, "");
+        }
       } else {
         // The pipeline did not get to a grasp: for the sweep that is a failure.
-        out.push_back("false");
-        out.push_back("run_failed");
+        for (const char* c : {"false", "run_failed", "false", "run_failed", "0", "", "", ""}) out.push_back(c);
       }
     }
     out.push_back(status.failed ? "failed: " + status.message : "ok");

@@ -186,8 +186,7 @@ JsonDocument read_cloud_report(const std::string& path) { return JsonDocument::r
 
 LinePlot coverage_plot(const std::vector<JsonDocument>& reports, const std::vector<std::string>& labels) {
   TG_DEMAND(reports.size() == labels.size());
-  static const std::vector<Rgb> palette = {{0, 90, 200}, {220, 60, 30}, {0, 150, 60}, {150, 0, 180},
-                                           {200, 140, 0}, {0, 160, 170}, {90, 90, 90}, {230, 0, 120}};
+  const std::vector<Rgb>& palette = line_palette();
   LinePlot plot;
   plot.xlabel = "control step";
   plot.ylabel = "surface coverage";

@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <set>
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "viz/statistics.h"
 
 namespace tg {
 
@@ -54,6 +56,19 @@ std::size_t Table::column_index(const std::string& column, const std::string& so
   std::string known;
   for (const std::string& c : columns) known += (known.empty() ? "" : ", ") + c;
   throw InputError(source + ": no column \"" + column + "\" (columns: " + known + ")");
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::size_t stop = comma == std::string::npos ? text.size() : comma;
+    if (stop > start) items.push_back(text.substr(start, stop - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return items;
 }
 
 std::string format_csv(const Table& table) {
@@ -181,11 +196,12 @@ Table read_manifest(const std::string& path) {
 
 Table summarise(const Table& table, const std::vector<std::string>& group_columns,
                 const std::vector<std::string>& numeric_columns, const std::vector<std::string>& rate_columns,
-                const std::string& source) {
-  std::vector<std::size_t> group_index, numeric_index, rate_index;
+                const std::vector<std::string>& category_columns, const std::string& source) {
+  std::vector<std::size_t> group_index, numeric_index, rate_index, category_index;
   for (const auto& c : group_columns) group_index.push_back(table.column_index(c, source));
   for (const auto& c : numeric_columns) numeric_index.push_back(table.column_index(c, source));
   for (const auto& c : rate_columns) rate_index.push_back(table.column_index(c, source));
+  for (const auto& c : category_columns) category_index.push_back(table.column_index(c, source));
 
   std::vector<std::vector<std::string>> keys;
   std::map<std::vector<std::string>, std::vector<std::size_t>> members;
@@ -195,14 +211,25 @@ Table summarise(const Table& table, const std::vector<std::string>& group_column
     if (members.find(key) == members.end()) keys.push_back(key);
     members[key].push_back(r);
   }
+  // Every value a category column takes anywhere, so all groups share the columns.
+  std::vector<std::set<std::string>> category_values(category_index.size());
+  for (std::size_t k = 0; k < category_index.size(); ++k) {
+    for (const auto& row : table.rows) {
+      if (!row[category_index[k]].empty()) category_values[k].insert(row[category_index[k]]);
+    }
+  }
   Table summary;
   summary.columns = group_columns;
   summary.columns.push_back("runs");
   for (const auto& c : numeric_columns) {
-    summary.columns.push_back(c + "_mean");
-    summary.columns.push_back(c + "_std");
+    for (const char* suffix : {"_mean", "_std", "_n"}) summary.columns.push_back(c + suffix);
   }
-  for (const auto& c : rate_columns) summary.columns.push_back(c + "_rate");
+  for (const auto& c : rate_columns) {
+    for (const char* suffix : {"_count", "_n", "_rate", "_ci_low", "_ci_high"}) summary.columns.push_back(c + suffix);
+  }
+  for (std::size_t k = 0; k < category_columns.size(); ++k) {
+    for (const std::string& v : category_values[k]) summary.columns.push_back(category_columns[k] + "_" + v);
+  }
   for (const auto& key : keys) {
     const std::vector<std::size_t>& rows = members[key];
     std::vector<std::string> out = key;
@@ -217,19 +244,10 @@ Table summarise(const Table& table, const std::vector<std::string>& group_column
                       "row " + std::to_string(r + 1) + ", column " + numeric_columns[k] + ": not a number: \"" + cell + "\"");
         values.push_back(value);
       }
-      if (values.empty()) {
-        out.push_back("");
-        out.push_back("");
-        continue;
-      }
-      double mean = 0.0;
-      for (double v : values) mean += v;
-      mean /= values.size();
-      double variance = 0.0;
-      for (double v : values) variance += (v - mean) * (v - mean);
-      const double sd = values.size() > 1 ? std::sqrt(variance / (values.size() - 1)) : 0.0;
-      out.push_back(number(mean));
-      out.push_back(number(sd));
+      const Summary s = summarise_values(values);
+      out.push_back(values.empty() ? std::string() : number(s.mean));
+      out.push_back(values.empty() ? std::string() : number(s.sd));
+      out.push_back(std::to_string(s.n));
     }
     for (std::size_t k = 0; k < rate_index.size(); ++k) {
       std::size_t yes = 0, counted = 0;
@@ -241,11 +259,85 @@ Table summarise(const Table& table, const std::vector<std::string>& group_column
         ++counted;
         if (cell == "true") ++yes;
       }
-      out.push_back(counted == 0 ? std::string() : number(static_cast<double>(yes) / counted));
+      const Proportion p = wilson_interval(yes, counted);
+      out.push_back(std::to_string(yes));
+      out.push_back(std::to_string(counted));
+      if (counted == 0) {
+        out.insert(out.end(), 3, "");
+      } else {
+        out.push_back(number(p.rate));
+        out.push_back(number(p.low));
+        out.push_back(number(p.high));
+      }
+    }
+    for (std::size_t k = 0; k < category_index.size(); ++k) {
+      for (const std::string& v : category_values[k]) {
+        std::size_t count = 0;
+        for (std::size_t r : rows) count += table.rows[r][category_index[k]] == v ? 1 : 0;
+        out.push_back(std::to_string(count));
+      }
     }
     summary.rows.push_back(out);
   }
   return summary;
+}
+
+Table readable_summary(const Table& summary, const std::vector<std::string>& group_columns,
+                       const std::vector<std::string>& numeric_columns, const std::vector<std::string>& rate_columns) {
+  const std::string source = "summary";
+  auto cell = [&](const std::vector<std::string>& row, const std::string& column) -> const std::string& {
+    return row[summary.column_index(column, source)];
+  };
+  auto fixed = [](const std::string& text, int digits) {
+    double value = 0.0;
+    if (!parse_number(text, value)) return text;
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+    return std::string(buffer);
+  };
+  // Columns already shown in a combined cell; the rest (category counts) follow as they are.
+  std::set<std::string> combined(group_columns.begin(), group_columns.end());
+  combined.insert("runs");
+  Table readable;
+  readable.columns = group_columns;
+  readable.columns.push_back("runs");
+  for (const auto& c : numeric_columns) {
+    readable.columns.push_back(c + " (mean ± sd, n)");
+    for (const char* suffix : {"_mean", "_std", "_n"}) combined.insert(c + suffix);
+  }
+  for (const auto& c : rate_columns) {
+    readable.columns.push_back(c + " (k/n = rate [95 % Wilson])");
+    for (const char* suffix : {"_count", "_n", "_rate", "_ci_low", "_ci_high"}) combined.insert(c + suffix);
+  }
+  std::vector<std::size_t> rest;
+  for (std::size_t i = 0; i < summary.columns.size(); ++i) {
+    if (combined.count(summary.columns[i]) == 0) {
+      rest.push_back(i);
+      readable.columns.push_back(summary.columns[i]);
+    }
+  }
+  for (const auto& row : summary.rows) {
+    std::vector<std::string> out;
+    for (const auto& c : group_columns) out.push_back(cell(row, c));
+    out.push_back(cell(row, "runs"));
+    for (const auto& c : numeric_columns) {
+      const std::string& n = cell(row, c + "_n");
+      out.push_back(n == "0" ? "– (0)"
+                             : fixed(cell(row, c + "_mean"), 3) + " ± " + fixed(cell(row, c + "_std"), 3) + " (" + n + ")");
+    }
+    for (const auto& c : rate_columns) {
+      const std::string& n = cell(row, c + "_n");
+      std::string text = cell(row, c + "_count") + "/" + n;
+      if (n != "0") {
+        text += " = " + fixed(cell(row, c + "_rate"), 2) + " [" + fixed(cell(row, c + "_ci_low"), 2) + ", " +
+                fixed(cell(row, c + "_ci_high"), 2) + "]";
+      }
+      out.push_back(text);
+    }
+    for (std::size_t i : rest) out.push_back(row[i]);
+    readable.rows.push_back(out);
+  }
+  return readable;
 }
 
 }  // namespace tg

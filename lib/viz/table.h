@@ -16,6 +16,10 @@ struct Table {
   std::size_t column_index(const std::string& column, const std::string& source) const;
 };
 
+// The non-empty items of a comma-separated list ("object,variant"), as the
+// table tools take column names.
+std::vector<std::string> split_list(const std::string& text);
+
 std::string format_csv(const Table& table);
 // Throws InputError naming `source` (and the line) for ragged rows or
 // unterminated quotes.
@@ -31,13 +35,24 @@ std::string format_markdown(const Table& table, const std::string& title);
 Table read_manifest(const std::string& path);
 
 // Per group of rows with equal values in `group_columns` (in order of first
-// appearance): the group columns, "runs", then for every column in
-// numeric_columns "<c>_mean" and "<c>_std" (sample standard deviation, 0 for
-// one run; cells that are empty are left out), and for every column in
-// rate_columns (cells "true"/"false") "<c>_rate". Throws InputError naming
-// `source` for a non-numeric cell.
+// appearance): the group columns, "runs", then
+//   for every column c in numeric_columns: c_mean, c_std (sample standard
+//     deviation, 0 for one value) and c_n (the non-empty cells counted);
+//   for every column c in rate_columns (cells "true"/"false", empty ones left
+//     out): c_count (true cells), c_n, c_rate and the Wilson 95 % interval
+//     c_ci_low, c_ci_high (viz/statistics.h);
+//   for every column c in category_columns and every value v it takes in the
+//     whole table (sorted; empty cells left out): c_v, the count of rows of
+//     the group with that value (e.g. reason_slipped).
+// Throws InputError naming `source` for a non-numeric cell.
 Table summarise(const Table& table, const std::vector<std::string>& group_columns,
                 const std::vector<std::string>& numeric_columns, const std::vector<std::string>& rate_columns,
-                const std::string& source);
+                const std::vector<std::string>& category_columns, const std::string& source);
+
+// The summary above for reading (Markdown): the group columns and runs, one
+// cell "mean ± sd (n)" per numeric column, one "count/n = rate [low, high]"
+// per rate column, and the category counts as they are.
+Table readable_summary(const Table& summary, const std::vector<std::string>& group_columns,
+                       const std::vector<std::string>& numeric_columns, const std::vector<std::string>& rate_columns);
 
 }  // namespace tg

@@ -22,6 +22,15 @@ struct TableChartOptions {
   std::string error_column;
   // Column of true/false colouring the bars blue/red (empty: one colour).
   std::string success_column;
+  // Columns of the low and high end of an interval per bar (both or neither).
+  std::string interval_low_column, interval_high_column;
+  // Stacked bars (value_column unused): one segment per column, the first
+  // in the success colour, the others in a fixed palette, named in the legend.
+  // An entry ending in '*' stands for every column with that prefix not
+  // named otherwise, in table order ("reason_none,reason_*").
+  std::vector<std::string> stack_columns;
+  // Stacked: each bar's segments divided by their sum (fractions of the bar).
+  bool normalise = false;
   std::string title, xlabel, ylabel;
   std::optional<double> ymax;
 };
@@ -29,6 +38,14 @@ struct TableChartOptions {
 // Throws InputError naming `source` for unknown columns, non-numeric values,
 // or a success cell other than true, false or empty.
 BarChart bar_chart_from_table(const Table& table, const TableChartOptions& options, const std::string& source);
+
+// A line per value of `series_column` (in order of first appearance): y
+// against x over the rows of that value, sorted by x, with symmetric error
+// bars from `error_column` (empty: none). Throws InputError naming `source`
+// for unknown columns or non-numeric cells.
+LinePlot line_plot_from_table(const Table& table, const std::string& x_column, const std::string& y_column,
+                              const std::string& error_column, const std::string& series_column,
+                              const std::string& source);
 
 // The colours of Fig. 5.
 Rgb success_color();

@@ -1,1 +1,1 @@
-touchgrasp_unit_test(viz_test SOURCES picture_test.cpp DEPENDS touchgrasp_viz touchgrasp_scene touchgrasp_core LABELS viz)
+touchgrasp_unit_test(viz_test SOURCES picture_test.cpp statistics_test.cpp DEPENDS touchgrasp_viz touchgrasp_scene touchgrasp_core LABELS viz)

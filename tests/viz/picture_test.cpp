@@ -137,17 +137,33 @@ TEST(Table, CsvRoundTripsWithQuotes) {
   EXPECT_THROW(parse_csv("a,b\n\"1,2\n", "open.csv"), InputError);
 }
 
-TEST(Table, SummaryGivesMeanSampleDeviationAndRate) {
+TEST(Table, SummaryGivesMeanDeviationCountRateIntervalAndReasons) {
   Table table;
-  table.columns = {"object", "coverage", "success"};
-  table.rows = {{"box", "0.2", "true"}, {"box", "0.4", "false"}, {"sphere", "0.5", "true"}, {"box", "", "true"}};
-  const Table summary = summarise(table, {"object"}, {"coverage"}, {"success"}, "t.csv");
+  table.columns = {"object", "coverage", "success", "reason"};
+  table.rows = {{"box", "0.2", "true", "none"},
+                {"box", "0.4", "false", "slipped"},
+                {"sphere", "0.5", "true", "none"},
+                {"box", "", "true", "none"},
+                {"sphere", "0.7", "", ""}};
+  const Table summary = summarise(table, {"object"}, {"coverage"}, {"success"}, {"reason"}, "t.csv");
   ASSERT_EQ(summary.rows.size(), 2u);
-  EXPECT_EQ(summary.columns, (std::vector<std::string>{"object", "runs", "coverage_mean", "coverage_std", "success_rate"}));
-  EXPECT_EQ(summary.rows[0], (std::vector<std::string>{"box", "3", "0.3", "0.141421", "0.666667"}));
-  EXPECT_EQ(summary.rows[1], (std::vector<std::string>{"sphere", "1", "0.5", "0", "1"}));
+  EXPECT_EQ(summary.columns,
+            (std::vector<std::string>{"object", "runs", "coverage_mean", "coverage_std", "coverage_n", "success_count",
+                                      "success_n", "success_rate", "success_ci_low", "success_ci_high", "reason_none",
+                                      "reason_slipped"}));
+  // box: 2 of 3 (Wilson 0.207660 .. 0.938508); sphere: 1 of 1, the empty cell left out.
+  EXPECT_EQ(summary.rows[0], (std::vector<std::string>{"box", "3", "0.3", "0.141421", "2", "2", "3", "0.666667",
+                                                       "0.20766", "0.938508", "2", "1"}));
+  EXPECT_EQ(summary.rows[1], (std::vector<std::string>{"sphere", "2", "0.6", "0.141421", "2", "1", "1", "1",
+                                                       "0.206549", "1", "1", "0"}));
+  const Table readable = readable_summary(summary, {"object"}, {"coverage"}, {"success"});
+  EXPECT_EQ(readable.columns, (std::vector<std::string>{"object", "runs", "coverage (mean ± sd, n)",
+                                                        "success (k/n = rate [95 % Wilson])", "reason_none",
+                                                        "reason_slipped"}));
+  EXPECT_EQ(readable.rows[0],
+            (std::vector<std::string>{"box", "3", "0.300 ± 0.141 (2)", "2/3 = 0.67 [0.21, 0.94]", "2", "1"}));
   table.rows[0][1] = "lots";
-  EXPECT_THROW(summarise(table, {"object"}, {"coverage"}, {}, "t.csv"), InputError);
+  EXPECT_THROW(summarise(table, {"object"}, {"coverage"}, {}, {}, "t.csv"), InputError);
 }
 
 TEST(Table, ManifestNeedsDirFirstAndEqualRows) {

@@ -11,8 +11,11 @@ int main(int argc, char** argv) {
   tg::Tool tool("collect-results",
                 "Table of a sweep: one row per run folder of the manifest (tab-separated, header 'dir ...'),\n"
                 "with contacts, faces, pairs, affordances (valid), best_score from faces.json and grasps.json,\n"
-                "coverage, distance_mean_mm, normal_error_mean_deg from report.json, success and reason from\n"
-                "result.json. Writes CSV, optionally Markdown and a per-group summary (mean, s.d., success rate).");
+                "coverage, distance_mean_mm, normal_error_mean_deg from report.json; success, reason, best_success,\n"
+                "best_reason (the first attempt), attempts, sensed_success, sensed_reason, sensed_disagrees from\n"
+                "result.json. Writes CSV, optionally Markdown and a per-group summary: mean, s.d. and n of each\n"
+                "measure, count, n, rate and Wilson 95 % interval of each success, counts of each reason\n"
+                "(docs/evaluation.md).");
   std::string input, output, markdown, summary, group_by, title;
   tg::CollectOptions options;
   tool.add_input(input, "RUNS", "run manifest (tab-separated; first column dir)");
@@ -30,25 +33,21 @@ int main(int argc, char** argv) {
     if (!summary.empty() && group_by.empty()) throw tg::InputError("--summary needs --group-by");
     const tg::Table manifest = tg::read_manifest(input);
     const tg::Table table = tg::collect_results(manifest, options);
-    std::vector<std::string> groups;
-    std::size_t start = 0;
-    while (!group_by.empty() && start <= group_by.size()) {
-      const std::size_t comma = group_by.find(',', start);
-      const std::size_t stop = comma == std::string::npos ? group_by.size() : comma;
-      if (stop > start) groups.push_back(group_by.substr(start, stop - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    const std::vector<std::string> groups = tg::split_list(group_by);
     tg::Table grouped;
     if (!groups.empty()) {
       grouped = tg::summarise(table, groups, tg::collected_numeric_columns(options),
-                              tg::collected_rate_columns(options), input);
+                              tg::collected_rate_columns(options), tg::collected_category_columns(options), input);
     }
     // Every output is complete before any is written, so a failure leaves none.
     tg::write_file_atomically(output, tg::format_csv(table));
     if (!summary.empty()) tg::write_file_atomically(summary, tg::format_csv(grouped));
     if (!markdown.empty()) {
-      std::string text = tg::format_markdown(groups.empty() ? table : grouped, title);
+      std::string text = groups.empty() ? tg::format_markdown(table, title)
+                                        : tg::format_markdown(tg::readable_summary(grouped, groups,
+                                                                                    tg::collected_numeric_columns(options),
+                                                                                    tg::collected_rate_columns(options)),
+                                                              title);
       if (!groups.empty()) text += "\n" + tg::format_markdown(table, "Runs");
       tg::write_file_atomically(markdown, text);
     }

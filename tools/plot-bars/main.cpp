@@ -1,7 +1,9 @@
-// plot-bars TABLE.csv -o PLOT.png --x COLUMN[,COLUMN] --y COLUMN [--error COLUMN] [--success COLUMN]
+// plot-bars TABLE.csv -o PLOT.png --x COLUMN[,COLUMN] (--y COLUMN | --stack COLUMN,...) [--error COLUMN]
+//           [--interval LOW,HIGH] [--success COLUMN]
 // A bar per row of a results table (collect-results), coloured as in the
 // paper's Fig. 5: blue when the best affordance was executed successfully,
 // red when it failed.
+#include "core/error.h"
 #include "core/tool.h"
 #include "viz/render.h"
 #include "viz/table.h"
@@ -11,7 +13,7 @@ int main(int argc, char** argv) {
   tg::Tool tool("plot-bars",
                 "Bar chart of a results table (CSV from collect-results): one bar per row, labelled by --x, of\n"
                 "height --y, coloured by --success as in Fig. 5 (blue: success, red: failure), as PNG (or SVG).");
-  std::string input, output, gnuplot = "gnuplot", x_columns;
+  std::string input, output, gnuplot = "gnuplot", x_columns, interval_columns, stack_columns;
   tg::TableChartOptions options;
   double ymax = 0.0;
   tg::ChartSize size;
@@ -19,7 +21,14 @@ int main(int argc, char** argv) {
   tool.add_output(output, "plot (.png or .svg; '-' for PNG on stdout)");
   CLI::App& app = tool.app();
   app.add_option("--x", x_columns, "column(s) labelling the bars, comma-separated (joined by /)")->required();
-  app.add_option("--y", options.value_column, "column of the bar heights")->required();
+  app.add_option("--y", options.value_column, "column of the bar heights (not with --stack)");
+  app.add_option("--stack", stack_columns,
+                 "comma-separated columns stacked in each bar (e.g. outcome counts), the first in the success colour; "
+                 "PREFIX* stands for every other column starting with PREFIX");
+  app.add_flag("--normalise", options.normalise, "with --stack: each bar's segments as fractions of the bar");
+  app.add_option("--interval", interval_columns,
+                 "LOW,HIGH: columns of an interval drawn as an error bar on each bar (on the first segment's top when "
+                 "stacked), e.g. a Wilson interval");
   app.add_option("--error", options.error_column, "column of symmetric error bars")->capture_default_str();
   app.add_option("--success", options.success_column, "true/false column colouring the bars blue/red")
       ->capture_default_str();
@@ -30,16 +39,19 @@ int main(int argc, char** argv) {
   tg::add_chart_options(tool, size);
   tg::add_gnuplot_option(tool, gnuplot);
   return tool.run(argc, argv, [&] {
-    std::size_t start = 0;
-    while (start <= x_columns.size()) {
-      const std::size_t comma = x_columns.find(',', start);
-      const std::size_t stop = comma == std::string::npos ? x_columns.size() : comma;
-      if (stop > start) options.label_columns.push_back(x_columns.substr(start, stop - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
+    options.label_columns = tg::split_list(x_columns);
+    options.stack_columns = tg::split_list(stack_columns);
+    const std::vector<std::string> interval = tg::split_list(interval_columns);
+    if (!interval.empty()) {
+      if (interval.size() != 2) throw tg::InputError("option --interval: expected LOW,HIGH, got '" + interval_columns + "'");
+      options.interval_low_column = interval[0];
+      options.interval_high_column = interval[1];
+    }
+    if (!options.stack_columns.empty() && !options.value_column.empty()) {
+      throw tg::InputError("options --y and --stack: give one of them");
     }
     if (options.xlabel.empty()) options.xlabel = x_columns;
-    if (options.ylabel.empty()) options.ylabel = options.value_column;
+    if (options.ylabel.empty()) options.ylabel = options.stack_columns.empty() ? options.value_column : "runs";
     if (ymax > 0.0) options.ymax = ymax;
     const tg::Table table = tg::read_csv(input);
     tg::render_bar_chart(tg::bar_chart_from_table(table, options, input), size, output, gnuplot);
