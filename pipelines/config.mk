@@ -30,8 +30,6 @@ FACES_PARAMS ?= {}
 GRASPS_PARAMS ?= {}
 EXECUTE_PARAMS ?= {}
 EVALUATE_PARAMS ?= {}
-# snapshot-robot: control steps of its touch demo before the snapshot.
-SNAPSHOT_PARAMS ?= {"steps": 100}
 RENDER_PARAMS ?= {}
 
 # Keep every intermediate file (a pipeline's files are its record) and delete

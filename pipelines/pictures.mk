@@ -2,19 +2,13 @@
 # of the paper: (a) the scene during exploration, (b) the final cloud, (c) the
 # six best candidate face pairs, (d) the best grasp; and coverage over steps.
 
-# The robot appears in the scene picture when the build has snapshot-robot
-# (robot engineer); without it the picture shows the object and the contacts.
-tg_snapshot = $(if $(wildcard $(BIN)/snapshot-robot),yes)
-
 define tg_picture_rules
-# The robot near the object (snapshot-robot's touch demo after the steps in
-# SNAPSHOT_PARAMS), without the object: render-scene draws the object itself.
-$(1)/%/snapshot.ply: $(1)/%/scene.json $(1)/%/snapshot.params.json
-	$$(LAUNCH) $$(BIN)/snapshot-robot $$< -o $$@ --no-object --params $(1)/$$*/snapshot.params.json
-
-$(1)/%/scene.png: $(1)/%/scene.json $(1)/%/contacts.ply $(if $(tg_snapshot),$(1)/%/snapshot.ply) $(1)/%/render.params.json
-	$$(LAUNCH) $$(BIN)/render-scene $$< $(1)/$$*/contacts.ply -o $$@ \
-	  $(if $(tg_snapshot),--robot $(1)/$$*/snapshot.ply) --gnuplot $$(GNUPLOT) --params $(1)/$$*/render.params.json
+# Fig. 4 (a) from the run it shows: the robot at the end of the run's own
+# exploration (the joint angles its explore log records), its contacts and
+# the object.
+$(1)/%/scene.png: $(1)/%/scene.json $(1)/%/contacts.ply $(1)/%/explore-log.json $(1)/%/render.params.json
+	$$(LAUNCH) $$(BIN)/render-scene $$< $(1)/$$*/contacts.ply -o $$@ --explore-log $(1)/$$*/explore-log.json \
+	  --gnuplot $$(GNUPLOT) --params $(1)/$$*/render.params.json
 
 $(1)/%/cloud.png: $(1)/%/contacts.ply $(1)/%/render.params.json
 	$$(LAUNCH) $$(BIN)/render-cloud $$< -o $$@ --gnuplot $$(GNUPLOT) --params $(1)/$$*/render.params.json

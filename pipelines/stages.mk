@@ -28,7 +28,6 @@ $(call tg_params_rule,$(1),faces.params.json,FACES_PARAMS)
 $(call tg_params_rule,$(1),grasps.params.json,GRASPS_PARAMS)
 $(call tg_params_rule,$(1),execute.params.json,EXECUTE_PARAMS)
 $(call tg_params_rule,$(1),evaluate.params.json,EVALUATE_PARAMS)
-$(call tg_params_rule,$(1),snapshot.params.json,SNAPSHOT_PARAMS)
 $(call tg_params_rule,$(1),render.params.json,RENDER_PARAMS)
 
 # Scenes: the bundled ones, rewritten by make-scene (which resolves the paths,

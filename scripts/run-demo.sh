@@ -4,35 +4,32 @@
 # explore by touch -> faces -> grasp affordances -> execute and lift, plus the
 # evaluation against the true mesh and the Fig. 4 pictures.
 #   scripts/run-demo.sh [SCENE [SEED [STEPS]]]
-#     SCENE names data/scenes/SCENE.json (default sphere). SEED and STEPS
-#     default to a run of that scene that lifts its object (measured over seeds
-#     1-8, docs/execution.md §12): sphere seed 8 and receiver seed 2, the
-#     paper's 2000 control steps (6 and 2 of 8 seeds lift); bunny seed 7,
-#     6000 steps (1 of 8 lifts; after 2000 steps none has a valid
-#     affordance); any other scene seed 1, 2000 steps. The grasp is executed
-#     with --fallback (the next affordances in rank order when one fails).
+#     SCENE names data/scenes/SCENE.json (default sphere). SEED defaults to
+#     100, the first test seed (docs/evaluation.md): a seed nobody picked for
+#     its outcome, the same for every scene. STEPS defaults to the paper's
+#     2000 control steps. Default settings everywhere (the realistic sensor
+#     model, the default executor preset); the best affordance only, no
+#     --fallback (set FALLBACK=true to retry on a sensed failure).
 # Outputs go to out/SCENE/; make re-runs only what is missing or out of date.
+# The summary gives the robot's own verdict (sensed_success) next to the
+# true one (success, from the object's pose, which the robot never sees).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scene=${1:-sphere}
 [ -f "data/scenes/${scene}.json" ] || { echo "run-demo: no scene data/scenes/${scene}.json" >&2; exit 2; }
-case "$scene" in
-  sphere) default_seed=8 default_steps=2000 ;;
-  receiver) default_seed=2 default_steps=2000 ;;
-  bunny) default_seed=7 default_steps=6000 ;;
-  *) default_seed=1 default_steps=2000 ;;
-esac
-seed=${2:-$default_seed}
-steps=${3:-$default_steps}
+seed=${2:-100}
+steps=${3:-2000}
+fallback=${FALLBACK:-false}
 [[ "$seed" =~ ^[0-9]+$ ]] || { echo "run-demo: SEED must be a whole number, got '${seed}'" >&2; exit 2; }
 [[ "$steps" =~ ^[0-9]+$ ]] || { echo "run-demo: STEPS must be a whole number, got '${steps}'" >&2; exit 2; }
+[[ "$fallback" =~ ^(true|false)$ ]] || { echo "run-demo: FALLBACK must be true or false, got '${fallback}'" >&2; exit 2; }
 
 ./scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build -j2
 make -f Makefile.experiments BIN="$PWD/build/bin" \
   EXPLORE_PARAMS="{\"seed\": ${seed}, \"steps\": ${steps}}" \
-  EXECUTE_PARAMS="{\"seed\": ${seed}, \"fallback\": true}" \
+  EXECUTE_PARAMS="{\"seed\": ${seed}, \"fallback\": ${fallback}}" \
   "out/${scene}/result.json" "out/${scene}/report.json" "out/${scene}/pictures"
 
 run="out/${scene}"
@@ -46,6 +43,12 @@ echo "  contacts:            $(build/bin/inspect "${run}/contacts.ply" -o - | fi
 coverage=$(grep -A6 '"coverage": {' "${run}/report.json" | grep -m1 '"value"' | sed -e 's/^ *"value": *//' -e 's/,$//')
 echo "  coverage (5 mm):     ${coverage} of the true surface"
 echo "  valid affordances:   $(grep -c '"valid": true' "${run}/grasps.json" || true)"
-echo "  grasp success:       $(top_field "${run}/result.json" success) (reason: $(top_field "${run}/result.json" reason); object rose $(top_field "${run}/result.json" object_rise) m)"
+# A field the result may not have (an executor before the sensed verdict).
+maybe_field() { local value; value=$(top_field "$1" "$2" || true); echo "${value:-not reported}"; }
+result="${run}/result.json"
+echo "  sensed verdict:      $(maybe_field "$result" sensed_success) (reason: $(maybe_field "$result" sensed_reason)): what the robot concludes from its sensors"
+echo "  true verdict:        $(top_field "$result" success) (reason: $(top_field "$result" reason); object rose $(top_field "$result" object_rise) m): from the object's true pose"
 echo "  files:"
 ls -1 "${run}" | sed 's/^/    /'
+[ -f "${run}/view.html" ] && echo "  viewer:              ${run}/view.html (open in a browser)"
+exit 0

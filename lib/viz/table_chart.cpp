@@ -123,7 +123,15 @@ BarChart bar_chart_from_table(const Table& table, const TableChartOptions& optio
   for (std::size_t k = 0; k < stack_columns.size(); ++k) {
     const std::string& column = stack_columns[k];
     const std::size_t index = table.column_index(column, source);
-    BarChart::Segment segment{column, k == 0 ? success_color() : palette[(k - 1) % (sizeof palette / sizeof palette[0])], {}};
+    // "reason_*" names its segments by what follows the prefix ("slipped").
+    std::string label = column;
+    for (const std::string& name : options.stack_columns) {
+      const std::string prefix = name.empty() || name.back() != '*' ? std::string() : name.substr(0, name.size() - 1);
+      if (!prefix.empty() && column.size() > prefix.size() && column.compare(0, prefix.size(), prefix) == 0) {
+        label = column.substr(prefix.size());
+      }
+    }
+    BarChart::Segment segment{label, k == 0 ? success_color() : palette[(k - 1) % (sizeof palette / sizeof palette[0])], {}};
     for (std::size_t r = 0; r < table.rows.size(); ++r) segment.values.push_back(cell_number(table.rows[r][index], column, r, source));
     chart.stack.push_back(segment);
   }

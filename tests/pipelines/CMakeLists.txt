@@ -5,7 +5,7 @@ add_test(NAME pipelines.make
 set_tests_properties(pipelines.make PROPERTIES LABELS "pipelines" TIMEOUT 300)
 
 set(tg_quick_tools make-scene simulate-explore triangulate extract-faces filter-grasps execute-grasp
-    evaluate-cloud snapshot-robot render-scene render-cloud render-grasps plot-coverage collect-results plot-bars plot-lines)
+    evaluate-cloud render-scene render-cloud render-grasps plot-coverage collect-results plot-bars plot-lines)
 set(tg_quick_ready TRUE)
 foreach(tool ${tg_quick_tools})
   if(NOT TARGET ${tool})

@@ -15,7 +15,7 @@ cp "$source_dir/Makefile.experiments" "$work/"
 cp -r "$source_dir/pipelines" "$work/"
 mkdir -p "$work/bin" "$work/data/scenes" "$work/data/recorded/demo"
 for tool in make-scene simulate-explore triangulate extract-faces filter-grasps execute-grasp \
-            evaluate-cloud snapshot-robot render-scene render-cloud render-grasps plot-coverage \
+            evaluate-cloud render-scene render-cloud render-grasps plot-coverage \
             collect-results plot-bars plot-lines; do
   ln -s "$here/fake-tool.sh" "$work/bin/$tool"
 done
@@ -105,7 +105,7 @@ check "fig5a manifest: distance, test seed, preset" results/quick/fig5a/runs.tsv
 check "fig5a scene arguments" results/quick/fig5a/d0.45/s100/explore/scene.args '--position 0.45 0 0.20 --seed 100'
 check "ablation explore params" results/quick/ablation/sphere/neither/s100/explore.params.json '"no-gap-sources": true'
 check "fig4 runs on the first test seed" results/quick/fig4/sphere/explore.params.json '"seed": 100'
-check "affordances-vs-steps explores each step count" results/quick/affordances-vs-steps/sphere/n200/s100/explore.params.json '"steps": 200'
+check "affordances-vs-steps explores each step count" results/quick/affordances-vs-steps/box/n200/s100/explore.params.json '"steps": 200'
 check "benchmark placements from the test set" results/quick/benchmark/box/s100-t1/explore/scene.args '--translate 0.02 0 0 --yaw-deg 30 --seed 100'
 check "benchmark executes the best candidate with retries counted apart" results/quick/benchmark/box/s100-t1/default/execute.params.json '"fallback": true'
 check "benchmark manifest" results/quick/benchmark/runs.tsv $'^results/quick/benchmark/box/s100-t0/default\tbox\tdefault\tt0\t100$'

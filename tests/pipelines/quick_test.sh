@@ -30,15 +30,32 @@ expect() {
   done
   echo "ok: $file: $got rows"
 }
-expect fig4.csv 1 object contacts affordances coverage success
-expect fig5a.csv 2 distance_m affordances success reason
-expect fig5b.csv 2 yaw_deg affordances success
+expect fig4.csv 1 object contacts affordances coverage success best_success sensed_success
+expect fig5a.csv 2 distance_m seed preset affordances success reason best_success best_reason
+expect fig5a-summary.csv 2 distance_m preset runs affordances_mean affordances_std affordances_n \
+  best_success_count best_success_n best_success_rate best_success_ci_low best_success_ci_high
+expect fig5b.csv 2 yaw_deg seed preset affordances success
+expect fig5b-summary.csv 2 yaw_deg preset affordances_mean best_success_rate best_success_ci_high
 expect ablation.csv 2 object variant seed coverage affordances
-expect ablation-summary.csv 2 object variant runs coverage_mean affordances_mean
+expect ablation-summary.csv 2 object variant runs coverage_mean coverage_std coverage_n affordances_mean
 expect success.csv 1 object perturbation seed success
-expect success-summary.csv 1 object runs success_rate
+expect success-summary.csv 1 object runs success_rate success_n success_ci_low success_ci_high
 expect recorded.csv "$recorded" recorded contacts affordances coverage
-for png in fig5a.png fig5b.png ablation.png ablation-affordances.png success.png \
+expect affordances-vs-steps.csv 2 object steps seed affordances
+expect affordances-vs-steps-summary.csv 2 object steps affordances_mean affordances_std affordances_n
+expect benchmark.csv 2 object preset perturbation seed best_success best_reason success reason attempts \
+  sensed_success sensed_disagrees
+expect benchmark-summary.csv 1 object preset runs best_success_count best_success_n best_success_rate \
+  best_success_ci_low best_success_ci_high success_rate sensed_disagrees_n
+expect benchmark-ablation.csv 2 object ablation perturbation seed best_success
+expect benchmark-ablation-summary.csv 2 object ablation best_success_rate best_success_ci_low
+# Every run of the benchmark got to a verdict (no run_failed row).
+if grep -q run_failed results/quick/benchmark.csv; then echo "FAIL: a benchmark run failed"; cat results/quick/benchmark.csv; failures=$((failures + 1)); fi
+# The readable Markdown gives k/n = rate [interval].
+if grep -qE '[0-9]+/2 = [0-9.]+ \[[0-9.]+, [0-9.]+\]' results/quick/benchmark.md; then echo "ok: benchmark.md gives k/n with its interval"
+else echo "FAIL: benchmark.md has no k/n = rate [low, high]"; cat results/quick/benchmark.md; failures=$((failures + 1)); fi
+for png in fig5a.png fig5a-success.png fig5b.png fig5b-success.png ablation.png ablation-affordances.png success.png \
+           affordances-vs-steps.png benchmark.png benchmark-ablation.png \
            fig4/sphere/scene.png fig4/sphere/cloud.png fig4/sphere/faces.png fig4/sphere/grasp.png fig4/sphere/coverage.png; do
   if [ "$(head -c 4 "results/quick/$png" 2> /dev/null | tail -c 3)" != PNG ]; then
     echo "FAIL: results/quick/$png is not a PNG"; failures=$((failures + 1))

@@ -195,7 +195,11 @@ int main(int argc, char** argv) {
     const bool show_progress = tg::stderr_is_terminal();
     auto last_print = std::chrono::steady_clock::now();
     const auto start = last_print;
-    const tg::ExplorationProgress progress = [&](const tg::ExplorationCounts& c, const tg::Simulation&) {
+    // The robot's joint angles after the last control step, for the log:
+    // the picture of the run (render-scene --explore-log) shows it there.
+    Eigen::VectorXd final_angles;
+    const tg::ExplorationProgress progress = [&](const tg::ExplorationCounts& c, const tg::Simulation& sim) {
+      final_angles = sim.joint_angles();
       if (!show_progress) return;
       const auto now = std::chrono::steady_clock::now();
       if (now - last_print < std::chrono::milliseconds(250) && c.step != static_cast<std::uint32_t>(o.steps)) return;
@@ -214,7 +218,11 @@ int main(int argc, char** argv) {
     if (!log_path.empty()) {
       tg::Json options = tool.resolved_options();
       options["seed"] = scene.seed;
-      tg::write_json(log_path, tg::explore_log_to_json(result, o, options, tg::scene_to_json(scene)));
+      tg::Json log = tg::explore_log_to_json(result, o, options, tg::scene_to_json(scene));
+      tg::Json joints = tg::Json::object();
+      for (int dof = 0; dof < final_angles.size(); ++dof) joints[robot.dof_joint(dof).name] = final_angles[dof];
+      log["final_joint_angles"] = joints;
+      tg::write_json(log_path, log);
     }
     return 0;
   });
