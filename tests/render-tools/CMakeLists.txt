@@ -1,7 +1,7 @@
 # Tool tests of render-cloud, render-grasps, render-scene, plot-bars,
-# plot-coverage, make-scene and collect-results on a sampled box.
+# plot-lines, plot-coverage, make-scene and collect-results on a sampled box.
 set(tg_render_test_tools sample-surface extract-faces filter-grasps render-cloud render-grasps render-scene
-    make-scene plot-bars plot-coverage collect-results)
+    make-scene plot-bars plot-lines plot-coverage collect-results)
 set(tg_render_test_ready TRUE)
 foreach(tool ${tg_render_test_tools})
   if(NOT TARGET ${tool})

@@ -102,6 +102,37 @@ has bars.svg "rgb( 30,  80, 210)" "plot-bars: blue bar for success"
 has bars.svg "rgb(215,  30,  30)" "plot-bars: red bar for failure"
 refuses "plot-bars with an unknown column" nope.svg "$bin/plot-bars" bars.csv -o nope.svg --x distance_m --y nonsense
 
+# plot-bars stacked: outcome fractions per bar, the legend named after the
+# prefix, the interval drawn; plot-lines: one line per object with error bars.
+printf 'object,reason_none,reason_slipped,reason_unreachable,low,high\nbox,3,1,0,0.3,0.95\nsphere,1,1,2,0.05,0.7\n' > outcomes.csv
+"$bin/plot-bars" outcomes.csv -o outcomes.svg --x object --stack 'reason_none,reason_*' --normalise --interval low,high
+has outcomes.svg "slipped" "plot-bars --stack names a segment by what follows the prefix"
+has outcomes.svg "unreachable" "plot-bars --stack takes every column of the prefix"
+has outcomes.svg "95 % interval" "plot-bars --interval draws the interval"
+has outcomes.svg "rgb( 30,  80, 210)" "plot-bars --stack: the first segment in the success colour"
+refuses "plot-bars with --y and --stack" both.svg "$bin/plot-bars" outcomes.csv -o both.svg --x object --y low --stack reason_none
+refuses "plot-bars --interval with one column" one.svg "$bin/plot-bars" outcomes.csv -o one.svg --x object --y low --interval low
+printf 'object,steps,affordances_mean,affordances_std\nbox,500,1,0.5\nbox,1000,3,1\nsphere,1000,2,0\nsphere,500,0.5,0.5\n' > curve.csv
+"$bin/plot-lines" curve.csv -o curve.svg --x steps --y affordances_mean --error affordances_std --series object
+has curve.svg "sphere" "plot-lines: one line per object"
+has curve.svg "box" "plot-lines: the other object"
+refuses "plot-lines with an unknown column" nocurve.svg "$bin/plot-lines" curve.csv -o nocurve.svg --x steps --y nonsense --series object
+
+# render-scene --explore-log: the robot at the log's final joint angles, the
+# title naming the step; a log without them is refused.
+printf '{"format": "explore-log", "version": 1, "statistics": {"control_steps": 7}, "final_joint_angles": {' > log.json
+first=1
+for joint in waist shoulder elbow wrist_pitch wrist_roll wrist_yaw thumb_rotation thumb_mcp thumb_ip index_mcp index_pip \
+             middle_mcp middle_pip ring_mcp pinkie_mcp; do
+  [ $first = 1 ] || printf ', ' >> log.json; first=0; printf '"%s": 0.1' "$joint" >> log.json
+done
+printf '}}\n' >> log.json
+"$bin/render-scene" scene/scene.json box.ply -o run.svg --explore-log log.json
+has run.svg "control step 7" "render-scene --explore-log titles the picture with the run's step"
+has run.svg "robot" "render-scene --explore-log draws the robot"
+echo '{"format": "explore-log", "version": 1, "statistics": {"control_steps": 7}}' > old-log.json
+refuses "render-scene with a log without final_joint_angles" old.png "$bin/render-scene" scene/scene.json box.ply -o old.png --explore-log old-log.json
+
 # plot-coverage on a hand-written cloud-report.
 cat > report.json <<'JSON'
 {"format": "cloud-report", "version": 1, "coverage": {"value": 0.5}, "accuracy": {"mean": 0.0012},
@@ -123,7 +154,7 @@ valid=$(grep -c '"valid": true' grasps.json || true)
 row=$(sed -n 2p table.csv)
 expected_prefix="run,box,1200,"
 case "$row" in
-  "$expected_prefix"*",$valid,"*",0.5,1.2,4.5,false,no_path,ok") ok "collect-results row: $row" ;;
+  "$expected_prefix"*",$valid,"*",0.5,1.2,4.5,false,no_path,false,no_path,0,,,,ok") ok "collect-results row: $row" ;;
   *) fail "collect-results row '$row' (expected contacts 1200, affordances $valid, coverage 0.5, false, no_path)" ;;
 esac
 has table.md "| run | box | 1200 |" "collect-results writes the Markdown table"
@@ -133,7 +164,7 @@ mkdir -p failed
 printf 'failed\nsimulate-explore: error: simulation diverged\n' > failed/status
 printf 'dir\tobject\nrun\tbox\nfailed\tbox\n' > two.tsv
 "$bin/collect-results" two.tsv -o two.csv
-has two.csv 'failed,box,,,,,,,,,false,run_failed,failed: simulate-explore: error: simulation diverged' "collect-results records a failed run"
+has two.csv 'failed,box,,,,,,,,,false,run_failed,false,run_failed,0,,,,failed: simulate-explore: error: simulation diverged' "collect-results records a failed run"
 printf 'dir\tobject\nmissing\tbox\n' > bad.tsv
 refuses "collect-results on a run without files" bad.csv "$bin/collect-results" bad.tsv -o bad.csv
 
