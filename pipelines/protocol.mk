@@ -40,4 +40,5 @@ DEV_OBJECTS ?=
 RESULTS ?= $(if $(filter dev,$(SPLIT)),results/dev,results)
 
 # $(call tg_check_seeds,SEEDS): stops make for a seed outside 1-199.
-tg_check_seeds = $(if $(filter-out $(shell seq 1 199),$(1)),$(error seeds must lie in 1-99 (development) or 100-199 (test), got: $(filter-out $(shell seq 1 199),$(1))))
+tg_seeds_allowed := $(shell seq 1 199)
+tg_check_seeds = $(if $(filter-out $(tg_seeds_allowed),$(1)),$(error seeds must lie in 1-99 (development) or 100-199 (test), got: $(filter-out $(tg_seeds_allowed),$(1))))

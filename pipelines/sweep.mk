@@ -78,5 +78,9 @@ endef
 # --preset (before the presets landed) runs what is today's default, so
 # "default" is then left out; any other preset is passed on and fails
 # loudly rather than run under a wrong name.
-tg_has_presets := $(if $(shell "$(BIN)/execute-grasp" --help 2> /dev/null | grep -e --preset),yes)
-tg_preset_flag = $(if $(or $(tg_has_presets),$(filter-out default,$(1))),$(comma) "preset": "$(1)")
+# Asked once: the nested makes of the runs inherit the answer (exported).
+ifndef TG_HAS_PRESETS
+TG_HAS_PRESETS := $(if $(shell "$(BIN)/execute-grasp" --help 2> /dev/null | grep -e --preset),yes,no)
+endif
+export TG_HAS_PRESETS
+tg_preset_flag = $(if $(or $(filter yes,$(TG_HAS_PRESETS)),$(filter-out default,$(1))),$(comma) "preset": "$(1)")

@@ -64,7 +64,8 @@ std::vector<std::string> collected_numeric_columns(const CollectOptions& options
 }
 
 std::vector<std::string> collected_rate_columns(const CollectOptions& options) {
-  if (options.with_result) return {"success", "best_success", "sensed_success", "sensed_disagrees"};
+  // The best candidate first: the headline number (docs/evaluation.md).
+  if (options.with_result) return {"best_success", "success", "sensed_success", "sensed_disagrees"};
   return {};
 }
 
