@@ -150,6 +150,9 @@ else echo "ok: an executor without --preset runs its default without the key"; f
 (cd "$work" && make -n -f Makefile.experiments BIN="$work/bin" SPLIT=dev results/dev/quick/benchmark/runs.tsv > make.out 2>&1 && \
   make -s -f Makefile.experiments BIN="$work/bin" SPLIT=dev results/dev/quick/benchmark/runs.tsv >> make.out 2>&1) || {
   echo "FAIL: SPLIT=dev"; cat "$work/make.out"; failures=$((failures + 1)); }
+(cd "$work" && make -s -f Makefile.experiments BIN="$work/bin" dev-quick-benchmark > make.out 2>&1) || {
+  echo "FAIL: make dev-quick-benchmark"; cat "$work/make.out"; failures=$((failures + 1)); }
+check "dev-TARGET runs TARGET on the development split" results/dev/quick/benchmark/box/s1-d1/default/execute.params.json '"seed": 1'
 check "SPLIT=dev uses development seeds and placements" results/dev/quick/benchmark/runs.tsv $'^results/dev/quick/benchmark/box/s1-d0/default\tbox\tdefault\td0\t1$'
 # Seeds from 1000 up, or outside the two sets, stop make before any run.
 for bad in "SEEDS=1000" "FIG4_SEED=0" "SPLIT=final"; do
