@@ -153,13 +153,17 @@ std::string line_plot_script(const LinePlot& plot, const std::string& terminal, 
     plots += block + " using 1:2 with linespoints lw 2 pt 7 ps 0.6 lc rgb '" + series.color.hex() + "' title " +
              gnuplot_quote(series.label);
     if (!series.errors.empty()) {
-      plots += ", " + block + " using 1:2:3 with yerrorbars lc rgb '" + series.color.hex() + "' pt -1 notitle";
+      plots += ", " + block + " using 1:2:3 with yerrorbars lc rgb '" + series.color.hex() + "' pt 7 ps 0.8 notitle";
     }
   }
   if (plot.ymin || plot.ymax) {
     script += "set yrange [" + (plot.ymin ? number(*plot.ymin) : std::string("*")) + ":" +
               (plot.ymax ? number(*plot.ymax) : std::string("*")) + "]\n";
   }
+  // Error bars at the first and last x would be cut by the border.
+  bool any_errors = false;
+  for (const LineSeries& series : plot.series) any_errors = any_errors || !series.errors.empty();
+  if (any_errors) script += "set offsets graph 0.04, graph 0.04, 0, 0\n";
   script += "set key bottom right opaque box\n";
   script += "plot " + plots + "\nunset output\n";
   return script;
