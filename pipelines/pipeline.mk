@@ -7,3 +7,4 @@ include $(tg_pipelines)config.mk
 include $(tg_pipelines)stages.mk
 include $(tg_pipelines)pictures.mk
 include $(tg_pipelines)sweep.mk
+include $(tg_pipelines)view.mk

@@ -10,6 +10,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev liburdfdom-dev liburdfdom-headers-dev
   libgtest-dev libbenchmark-dev gnuplot-nox
   clang libclang-rt-14-dev
+  # view-run inlines three.js; its browser tests run chromium and read its PNG screenshots
+  libjs-three chromium libpng-dev
 )
 
 missing=()

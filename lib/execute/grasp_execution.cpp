@@ -149,6 +149,7 @@ class Controller {
 
   void step(const ControlCommand& command) {
     sim_.step_control(command);
+    if (options_.control_step_observer) options_.control_step_observer(sim_);
     if (options_.record_trajectory) {
       const Eigen::Isometry3d X_WO = sim_.object_pose_W();
       TrajectorySample sample{sim_.control_step_index(), sim_.time(), X_WO.translation(),

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -182,6 +183,9 @@ struct ExecutionOptions {
 
   // --- output ---
   bool record_trajectory = true;         // object and TCP pose at every control step
+  // Called after every control step of every simulated attempt (each
+  // attempt simulates from step 0 again), e.g. to record poses for view-run.
+  std::function<void(const Simulation&)> control_step_observer;
 
   void check() const;  // InputError naming the bad option
   Json to_json() const;

@@ -79,6 +79,26 @@ bool in_hand(const RobotModel& robot, int link) {
   return false;
 }
 
+void append_link_shapes(ColoredMesh& out, const RobotModel& robot, int link, const Eigen::Isometry3d& X_WL,
+                        const SnapshotOptions& options) {
+  const Rgb base_color = in_hand(robot, link) ? kHandColor : kArmColor;
+  for (const RobotShape& shape : robot.links()[link].shapes) {
+    const Eigen::Isometry3d X_WS = X_WL * shape.X_LS;
+    const Rgb& color = shape.sensor ? kSensorColor : base_color;
+    switch (shape.kind) {
+      case RobotShape::Kind::box:
+        add_box(out, X_WS, shape.box_size, color);
+        break;
+      case RobotShape::Kind::sphere:
+        add_capsule(out, X_WS, shape.radius, 0.0, options.capsule_segments, color);
+        break;
+      case RobotShape::Kind::capsule:
+        add_capsule(out, X_WS, shape.radius, shape.length / 2 - shape.radius, options.capsule_segments, color);
+        break;
+    }
+  }
+}
+
 }  // namespace
 
 void SnapshotOptions::check() const {
@@ -98,24 +118,16 @@ ColoredMesh robot_mesh(const RobotModel& robot, const std::vector<Eigen::Isometr
   options.check();
   TG_DEMAND(X_WL.size() == robot.links().size());
   ColoredMesh out;
-  for (std::size_t link = 0; link < X_WL.size(); ++link) {
-    const Rgb base_color = in_hand(robot, static_cast<int>(link)) ? kHandColor : kArmColor;
-    for (const RobotShape& shape : robot.links()[link].shapes) {
-      const Eigen::Isometry3d X_WS = X_WL[link] * shape.X_LS;
-      const Rgb& color = shape.sensor ? kSensorColor : base_color;
-      switch (shape.kind) {
-        case RobotShape::Kind::box:
-          add_box(out, X_WS, shape.box_size, color);
-          break;
-        case RobotShape::Kind::sphere:
-          add_capsule(out, X_WS, shape.radius, 0.0, options.capsule_segments, color);
-          break;
-        case RobotShape::Kind::capsule:
-          add_capsule(out, X_WS, shape.radius, shape.length / 2 - shape.radius, options.capsule_segments, color);
-          break;
-      }
-    }
-  }
+  for (std::size_t link = 0; link < X_WL.size(); ++link)
+    append_link_shapes(out, robot, static_cast<int>(link), X_WL[link], options);
+  return out;
+}
+
+ColoredMesh link_mesh(const RobotModel& robot, int link, const SnapshotOptions& options) {
+  options.check();
+  TG_DEMAND(link >= 0 && link < static_cast<int>(robot.links().size()));
+  ColoredMesh out;
+  append_link_shapes(out, robot, link, Eigen::Isometry3d::Identity(), options);
   return out;
 }
 

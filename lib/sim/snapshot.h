@@ -27,6 +27,9 @@ struct SnapshotOptions {
 // sensor geometries orange).
 ColoredMesh robot_mesh(const RobotModel& robot, const std::vector<Eigen::Isometry3d>& X_WL,
                        const SnapshotOptions& options = {});
+// One link's collision shapes in the link's own frame (colours as above):
+// what a viewer moves by the link's recorded pose.
+ColoredMesh link_mesh(const RobotModel& robot, int link, const SnapshotOptions& options = {});
 // The robot in the simulation's current state, plus the object (blue).
 ColoredMesh robot_mesh(const Simulation& simulation, const SnapshotOptions& options = {});
 // Appends b to a.

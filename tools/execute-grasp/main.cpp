@@ -12,6 +12,7 @@
 #include "plan/approach_planner.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
+#include "sim/pose_recorder.h"
 
 int main(int argc, char** argv) {
   tg::Tool tool("execute-grasp",
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool no_timings = false;
   tg::ExecutionOptions o;
+  tg::PoseRecordingOptions poses;
   tool.add_input(scene_path, "SCENE", "scene (JSON)");
   tool.add_input(cloud_path, "CONTACTS", "contact cloud (PLY) the planner avoids");
   tool.add_input(grasps_path, "GRASPS", "grasp affordances (JSON, from filter-grasps)");
@@ -147,10 +149,12 @@ int main(int argc, char** argv) {
   app.add_option("--lift-ratio", o.lift_ratio, "success: object rise >= ratio * lift height")->capture_default_str();
   app.add_option("--record-trajectory", o.record_trajectory, "object and TCP pose at every control step")
       ->capture_default_str();
+  tg::add_pose_recording_options(app, poses);
   app.add_flag("--no-timings", no_timings, "leave wall-clock times out (byte-identical outputs)");
 
   return tool.run(argc, argv, [&] {
     o.check();
+    poses.check();
     tg::Scene scene = tg::read_scene(scene_path);
     // One seed for every stochastic step, as in simulate-explore: ODE's
     // solver orders its constraints at random, and a marginal hold can
@@ -161,7 +165,10 @@ int main(int argc, char** argv) {
     const tg::OrientedCloud cloud = tg::read_cloud_ply(cloud_path);
     const tg::GraspSet grasps = tg::read_grasps(grasps_path);
     const tg::RobotModel robot = tg::load_scene_robot(scene);
+    tg::PoseRecorder pose_recorder(robot, "execute-grasp", poses.every);
+    if (!poses.path.empty()) o.control_step_observer = [&](const tg::Simulation& sim) { pose_recorder.observe(sim); };
     const tg::ExecutionResult result = tg::execute_grasp(scene, robot, cloud, grasps, o);
+    if (!poses.path.empty()) tg::write_poses(poses.path, pose_recorder.recording());
     const tg::Json inputs = {{"scene", scene_path}, {"contacts", cloud_path}, {"grasps", grasps_path}};
     tg::write_json(output, tg::result_to_json(result, o, inputs, tool.resolved_options(), !no_timings));
     return 0;

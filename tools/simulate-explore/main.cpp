@@ -18,6 +18,7 @@
 #include "explore/explorer.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
+#include "sim/pose_recorder.h"
 
 int main(int argc, char** argv) {
   tg::Tool tool("simulate-explore",
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   double estimate_size_error = -1.0;
   tg::ExplorerOptions o;
   std::string normal_source = "surface";
+  tg::PoseRecordingOptions poses;
 
   tool.add_input(scene_path, "SCENE", "scene (JSON, format scene)");
   tool.add_output(output_path, "contact cloud (PLY; '-' for stdout)");
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   seed_option->description(
       "seed of the rough estimate's error (overrides the scene's seed when given; default: the scene's seed)");
   app.add_option("--log", log_path, "write the explore-log (JSON) here")->type_name("LOG.json");
+  tg::add_pose_recording_options(app, poses);
   app.add_flag("--ascii", ascii, "write the cloud as ascii PLY (default binary_little_endian)");
   app.add_option("--steps", o.steps, "control steps (of steps_per_control_step physics steps each)");
   app.add_flag("--no-gap-sources", no_gap_sources,
@@ -180,6 +183,7 @@ int main(int argc, char** argv) {
     o.placement.gap_sources = !no_gap_sources;
     o.placement.isolated_charges = !no_isolated_charges;
     o.check();
+    poses.check();
     tg::Scene scene = tg::read_scene(scene_path);
     if (seed_option->count() > 0) scene.seed = seed;
     if (estimate_position_error >= 0.0) scene.estimate.position_error = estimate_position_error;
@@ -195,7 +199,9 @@ int main(int argc, char** argv) {
     const bool show_progress = tg::stderr_is_terminal();
     auto last_print = std::chrono::steady_clock::now();
     const auto start = last_print;
-    const tg::ExplorationProgress progress = [&](const tg::ExplorationCounts& c, const tg::Simulation&) {
+    tg::PoseRecorder pose_recorder(robot, "simulate-explore", poses.every);
+    const tg::ExplorationProgress progress = [&](const tg::ExplorationCounts& c, const tg::Simulation& sim) {
+      if (!poses.path.empty()) pose_recorder.observe(sim);
       if (!show_progress) return;
       const auto now = std::chrono::steady_clock::now();
       if (now - last_print < std::chrono::milliseconds(250) && c.step != static_cast<std::uint32_t>(o.steps)) return;
@@ -211,6 +217,7 @@ int main(int argc, char** argv) {
 
     tg::write_cloud_ply(result.cloud, output_path,
                         ascii ? tg::PlyEncoding::ascii : tg::PlyEncoding::binary_little_endian);
+    if (!poses.path.empty()) tg::write_poses(poses.path, pose_recorder.recording());
     if (!log_path.empty()) {
       tg::Json options = tool.resolved_options();
       options["seed"] = scene.seed;

@@ -1,0 +1,1 @@
+touchgrasp_tool(view-run SOURCES main.cpp DEPENDS touchgrasp_view)
