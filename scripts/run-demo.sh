@@ -2,7 +2,9 @@
 # The README's main job: installs what is missing, builds, then runs the whole
 # chain on one bundled scene through the make pipeline (pipelines/):
 # explore by touch -> faces -> grasp affordances -> execute and lift, plus the
-# evaluation against the true mesh and the Fig. 4 pictures.
+# evaluation against the true mesh, the Fig. 4 pictures and the interactive
+# page view.html (docs/viewer.md; its poses come from a second, checked-equal
+# run of the exploration and the execution).
 #   scripts/run-demo.sh [SCENE [SEED [STEPS]]]
 #     SCENE names data/scenes/SCENE.json (default sphere). SEED and STEPS
 #     default to a run of that scene that lifts its object (measured over seeds
@@ -33,7 +35,7 @@ cmake --build build -j2
 make -f Makefile.experiments BIN="$PWD/build/bin" \
   EXPLORE_PARAMS="{\"seed\": ${seed}, \"steps\": ${steps}}" \
   EXECUTE_PARAMS="{\"seed\": ${seed}, \"fallback\": true}" \
-  "out/${scene}/result.json" "out/${scene}/report.json" "out/${scene}/pictures"
+  "out/${scene}/result.json" "out/${scene}/report.json" "out/${scene}/pictures" "out/${scene}/view.html"
 
 run="out/${scene}"
 field() { grep -m1 "\"$2\"" "$1" | sed -e 's/^ *"[^"]*": *//' -e 's/,$//'; }
@@ -47,5 +49,6 @@ coverage=$(grep -A6 '"coverage": {' "${run}/report.json" | grep -m1 '"value"' | 
 echo "  coverage (5 mm):     ${coverage} of the true surface"
 echo "  valid affordances:   $(grep -c '"valid": true' "${run}/grasps.json" || true)"
 echo "  grasp success:       $(top_field "${run}/result.json" success) (reason: $(top_field "${run}/result.json" reason); object rose $(top_field "${run}/result.json" object_rise) m)"
+echo "  interactive view:    ${run}/view.html (open it in a browser; docs/viewer.md)"
 echo "  files:"
 ls -1 "${run}" | sed 's/^/    /'

@@ -277,6 +277,11 @@ int Tool::run(int argc, char** argv, const std::function<int()>& work) {
   }
 }
 
+CLI::Option* Tool::not_a_parameter(CLI::Option* option) {
+  not_parameters_.push_back(option);
+  return option;
+}
+
 Json Tool::resolved_options() const { return options_as_json(app_, not_parameters_); }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }

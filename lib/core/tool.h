@@ -46,6 +46,10 @@ class Tool {
   CLI::Option* add_output(std::string& path, const std::string& help = "output file ('-' for stdout)");
   // --seed (default 1).
   CLI::Option* add_seed(std::uint64_t& seed);
+  // Marks an option that only adds a side output without changing the run's
+  // outputs (e.g. the poses for view-run): like the output, it is left out of
+  // resolved_options() and is no key of a --params file.
+  CLI::Option* not_a_parameter(CLI::Option* option);
 
   // Parses argv, then calls work() and returns its result. --help and
   // --version print to stdout and return 0. Failures print one stderr line

@@ -1,11 +1,11 @@
 #include "sim/pose_recorder.h"
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/tool.h"
 #include "sim/simulation.h"
 
 namespace tg {
@@ -54,12 +54,16 @@ void PoseRecordingOptions::check() const {
   require_input(every >= 1, "option --poses-every", "must be at least 1, got " + std::to_string(every));
 }
 
-void add_pose_recording_options(CLI::App& app, PoseRecordingOptions& options) {
-  app.add_option("--poses", options.path,
-                 "write the link and object poses over time here (JSON, docs/formats/poses.md; for view-run)")
-      ->type_name("POSES.json");
-  app.add_option("--poses-every", options.every, "control steps between the frames of --poses")
-      ->capture_default_str();
+void add_pose_recording_options(Tool& tool, PoseRecordingOptions& options) {
+  // Not parameters: the recording changes none of the tool's outputs, so it
+  // stays out of the options they record.
+  tool.not_a_parameter(
+      tool.app()
+          .add_option("--poses", options.path,
+                      "write the link and object poses over time here (JSON, docs/formats/poses.md; for view-run)")
+          ->type_name("POSES.json"));
+  tool.not_a_parameter(
+      tool.app().add_option("--poses-every", options.every, "control steps between the frames of --poses"));
 }
 
 PoseRecorder::PoseRecorder(const RobotModel& robot, const std::string& tool, int every) {

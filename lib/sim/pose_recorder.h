@@ -12,13 +12,10 @@
 #include "core/json_io.h"
 #include "robot/robot_model.h"
 
-namespace CLI {
-class App;
-}
-
 namespace tg {
 
 class Simulation;
+class Tool;
 
 struct PoseRecordingOptions {
   std::string path;      // where to write the poses document; empty: no recording
@@ -26,8 +23,9 @@ struct PoseRecordingOptions {
   void check() const;    // InputError for every < 1
 };
 
-// --poses FILE and --poses-every N, the same on every tool that records.
-void add_pose_recording_options(CLI::App& app, PoseRecordingOptions& options);
+// --poses FILE and --poses-every N, the same on every tool that records
+// (neither is a parameter: Tool::not_a_parameter).
+void add_pose_recording_options(Tool& tool, PoseRecordingOptions& options);
 
 struct PoseFrame {
   long step = 0;                           // control steps done

@@ -108,50 +108,21 @@ Json contacts_json(const std::string& path) {
               {"steps", steps}};
 }
 
+// The faces and affordances as their documents write them (the faces without
+// their member lists), each with its rank.
 Json faces_json(const std::string& path) {
-  const FaceSet faces = read_faces(path);
-  Json out = Json::array();
-  for (std::size_t rank = 0; rank < faces.faces.size(); ++rank) {
-    const Face& face = faces.faces[rank];
-    Json boundary = Json::array();
-    for (const Eigen::Vector3d& p : face.boundary) append_flat(boundary, p);
-    out.push_back(Json{{"id", face.id}, {"rank", rank}, {"area", face.area}, {"point_count", face.members.size()},
-                       {"centroid", point_json(face.centroid)}, {"normal", point_json(face.normal)},
-                       {"boundary", boundary}});
+  Json faces = faces_to_json(read_faces(path))["faces"];
+  for (std::size_t rank = 0; rank < faces.size(); ++rank) {
+    faces[rank].erase("members");
+    faces[rank]["rank"] = rank;
   }
-  return out;
+  return faces;
 }
 
 Json grasps_json(const std::string& path) {
-  const GraspSet grasps = read_grasps(path);
-  Json out = Json::array();
-  for (std::size_t rank = 0; rank < grasps.affordances.size(); ++rank) {
-    const Affordance& a = grasps.affordances[rank];
-    const FilterOutputs& f = a.filters;
-    Json entry{{"rank", rank},
-               {"faces", Json::array({a.face_1, a.face_2})},
-               {"score", f.score},
-               {"valid", f.valid},
-               {"filters", Json{{"phi", f.phi},
-                                {"parallelism", f.parallelism},
-                                {"smaller_area", f.smaller_area},
-                                {"face_size", f.face_size},
-                                {"intersection_area", f.intersection_area},
-                                {"mutual_visibility", f.mutual_visibility},
-                                {"distance", f.distance},
-                                {"face_distance", f.face_distance}}},
-               {"grasp", nullptr}};
-    if (a.grasp) {
-      const Grasp& g = *a.grasp;
-      Json fingers{{"thumb", point_json(g.thumb)}, {"index", point_json(g.index)}, {"middle", point_json(g.middle)}};
-      fingers["ring"] = g.ring ? point_json(*g.ring) : Json(nullptr);
-      fingers["pinkie"] = g.pinkie ? point_json(*g.pinkie) : Json(nullptr);
-      entry["grasp"] = Json{{"centre", point_json(g.centre)}, {"tcp_target", point_json(g.tcp_target)},
-                            {"approach", point_json(g.approach)}, {"fingers", fingers}};
-    }
-    out.push_back(entry);
-  }
-  return out;
+  Json affordances = grasps_to_json(read_grasps(path))["affordances"];
+  for (std::size_t rank = 0; rank < affordances.size(); ++rank) affordances[rank]["rank"] = rank;
+  return affordances;
 }
 
 void append_pose_view(Json& flat, const JsonView& pose) {

@@ -48,3 +48,15 @@ add_dependencies(view_run_browser_test view-run)
 touchgrasp_unit_test(pose_recorder_test
   SOURCES pose_recorder_test.cpp
   DEPENDS touchgrasp_sim)
+
+# The recorders as the tools run them: the sphere's first 20 exploration
+# steps every 5 steps, and the box's execution every 100 control steps (one
+# segment, the attempt that lifts). Positions are rounded to 1e-6 m in the
+# file, so another libm may move a value by one unit of that rounding.
+touchgrasp_golden_test(NAME view-run.explore-poses
+  COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --steps 20 --poses poses.json
+  OUTPUT poses.json GOLDEN golden/sphere-20.poses.json COMPARE_ARGS --tolerance-absolute 2e-6)
+touchgrasp_golden_test(NAME view-run.execute-poses
+  COMMAND execute-grasp ${scenes}/box.json ${cases}/box-contacts.ply ${cases}/box.grasps.json -o result.json
+          --seed 3 --no-timings --poses poses.json --poses-every 100
+  OUTPUT poses.json GOLDEN golden/box-execute.poses.json COMPARE_ARGS --tolerance-absolute 2e-6)

@@ -197,4 +197,28 @@ TEST(ViewRunBrowser, ScreenshotShowsTheObjectWhereTheSceneIs) {
   EXPECT_FALSE(object_blue(image.at(5, kHeight - 5)));
 }
 
+TEST(ViewRunBrowser, AFullRunLoadsWithoutErrorsAndScrubsIntoTheExecution) {
+  ASSERT_TRUE(have_chromium()) << "chromium is not installed (scripts/install-deps.sh installs it)";
+  const fs::path folder = fresh_folder("full");
+  const fs::path page = folder / "view.html";
+  // Every kind of input: faces, grasps, a result and the execution's poses.
+  const CommandRun made = run(kBinary + "/bin/view-run " + kSource + "/data/scenes/box.json -o " + page.string() +
+                                  " --contacts " + kCases + "/box-contacts.ply --faces " + kCases +
+                                  "/box.faces.json --grasps " + kCases + "/box.grasps.json --result " + kCases +
+                                  "/box.result.json --poses " + kCases + "/box.execute-poses.json",
+                              folder);
+  ASSERT_EQ(made.status, 0) << made.err;
+  // The sampled cloud has no steps (all 0): the exploration span is step 0
+  // alone, attempt 1 follows, so position 201 is its control step 200.
+  const CommandRun r = run(chromium(folder, "--dump-dom", "file://" + page.string() + "?step=201"), folder);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto status = page_status(r.out);
+  ASSERT_EQ(status.count("ready"), 1u) << "the page did not finish drawing\n" << r.err.substr(0, 4000);
+  EXPECT_EQ(status.at("errors"), "0");
+  EXPECT_EQ(console_errors(r.err), "");
+  EXPECT_EQ(status.at("span"), "attempt 1");
+  EXPECT_EQ(status.at("step"), "200");
+  EXPECT_EQ(status.at("shown-contacts"), "1500");
+}
+
 }  // namespace

@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   app.add_option("--lift-ratio", o.lift_ratio, "success: object rise >= ratio * lift height")->capture_default_str();
   app.add_option("--record-trajectory", o.record_trajectory, "object and TCP pose at every control step")
       ->capture_default_str();
-  tg::add_pose_recording_options(app, poses);
+  tg::add_pose_recording_options(tool, poses);
   app.add_flag("--no-timings", no_timings, "leave wall-clock times out (byte-identical outputs)");
 
   return tool.run(argc, argv, [&] {

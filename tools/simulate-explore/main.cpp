@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   seed_option->description(
       "seed of the rough estimate's error (overrides the scene's seed when given; default: the scene's seed)");
   app.add_option("--log", log_path, "write the explore-log (JSON) here")->type_name("LOG.json");
-  tg::add_pose_recording_options(app, poses);
+  tg::add_pose_recording_options(tool, poses);
   app.add_flag("--ascii", ascii, "write the cloud as ascii PLY (default binary_little_endian)");
   app.add_option("--steps", o.steps, "control steps (of steps_per_control_step physics steps each)");
   app.add_flag("--no-gap-sources", no_gap_sources,
