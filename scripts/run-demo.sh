@@ -2,7 +2,9 @@
 # The README's main job: installs what is missing, builds, then runs the whole
 # chain on one bundled scene through the make pipeline (pipelines/):
 # explore by touch -> faces -> grasp affordances -> execute and lift, plus the
-# evaluation against the true mesh and the Fig. 4 pictures.
+# evaluation against the true mesh, the Fig. 4 pictures and the interactive
+# page view.html (docs/viewer.md; its poses come from a second, checked-equal
+# run of the exploration and the execution).
 #   scripts/run-demo.sh [SCENE [SEED [STEPS]]]
 #     SCENE names data/scenes/SCENE.json (default sphere). SEED defaults to
 #     100, the first test seed (docs/evaluation.md): a seed nobody picked for
@@ -30,7 +32,7 @@ cmake --build build -j2
 make -f Makefile.experiments BIN="$PWD/build/bin" \
   EXPLORE_PARAMS="{\"seed\": ${seed}, \"steps\": ${steps}}" \
   EXECUTE_PARAMS="{\"seed\": ${seed}, \"fallback\": ${fallback}}" \
-  "out/${scene}/result.json" "out/${scene}/report.json" "out/${scene}/pictures"
+  "out/${scene}/result.json" "out/${scene}/report.json" "out/${scene}/pictures" "out/${scene}/view.html"
 
 run="out/${scene}"
 field() { grep -m1 "\"$2\"" "$1" | sed -e 's/^ *"[^"]*": *//' -e 's/,$//'; }

@@ -14,6 +14,7 @@
 #include "plan/approach_planner.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
+#include "sim/pose_recorder.h"
 
 int main(int argc, char** argv) {
   tg::Tool tool("execute-grasp",
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   bool no_timings = false;
   bool ideal_sensing = false;
   tg::ExecutionOptions o;
+  tg::PoseRecordingOptions poses;
   tool.add_input(scene_path, "SCENE", "scene (JSON)");
   tool.add_input(cloud_path, "CONTACTS", "contact cloud (PLY) the planner avoids");
   tool.add_input(grasps_path, "GRASPS", "grasp affordances (JSON, from filter-grasps)");
@@ -182,6 +184,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--ideal-sensing", ideal_sensing,
                "exact contacts instead of the scene's tactile sensor model (docs/robot.md), for ablation");
+  tg::add_pose_recording_options(tool, poses);
   app.add_flag("--no-timings", no_timings, "leave wall-clock times out (byte-identical outputs)");
 
   return tool.run(argc, argv, [&] {
@@ -199,6 +202,7 @@ int main(int argc, char** argv) {
     const tg::Json resolved = o.to_json();
     for (const std::string& key : preset_set) tool_options[option_name(key).substr(2)] = resolved[key];
     o.check();
+    poses.check();
     tg::Scene scene = tg::read_scene(scene_path);
     // One seed for every stochastic step, as in simulate-explore: ODE's
     // solver orders its constraints at random, and a marginal hold can
@@ -210,7 +214,10 @@ int main(int argc, char** argv) {
     const tg::OrientedCloud cloud = tg::read_cloud_ply(cloud_path);
     const tg::GraspSet grasps = tg::read_grasps(grasps_path);
     const tg::RobotModel robot = tg::load_scene_robot(scene);
+    tg::PoseRecorder pose_recorder(robot, "execute-grasp", poses.every);
+    if (!poses.path.empty()) o.control_step_observer = [&](const tg::Simulation& sim) { pose_recorder.observe(sim); };
     const tg::ExecutionResult result = tg::execute_grasp(scene, robot, cloud, grasps, o);
+    if (!poses.path.empty()) tg::write_poses(poses.path, pose_recorder.recording());
     const tg::Json inputs = {{"scene", scene_path}, {"contacts", cloud_path}, {"grasps", grasps_path}};
     tg::write_json(output, tg::result_to_json(result, o, inputs, tool_options, !no_timings));
     return 0;
