@@ -124,6 +124,8 @@ class Controller {
     SimulationOptions options;
     options.object_mode = ObjectMode::fixture;
     options.fingertip_max_force = execution.squeeze_force;
+    options.fingertip_contact_stiffness = execution.fingertip_stiffness;
+    options.fingertip_contact_damping = execution.fingertip_damping;
     return options;
   }
   static PotentialFieldOptions field_options(const ExecutionOptions& options) {
@@ -598,6 +600,8 @@ void ExecutionOptions::check() const {
   positive(squeeze_force, "squeeze_force");
   positive(squeeze_speed, "squeeze_speed");
   non_negative(squeeze_overshoot, "squeeze_overshoot");
+  non_negative(fingertip_stiffness, "fingertip_stiffness");
+  non_negative(fingertip_damping, "fingertip_damping");
   non_negative(grasp_depth, "grasp_depth");
   require_input(std::isfinite(palm_shift), where, "palm_shift must be finite");
   non_negative(hold_before_release, "hold_before_release");
@@ -663,6 +667,8 @@ Json ExecutionOptions::to_json() const {
   json["squeeze_overshoot"] = squeeze_overshoot;
   json["squeeze_fingers"] = squeeze_fingers;
   json["balance_squeeze"] = balance_squeeze;
+  json["fingertip_stiffness"] = fingertip_stiffness;
+  json["fingertip_damping"] = fingertip_damping;
   json["squeeze_from_touch"] = squeeze_from_touch;
   json["opposed_targets"] = opposed_targets;
   json["off_face_angle"] = off_face_angle;

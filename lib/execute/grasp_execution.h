@@ -133,6 +133,13 @@ struct ExecutionOptions {
   CollisionCheckOptions collision;
   PlannerOptions planner;
 
+  // Compliant fingertips (SimulationOptions::fingertip_contact_stiffness):
+  // N/m per contact point and N s/m of a fingertip's contact with the object
+  // in the execution simulation; stiffness 0 = off, rigid contacts
+  // (docs/execution.md §15).
+  double fingertip_stiffness = 0.0;
+  double fingertip_damping = 0.0;
+
   // --- controller (potential field, Sec. IV-B.3) ---
   double control_gain = 1.0;             // k_a of every attractive source
   double control_softening = 0.02;       // m, eps of the attractive potential

@@ -118,6 +118,8 @@ void SimulationOptions::check() const {
   require_input(contact_erp > 0.0 && contact_erp <= 1.0, source, "contact_erp must be in (0, 1]");
   require_input(contact_cfm >= 0.0 && contact_cfm < 1.0, source, "contact_cfm must be in [0, 1)");
   require_input(contact_surface_layer >= 0.0, source, "contact_surface_layer must be >= 0");
+  require_input(fingertip_contact_stiffness >= 0.0, source, "fingertip_contact_stiffness must be >= 0 (0: off)");
+  require_input(fingertip_contact_damping >= 0.0, source, "fingertip_contact_damping must be >= 0");
   require_input(contact_max_correcting_speed > 0.0, source, "contact_max_correcting_speed must be > 0");
   require_input(solver_iterations >= 1 && solver_iterations <= 10000, source, "solver_iterations must be in [1, 10000]");
   require_input(solver_over_relaxation > 0.0 && solver_over_relaxation < 2.0, source,
@@ -950,6 +952,12 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
     contact.surface.mu = scene.physics.friction;
     contact.surface.soft_erp = options.contact_erp;
     contact.surface.soft_cfm = options.contact_cfm;
+    if (robot_object && robot_info.sensor && *robot_info.sensor != Sensor::palm && options.fingertip_contact_stiffness > 0.0) {
+      const double h = scene.physics.time_step;
+      const double spring = h * options.fingertip_contact_stiffness + options.fingertip_contact_damping;
+      contact.surface.soft_erp = h * options.fingertip_contact_stiffness / spring;
+      contact.surface.soft_cfm = 1.0 / spring;
+    }
     dJointID joint = dJointCreateContact(world, contact_group, &contact);
     dJointAttach(joint, body_a, body_b);
     if (robot_object) {

@@ -109,6 +109,16 @@ struct SimulationOptions {
   double contact_cfm = 1e-5;           // CFM of contacts (soft contacts for a stable solve)
   double contact_surface_layer = 0.0005;        // m: penetration allowed without correction
   double contact_max_correcting_speed = 0.5;    // m/s: bound of the penetration correction
+  // Compliant fingertips (the paper's rubber fingertips, Sec. VI): a contact
+  // of a fingertip sensor link with the object is a spring-damper of this
+  // stiffness (N/m per contact point) and damping (N s/m), ODE's soft_erp =
+  // h k / (h k + c) and soft_cfm = 1 / (h k + c) at time step h. The pad
+  // yields under the squeeze instead of the rigid contact's solver jitter.
+  // Stiffness 0: off, fingertips touch like every other contact
+  // (contact_erp, contact_cfm). Not recorded by to_json(): execution records
+  // it in its own options (ExecutionOptions::fingertip_stiffness).
+  double fingertip_contact_stiffness = 0.0;
+  double fingertip_contact_damping = 0.0;
   bool hand_self_collision = true;     // hand links collide with each other (never adjacent links)
   bool ground = true;                  // a ground plane at z = 0 collides with robot and object
 

@@ -476,6 +476,59 @@ TEST(SimulationTest, FixtureHoldsTheObjectUntilReleased) {
   EXPECT_NEAR(sim.object_pose_W().translation().z(), centre.z() - 9.81 * 0.2 * 0.2 / 2, 0.01);
 }
 
+// Compliant fingertips (fingertip_contact_stiffness): the index pad pressed
+// onto the fixed sphere with its 2 N force bound carries about that force in
+// every setting, and sinks deeper the softer its contacts are (measured:
+// rigid 0.56 mm, 3000 N/m 4.1 mm, 1000 N/m 7.2 mm; softer than the nominal
+// spring per contact point, docs/execution.md §15).
+struct PadPress {
+  double depth = 0.0;  // m, of the pad centre below the undisturbed surface
+  double force = 0.0;  // N, summed normal force of the last physics step's contacts
+  int points = 0;      // contact points of that step
+};
+PadPress press_index_pad(const SimulationOptions& options) {
+  Simulation probe(free_space(), robot(), SimulationOptions{});
+  const Eigen::Vector3d pad = probe.sensor_center_W(Sensor::index);
+  const Eigen::Vector3d normal = probe.sensor_normal_W(Sensor::index);
+  const double radius = 0.5 * sphere_radius();
+  const Eigen::Vector3d centre = pad + normal * (radius + 0.003);
+  Simulation sim(sphere_scene(centre, 0.5), robot(), options);
+  ControlCommand command;
+  command.rcp_velocity_W[static_cast<int>(Rcp::index)] = 0.05 * normal;
+  command.rcp_max_force[static_cast<int>(Rcp::index)] = 2.0;
+  for (int i = 0; i < 60; ++i) sim.step_control(command);
+  PadPress press;
+  press.depth = radius - (sim.sensor_center_W(Sensor::index) - centre).norm();
+  for (const RobotObjectContact& contact : sim.robot_object_contacts()) {
+    if (contact.physics_step != sim.physics_step_index() - 1) continue;
+    press.force += contact.force_on_object_W.dot((centre - contact.p_W).normalized());
+    ++press.points;
+  }
+  return press;
+}
+
+TEST(SimulationTest, CompliantFingertipsYieldLikeASpring) {
+  const auto compliant = [](double stiffness) {
+    SimulationOptions options;
+    options.fingertip_contact_stiffness = stiffness;
+    options.fingertip_contact_damping = 0.004 * stiffness;
+    return options;
+  };
+  const PadPress rigid = press_index_pad(SimulationOptions{});
+  const PadPress stiff = press_index_pad(compliant(3000.0));
+  const PadPress soft = press_index_pad(compliant(1000.0));
+  RecordProperty("rigid_depth_mm", std::to_string(1000 * rigid.depth));
+  RecordProperty("stiff_depth_mm", std::to_string(1000 * stiff.depth));
+  RecordProperty("soft_depth_mm", std::to_string(1000 * soft.depth));
+  for (const PadPress& press : {rigid, stiff, soft}) {
+    EXPECT_GT(press.points, 0);
+    EXPECT_NEAR(press.force, 2.0, 0.5);
+  }
+  EXPECT_LT(rigid.depth, 0.001);
+  EXPECT_GT(stiff.depth, rigid.depth + 0.001);
+  EXPECT_GT(soft.depth, stiff.depth + 0.002);
+}
+
 TEST(SimulationTest, OptionsAreChecked) {
   SimulationOptions options;
   options.solver_iterations = 0;
@@ -492,6 +545,9 @@ TEST(SimulationTest, OptionsAreChecked) {
   options = SimulationOptions{};
   options.contact_erp = 2.0;
   EXPECT_THROW(Simulation(free_space(), robot(), options), InputError);
+  options = SimulationOptions{};
+  options.fingertip_contact_stiffness = -1.0;
+  EXPECT_THROW(options.check(), InputError);
   EXPECT_NO_THROW(SimulationOptions{}.check());
   EXPECT_EQ(SimulationOptions{}.to_json().at("max_contacts_per_geom_pair"), 3);
   EXPECT_EQ(SimulationOptions{}.to_json().at("finger_inertia"), 3e-5);

@@ -135,6 +135,11 @@ int main(int argc, char** argv) {
   app.add_option("--balance-squeeze", o.balance_squeeze,
                  "opposing fingers share the thumb's squeeze force (false: each presses with --squeeze-force)")
       ->capture_default_str();
+  app.add_option("--fingertip-stiffness", o.fingertip_stiffness,
+                 "N/m per contact point: compliant fingertip contacts with the object (0: off, rigid)")
+      ->capture_default_str();
+  app.add_option("--fingertip-damping", o.fingertip_damping, "N s/m of the compliant fingertip contacts")
+      ->capture_default_str();
   app.add_option("--off-face-angle", o.off_face_angle,
                  "rad: an opposing finger that first touches where the object's normal is farther than this from "
                  "its face's is opened and left out (pi: never)")
