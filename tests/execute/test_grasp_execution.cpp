@@ -409,5 +409,19 @@ TEST(ExecutionOptions, CheckNamesTheOption) {
   }
 }
 
+// Compliant fingertips are off by default, recorded, and checked.
+TEST(ExecutionOptions, FingertipStiffnessIsOffByDefaultAndChecked) {
+  ExecutionOptions options;
+  EXPECT_EQ(options.to_json().at("fingertip_stiffness"), 0.0);
+  EXPECT_EQ(options.to_json().at("fingertip_damping"), 0.0);
+  options.fingertip_stiffness = -1.0;
+  try {
+    options.check();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fingertip_stiffness"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace tg
