@@ -56,11 +56,14 @@ set(TOUCHGRASP_GOLDEN_SOURCE_LINK source)
 
 # COMMAND's first word is a target name (e.g. sample-surface) or a program
 # path; a target becomes its file (and a dependency of regenerate-golden). In
-# every argument the source tree's path becomes the run folder's link to it.
+# every argument the source tree's path becomes the run folder's link to it;
+# paths in the build tree stay as they are (it may lie inside the source tree).
 function(_touchgrasp_golden_command out)
   set(command)
   foreach(argument IN LISTS ARGN)
+    string(REPLACE "${PROJECT_BINARY_DIR}/" "@TOUCHGRASP_BINARY_DIR@/" argument "${argument}")
     string(REPLACE "${PROJECT_SOURCE_DIR}/" "${TOUCHGRASP_GOLDEN_SOURCE_LINK}/" argument "${argument}")
+    string(REPLACE "@TOUCHGRASP_BINARY_DIR@/" "${PROJECT_BINARY_DIR}/" argument "${argument}")
     list(APPEND command "${argument}")
   endforeach()
   list(GET command 0 program)
