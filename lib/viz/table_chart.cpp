@@ -47,6 +47,18 @@ std::vector<std::string> expand_columns(const Table& table, const std::vector<st
   return columns;
 }
 
+// Whether `column` is a value of a category the list also takes by prefix
+// ("best_reason_none" beside "best_reason_*"): summarise() writes only the
+// values that occur, so such a column may be missing, with a count of zero.
+bool is_value_of_listed_category(const std::string& column, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    if (name.empty() || name.back() != '*') continue;
+    const std::string prefix = name.substr(0, name.size() - 1);
+    if (column.size() > prefix.size() && column.compare(0, prefix.size(), prefix) == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 LinePlot line_plot_from_table(const Table& table, const std::string& x_column, const std::string& y_column,
@@ -122,7 +134,9 @@ BarChart bar_chart_from_table(const Table& table, const TableChartOptions& optio
   const std::vector<std::string> stack_columns = expand_columns(table, options.stack_columns, source);
   for (std::size_t k = 0; k < stack_columns.size(); ++k) {
     const std::string& column = stack_columns[k];
-    const std::size_t index = table.column_index(column, source);
+    const bool present = std::find(table.columns.begin(), table.columns.end(), column) != table.columns.end();
+    const std::size_t index =
+        present || !is_value_of_listed_category(column, options.stack_columns) ? table.column_index(column, source) : kNone;
     // "reason_*" names its segments by what follows the prefix ("slipped").
     std::string label = column;
     for (const std::string& name : options.stack_columns) {
@@ -132,7 +146,9 @@ BarChart bar_chart_from_table(const Table& table, const TableChartOptions& optio
       }
     }
     BarChart::Segment segment{label, k == 0 ? success_color() : palette[(k - 1) % (sizeof palette / sizeof palette[0])], {}};
-    for (std::size_t r = 0; r < table.rows.size(); ++r) segment.values.push_back(cell_number(table.rows[r][index], column, r, source));
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      segment.values.push_back(index == kNone ? 0.0 : cell_number(table.rows[r][index], column, r, source));
+    }
     chart.stack.push_back(segment);
   }
   if (options.normalise) {

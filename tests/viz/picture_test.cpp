@@ -197,6 +197,25 @@ TEST(TableChart, SuccessColumnColoursBarsBlueAndRed) {
   EXPECT_THROW(bar_chart_from_table(table, options, "t.csv"), InputError);
 }
 
+TEST(TableChart, AMissingValueOfAStackedCategoryCountsZeroButAMissingColumnIsAnError) {
+  // summarise() writes only the reasons that occur: no run lifted, so there
+  // is no best_reason_none column, and its segment is zero.
+  Table table;
+  table.columns = {"object", "best_reason_no_valid_grasp", "best_reason_slipped"};
+  table.rows = {{"box", "2", "1"}, {"sphere", "0", "3"}};
+  TableChartOptions options;
+  options.label_columns = {"object"};
+  options.stack_columns = {"best_reason_none", "best_reason_*"};
+  const BarChart chart = bar_chart_from_table(table, options, "t.csv");
+  ASSERT_EQ(chart.stack.size(), 3u);
+  EXPECT_EQ(chart.stack[0].label, "none");
+  EXPECT_EQ(chart.stack[0].values, (std::vector<double>{0, 0}));
+  EXPECT_EQ(chart.stack[2].values, (std::vector<double>{1, 3}));
+  // A named column outside every listed category is a typo, not a zero.
+  options.stack_columns = {"best_reasn_none", "best_reason_*"};
+  EXPECT_THROW(bar_chart_from_table(table, options, "t.csv"), InputError);
+}
+
 TEST(SceneVariant, MovesTurnsAndReseedsTheObjectAndItsExplicitBox) {
   Scene base;
   base.object.mesh = "/data/objects/receiver.off";
