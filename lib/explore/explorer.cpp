@@ -198,6 +198,7 @@ class Explorer {
     result.cloud = recorder_.cloud();
     result.reconfigurations = observer_.events();
     result.simulated_time = sim_.time();
+    result.physics_recoveries = sim_.recoveries();
     result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
@@ -473,7 +474,8 @@ Json explore_log_to_json(const ExplorationResult& result, const ExplorerOptions&
                            {"small_reconfigurations", small},
                            {"large_reconfigurations", large},
                            {"max_live_attractive_sources", result.max_live_attractive},
-                           {"max_live_repulsive_sources", result.max_live_repulsive}};
+                           {"max_live_repulsive_sources", result.max_live_repulsive},
+                           {"physics_recoveries", result.physics_recoveries}};
   const double steps_per_second = result.wall_time > 0.0 ? result.steps_done / result.wall_time : 0.0;
   log["timing"] = Json{{"wall_time", result.wall_time},
                        {"steps_per_second", steps_per_second},

@@ -176,6 +176,9 @@ struct ExplorationResult {
   std::uint32_t steps_done = 0;
   double simulated_time = 0.0;                         // s
   double wall_time = 0.0;                              // s (not deterministic)
+  // Physics steps the simulation's watchdog caught and its re-solve from rest
+  // saved (Simulation::recoveries()); the run went on.
+  long physics_recoveries = 0;
   std::size_t max_live_attractive = 0;
   std::size_t max_live_repulsive = 0;
 };

@@ -244,6 +244,7 @@ struct Simulation::World {
   long physics_steps = 0;
   long control_steps = 0;
   bool diverged = false;
+  long recoveries = 0;                   // steps the watchdog caught and recover_step() saved
   std::vector<TactileContact> contacts;
   std::vector<RobotObjectContact> object_contacts;
   // ODE writes each robot-object contact joint's forces here during the step
@@ -320,13 +321,22 @@ struct Simulation::World {
   void apply_command(const ControlCommand& command);
   void limit_joint_speeds();
   void warm_start_hinges();
+  // Every dynamic body's pose, velocity and accumulated force (the hinge
+  // warm start): the state a step is solved from.
+  struct BodyState {
+    dBodyID body;
+    std::array<dReal, 19> x;
+  };
+  std::vector<BodyState> save_bodies() const;
+  static void restore_bodies(const std::vector<BodyState>& saved);
   void solve_step();
+  void recover_step(const std::vector<BodyState>& before, unsigned long random_before, const std::string& problem);
+  std::string state_problem() const;
   void collide();
   void physics_step(const ControlCommand& command);
-  void check_state();
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void handle_pair(dGeomID a, dGeomID b);
-  void use_surface_normal(dContact& contact, bool object_is_first) const;
+  void use_surface_normal(dContact& contact, bool object_is_first, bool sensor_pad) const;
   Eigen::Vector3d on_touched_triangle(const dContact& contact, bool object_is_first) const;
   void sense(dGeomID sensor_geom, const GeomInfo& info, const dContact& contact, bool object_is_first);
   void finish_readings();
@@ -843,6 +853,35 @@ void Simulation::World::warm_start_hinges() {
   }
 }
 
+std::vector<Simulation::World::BodyState> Simulation::World::save_bodies() const {
+  std::vector<BodyState> saved;
+  saved.reserve(bodies.size() + 1);
+  for (dBodyID body : bodies) saved.push_back(BodyState{body, {}});
+  if (object_body != nullptr) saved.push_back(BodyState{object_body, {}});
+  for (BodyState& s : saved) {
+    const dReal* parts[6] = {dBodyGetPosition(s.body), dBodyGetQuaternion(s.body), dBodyGetLinearVel(s.body),
+                             dBodyGetAngularVel(s.body), dBodyGetForce(s.body), dBodyGetTorque(s.body)};
+    const int sizes[6] = {3, 4, 3, 3, 3, 3};
+    for (int part = 0, k = 0; part < 6; ++part) {
+      for (int i = 0; i < sizes[part]; ++i) s.x[k++] = parts[part][i];
+    }
+  }
+  return saved;
+}
+
+void Simulation::World::restore_bodies(const std::vector<BodyState>& saved) {
+  for (const BodyState& s : saved) {
+    const dReal* x = s.x.data();
+    dBodySetPosition(s.body, x[0], x[1], x[2]);
+    const dQuaternion quaternion = {x[3], x[4], x[5], x[6]};
+    dBodySetQuaternion(s.body, quaternion);
+    dBodySetLinearVel(s.body, x[7], x[8], x[9]);
+    dBodySetAngularVel(s.body, x[10], x[11], x[12]);
+    dBodySetForce(s.body, x[13], x[14], x[15]);
+    dBodySetTorque(s.body, x[16], x[17], x[18]);
+  }
+}
+
 // One dWorldQuickStep, solved again when a joint stop was hit or did not
 // hold (SimulationOptions::stop_resolves). ODE's constraint reordering draws
 // from ODE's global dRand; each simulation keeps its own state so that runs
@@ -856,24 +895,8 @@ void Simulation::World::solve_step() {
     random_state = dRandGetSeed();
     return;
   }
-  // The state a re-solve starts from: every body's pose, velocity and
-  // accumulated force (the hinge warm start); the contact joints stay.
-  struct BodyState {
-    dBodyID body;
-    std::array<dReal, 19> x;
-  };
-  std::vector<BodyState> saved;
-  saved.reserve(bodies.size() + 1);
-  for (dBodyID body : bodies) saved.push_back(BodyState{body, {}});
-  if (object_body != nullptr) saved.push_back(BodyState{object_body, {}});
-  for (BodyState& s : saved) {
-    const dReal* parts[6] = {dBodyGetPosition(s.body), dBodyGetQuaternion(s.body), dBodyGetLinearVel(s.body),
-                             dBodyGetAngularVel(s.body), dBodyGetForce(s.body), dBodyGetTorque(s.body)};
-    const int sizes[6] = {3, 4, 3, 3, 3, 3};
-    for (int part = 0, k = 0; part < 6; ++part) {
-      for (int i = 0; i < sizes[part]; ++i) s.x[k++] = parts[part][i];
-    }
-  }
+  // The state a re-solve starts from; the contact joints stay.
+  const std::vector<BodyState> saved = save_bodies();
   const int dofs = robot.dof_count();
   std::vector<double> q0(dofs);
   for (int dof = 0; dof < dofs; ++dof) q0[dof] = joint_angle(dof);
@@ -918,16 +941,7 @@ void Simulation::World::solve_step() {
     // step; a stop or a drive that did not hold gets stop_resolve_iterations.
     if (not_held) dWorldSetQuickStepNumIterations(world, options.stop_resolve_iterations);
     resolved = true;
-    for (const BodyState& s : saved) {
-      const dReal* x = s.x.data();
-      dBodySetPosition(s.body, x[0], x[1], x[2]);
-      const dQuaternion quaternion = {x[3], x[4], x[5], x[6]};
-      dBodySetQuaternion(s.body, quaternion);
-      dBodySetLinearVel(s.body, x[7], x[8], x[9]);
-      dBodySetAngularVel(s.body, x[10], x[11], x[12]);
-      dBodySetForce(s.body, x[13], x[14], x[15]);
-      dBodySetTorque(s.body, x[16], x[17], x[18]);
-    }
+    restore_bodies(saved);
   }
   if (resolved) dWorldSetQuickStepNumIterations(world, options.solver_iterations);
   for (int dof = 0; dof < dofs; ++dof) {
@@ -961,7 +975,7 @@ void Simulation::World::handle_pair(dGeomID a, dGeomID b) {
   const dGeomID robot_geom = info_a.kind == GeomKind::robot ? a : b;
   for (int i = 0; i < n; ++i) {
     dContact& contact = contact_buffer[i];
-    if (robot_object) use_surface_normal(contact, info_a.kind == GeomKind::object);
+    if (robot_object) use_surface_normal(contact, info_a.kind == GeomKind::object, robot_info.sensor.has_value());
     contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
     contact.surface.mu = scene.physics.friction;
     contact.surface.soft_erp = options.contact_erp;
@@ -1077,7 +1091,20 @@ void Simulation::World::finish_readings() {
 // fingertip (convex) on the object's surface touches a triangle: that
 // triangle's normal is the contact normal. ODE's convention: the normal points
 // out of the second geom into the first.
-void Simulation::World::use_surface_normal(dContact& contact, bool object_is_first) const {
+//
+// A link's box (any robot geometry but a sensor pad) also meets the object's
+// edges and corners, and there the touched triangle's normal is not the
+// direction that separates the two: ODE's is. Measured on the receiver (seed
+// 103): the thumb base pressed on its edge got triangle normals 80-86 degrees
+// off ODE's, nearly tangent to the penetration; the contact then pushed the
+// thumb base sideways instead of out, every step's penetration correction
+// along that normal added speed, and the thumb rotation joint spun up from 5
+// to 60 rad/s in 8 steps until the watchdog stopped the run. So a box keeps
+// ODE's normal when the triangle's is more than kBoxContactNormalMaxDeviationDeg
+// off it (a face contact agrees within a few degrees).
+constexpr double kBoxContactNormalMaxDeviationDeg = 60.0;
+
+void Simulation::World::use_surface_normal(dContact& contact, bool object_is_first, bool sensor_pad) const {
   const int triangle = touched_triangle(contact, object_is_first);
   if (triangle < 0) return;
   const Eigen::Vector3d& n_O = object_triangle_normals_O[triangle];
@@ -1091,6 +1118,10 @@ void Simulation::World::use_surface_normal(dContact& contact, bool object_is_fir
     if (n_W.dot(ode_out_of_object_W) < 0.0) out_of_object_W = -n_W;
   }
   const Eigen::Vector3d normal_W = object_is_first ? Eigen::Vector3d(-out_of_object_W) : out_of_object_W;
+  if (!sensor_pad &&
+      normal_W.dot(to_vector(contact.geom.normal)) < std::cos(kBoxContactNormalMaxDeviationDeg * M_PI / 180.0)) {
+    return;
+  }
   for (int k = 0; k < 3; ++k) contact.geom.normal[k] = normal_W[k];
 }
 
@@ -1113,7 +1144,10 @@ void Simulation::World::physics_step(const ControlCommand& command) {
   limit_joint_speeds();
   warm_start_hinges();
   collide();
+  const std::vector<BodyState> before = save_bodies();
+  const unsigned long random_before = random_state;
   solve_step();
+  if (const std::string problem = state_problem(); !problem.empty()) recover_step(before, random_before, problem);
   for (std::size_t i = 0; i < pending_forces.size(); ++i) {
     const dJointFeedback& feedback = contact_feedback[i];
     // The force on the robot's body, reversed; with a static object the
@@ -1123,11 +1157,35 @@ void Simulation::World::physics_step(const ControlCommand& command) {
   }
   finish_readings();
   ++physics_steps;
-  check_state();
 }
 
-void Simulation::World::check_state() {
-  auto check_body = [&](dBodyID body, const std::string& name) {
+// The watchdog caught the step (a body too fast, or a non-finite state): a
+// run that dies loses a whole exploration, so the step is solved once more
+// from the state before it with the robot brought to rest (what a real
+// robot's controller does on a velocity fault; the object keeps its motion)
+// and stop_resolve_iterations. Counted (Simulation::recoveries()); only when
+// that step too fails the watchdog has the run diverged.
+void Simulation::World::recover_step(const std::vector<BodyState>& before, unsigned long random_before,
+                                     const std::string& problem) {
+  restore_bodies(before);
+  random_state = random_before;
+  for (dBodyID body : bodies) {
+    dBodySetLinearVel(body, 0, 0, 0);
+    dBodySetAngularVel(body, 0, 0, 0);
+  }
+  dWorldSetQuickStepNumIterations(world, options.stop_resolve_iterations);
+  solve_step();
+  dWorldSetQuickStepNumIterations(world, options.solver_iterations);
+  if (const std::string again = state_problem(); !again.empty()) {
+    diverged = true;
+    throw WorkError("simulation diverged at step " + std::to_string(physics_steps) + " (control step " +
+                    std::to_string(control_steps) + "): " + problem + "; solved again from rest: " + again);
+  }
+  ++recoveries;
+}
+
+std::string Simulation::World::state_problem() const {
+  auto check_body = [&](dBodyID body, const std::string& name) -> std::string {
     const dReal* p = dBodyGetPosition(body);
     const dReal* q = dBodyGetQuaternion(body);
     const dReal* v = dBodyGetLinearVel(body);
@@ -1142,14 +1200,13 @@ void Simulation::World::check_state() {
       problem = "angular speed " + number_text(to_vector(w).norm()) + " rad/s > max_angular_speed " +
                 number_text(options.max_angular_speed);
     }
-    if (!problem.empty()) {
-      diverged = true;
-      throw WorkError("simulation diverged at step " + std::to_string(physics_steps) + " (control step " +
-                      std::to_string(control_steps) + "): " + name + ": " + problem);
-    }
+    return problem.empty() ? problem : name + ": " + problem;
   };
-  for (std::size_t body = 0; body < bodies.size(); ++body) check_body(bodies[body], "link \"" + body_names[body] + "\"");
-  if (object_body != nullptr) check_body(object_body, "the object");
+  for (std::size_t body = 0; body < bodies.size(); ++body) {
+    std::string problem = check_body(bodies[body], "link \"" + body_names[body] + "\"");
+    if (!problem.empty()) return problem;
+  }
+  return object_body != nullptr ? check_body(object_body, "the object") : std::string();
 }
 
 // ---------------------------------------------------------------------------
@@ -1205,6 +1262,7 @@ void Simulation::set_configuration(const Eigen::VectorXd& q) {
   world_->set_configuration(q);
 }
 
+long Simulation::recoveries() const { return world_->recoveries; }
 double Simulation::time() const { return world_->physics_steps * world_->scene.physics.time_step; }
 long Simulation::control_step_index() const { return world_->control_steps; }
 long Simulation::physics_step_index() const { return world_->physics_steps; }

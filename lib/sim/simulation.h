@@ -246,10 +246,15 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   // Advances one control step (steps_per_control_step physics steps) under
-  // `command`, records the contacts, then checks that the state is finite and
-  // speeds are bounded; throws WorkError("simulation diverged at step N: ...")
-  // otherwise (the simulation is unusable afterwards).
+  // `command` and records the contacts. After every physics step the state
+  // must be finite and speeds bounded (the watchdog); a step that fails it is
+  // solved once more from the state before it with the robot at rest and
+  // stop_resolve_iterations (counted by recoveries()); when that fails too,
+  // throws WorkError("simulation diverged at step N: ...") (the simulation
+  // is unusable afterwards).
   void step_control(const ControlCommand& command);
+  // Physics steps the watchdog caught and the re-solve from rest saved.
+  long recoveries() const;
 
   // Teleports the robot to its initial configuration at rest (no physics in
   // between), e.g. to start a new run. A physical return (the paper's large

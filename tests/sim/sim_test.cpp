@@ -632,6 +632,29 @@ TEST(SimulationTest, StaysFiniteForOneHundredThousandStepsOfRandomCommands) {
   EXPECT_LT(worst, kStopTolerance) << "worst stop violation " << worst;
 }
 
+// A step the watchdog catches is solved again from rest and the run goes
+// on. The TCP's 20 N actuator gains ~0.04 m/s per physics step from rest
+// (measured below), so with a "runaway" threshold of 0.06 m/s the second
+// step of a 0.1 m/s command trips it; re-solved from rest it passes.
+TEST(SimulationTest, CaughtStepIsSolvedAgainFromRestAndTheRunGoesOn) {
+  SimulationOptions options;
+  options.max_linear_speed = 0.06;
+  Simulation sim(per_physics_step(free_space()), robot(), options);
+  const Eigen::Vector3d start = sim.rcp_position_W(Rcp::tcp);
+  ControlCommand command;
+  command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d(0.1, 0.0, 0.0);
+  double fastest = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    ASSERT_NO_THROW(sim.step_control(command)) << "physics step " << i;
+    fastest = std::max(fastest, sim.rcp_velocity_W(Rcp::tcp).norm());
+  }
+  RecordProperty("recoveries", std::to_string(sim.recoveries()));
+  EXPECT_GT(sim.recoveries(), 0);
+  EXPECT_LE(fastest, options.max_linear_speed);
+  // It still moved the way it was commanded.
+  EXPECT_GT((sim.rcp_position_W(Rcp::tcp) - start).x(), 0.02 * 40 * 0.004);
+}
+
 TEST(SimulationTest, SameSeedGivesIdenticalTrajectories) {
   // The sphere just below the fingers, so that contacts come early.
   const Simulation probe(free_space(), robot(), SimulationOptions{});

@@ -57,3 +57,13 @@ foreach(scene box cylinder)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/same_cloud_any_command_line.cmake)
   set_tests_properties(simulate-explore.same-cloud-any-command-line-${scene} PROPERTIES LABELS determinism)
 endforeach()
+# The receiver, seed 103, 2000 steps under the default sensor model: the thumb
+# base on the receiver's edge once got a contact normal nearly tangent to the
+# penetration (the touched triangle's), the thumb spun up and the run died at
+# control step 1062 ("simulation diverged"). With a box's normal kept when
+# the triangle's is far off and the watchdog's re-solve from rest it completes
+# (docs/robot.md, "Contacts", "Watchdog"). Seed 103 is a test seed: the known
+# reproducer, not tuned on.
+touchgrasp_exit_test(NAME simulate-explore.receiver-seed-103-completes EXIT_CODE 0
+  COMMAND simulate-explore ${scenes}/receiver.json -o contacts.ply --seed 103
+  LABELS slow)
