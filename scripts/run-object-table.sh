@@ -14,6 +14,7 @@ scenes=()
 for list in ${lists}; do
   scenes+=($(make -s -f pipelines/objects.mk --no-print-directory "print-${list}"))
 done
+mkdir -p out
 targets=()
 for scene in "${scenes[@]}"; do targets+=("out/${scene}/result.json" "out/${scene}/report.json"); done
 make -k -j"${JOBS:-2}" -f Makefile.experiments BIN="$PWD/build/bin" \
