@@ -20,21 +20,26 @@ double cell_number(const std::string& cell, const std::string& column, std::size
   return value;
 }
 
+// The prefix of a stack entry "prefix*", or "" for a plain column name.
+std::string stack_prefix(const std::string& name) {
+  return !name.empty() && name.back() == '*' ? name.substr(0, name.size() - 1) : std::string();
+}
+
 // The stack's column names with every "prefix*" replaced by the columns of
 // that prefix that are not named elsewhere in the list.
 std::vector<std::string> expand_columns(const Table& table, const std::vector<std::string>& names,
                                         const std::string& source) {
   std::vector<std::string> named;
   for (const std::string& name : names) {
-    if (name.empty() || name.back() != '*') named.push_back(name);
+    if (stack_prefix(name).empty()) named.push_back(name);
   }
   std::vector<std::string> columns;
   for (const std::string& name : names) {
-    if (name.empty() || name.back() != '*') {
+    const std::string prefix = stack_prefix(name);
+    if (prefix.empty()) {
       columns.push_back(name);
       continue;
     }
-    const std::string prefix = name.substr(0, name.size() - 1);
     for (const std::string& column : table.columns) {
       if (column.compare(0, prefix.size(), prefix) == 0 &&
           std::find(named.begin(), named.end(), column) == named.end() &&
@@ -52,8 +57,8 @@ std::vector<std::string> expand_columns(const Table& table, const std::vector<st
 // values that occur, so such a column may be missing, with a count of zero.
 bool is_value_of_listed_category(const std::string& column, const std::vector<std::string>& names) {
   for (const std::string& name : names) {
-    if (name.empty() || name.back() != '*') continue;
-    const std::string prefix = name.substr(0, name.size() - 1);
+    const std::string prefix = stack_prefix(name);
+    if (prefix.empty()) continue;
     if (column.size() > prefix.size() && column.compare(0, prefix.size(), prefix) == 0) return true;
   }
   return false;
@@ -140,7 +145,7 @@ BarChart bar_chart_from_table(const Table& table, const TableChartOptions& optio
     // "reason_*" names its segments by what follows the prefix ("slipped").
     std::string label = column;
     for (const std::string& name : options.stack_columns) {
-      const std::string prefix = name.empty() || name.back() != '*' ? std::string() : name.substr(0, name.size() - 1);
+      const std::string prefix = stack_prefix(name);
       if (!prefix.empty() && column.size() > prefix.size() && column.compare(0, prefix.size(), prefix) == 0) {
         label = column.substr(prefix.size());
       }
