@@ -175,8 +175,9 @@ Json inspect_file(const std::string& path, InspectKind kind) {
     const std::size_t first = bytes.find_first_not_of(" \t\r\n");
     if (is_ply) {
       kind = parse_ply_layout(bytes, path).count("face") > 0 ? InspectKind::mesh : InspectKind::cloud;
-    } else if (bytes.compare(0, 3, "OFF") == 0 || lower_extension(path) == "off" ||
-               lower_extension(path) == "stl" || lower_extension(path) == "obj" || bytes.compare(0, 5, "solid") == 0) {
+    } else if (const std::string extension = lower_extension(path);
+               bytes.compare(0, 3, "OFF") == 0 || extension == "off" || extension == "stl" || extension == "obj" ||
+               bytes.compare(0, 5, "solid") == 0) {
       kind = InspectKind::mesh;
     } else if (first != std::string::npos && bytes[first] == '{') {
       // The document's own "format" decides; a syntax error is reported as such.
