@@ -61,7 +61,8 @@ endef
 # exploration (a run of its own, with its status), DIR/<preset>/ a run whose
 # cloud is a copy of it, planned and executed with {"seed": SEED, "preset":
 # "<preset>" EXECUTE_FLAGS} (tg_execute, tg_preset_flag; flags start with
-# $(comma)). A preset's run waits for the
+# $(comma)) on affordances that filter-grasps planned with the same preset
+# (tg_grasps_preset). A preset's run waits for the
 # exploration's status, so parallel presets never simulate it twice.
 define tg_preset_runs
 $(call tg_run,$(1)/explore,$(2),$(3),$(4),{},contacts.ply explore-log.json)
@@ -69,6 +70,7 @@ $(foreach p,$(7),$(eval $(call tg_preset_run,$(1),$(p),$(2),$(3),$(4),$(call tg_
 endef
 define tg_preset_run
 $(call tg_run,$(1)/$(2),$(3),$(4),$(5),$(6),$(7))
+$(1)/$(2)/grasps.params.json: GRASPS_PARAMS = $(call tg_grasps_preset,$(2))
 $(1)/$(2)/status: $(1)/explore/status
 $(1)/$(2)/contacts.ply: $(1)/explore/contacts.ply
 	@mkdir -p $$(@D)
@@ -84,3 +86,7 @@ TG_HAS_PRESETS := $(if $(shell "$(BIN)/execute-grasp" --help 2> /dev/null | grep
 endif
 export TG_HAS_PRESETS
 tg_preset_flag = $(if $(or $(filter yes,$(TG_HAS_PRESETS)),$(filter-out default,$(1))),$(comma) "preset": "$(1)")
+# A preset is the paper's method (or ours) end to end: filter-grasps plans
+# with the same preset as the executor runs. The default planner's params stay
+# {} so that runs of the default preset keep their files.
+tg_grasps_preset = $(if $(filter-out default,$(1)),{"preset": "$(1)"},$(GRASPS_PARAMS))

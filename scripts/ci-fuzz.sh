@@ -22,7 +22,9 @@ targets=${FUZZ_TARGETS:-"cloud_ply mesh obj scene faces grasps hand_profile urdf
 # sanitizers; the fuzz targets themselves link the libFuzzer driver.
 if [[ -z ${FUZZ_NO_BUILD:-} ]]; then
   sanitizers="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+  # -O1 -g1 as in ci-sanitize.sh: line numbers in reports, half the compile time.
   CC=clang CXX=clang++ cmake -S . -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DTOUCHGRASP_FUZZ=ON -DTOUCHGRASP_BUILD_TESTS=OFF -DTOUCHGRASP_BUILD_BENCHMARKS=OFF \
     "-DCMAKE_CXX_FLAGS=${sanitizers}" "-DCMAKE_C_FLAGS=-fsanitize=fuzzer-no-link,address,undefined"
   build_targets=()

@@ -145,6 +145,8 @@ check "the paper preset is passed on" results/quick/fig5a/d0.35/s100/paper/execu
 if grep -q preset "$work/results/quick/fig5a/d0.35/s100/default/execute.params.json"; then
   echo "FAIL: the default preset passed to an executor without --preset"; failures=$((failures + 1))
 else echo "ok: an executor without --preset runs its default without the key"; fi
+check "the paper preset's affordances come from the paper's planner" results/quick/fig5a/d0.35/s100/paper/grasps.params.json '"preset": "paper"'
+check "the default preset's planner keeps its own params" results/quick/fig5a/d0.35/s100/default/grasps.params.json '^{}$'
 
 # The development split: its own seeds and placements, its own results folder.
 (cd "$work" && make -n -f Makefile.experiments BIN="$work/bin" SPLIT=dev results/dev/quick/benchmark/runs.tsv > make.out 2>&1 && \
