@@ -29,6 +29,8 @@ function(touchgrasp_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
+  # Shared test helpers: #include "support/<helper>.h" (tests/support/).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE ${TOUCHGRASP_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     TOUCHGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

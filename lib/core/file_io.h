@@ -20,4 +20,23 @@ void write_file_atomically(const std::string& path, const std::string& contents)
 // when it has none: "data/Bunny.PLY" -> "ply".
 std::string lower_extension(const std::string& path);
 
+// A fresh private folder under TMPDIR (or /tmp), named `prefix`-XXXXXX and
+// removed with everything in it on destruction (its permissions restored
+// first, so that a folder made read-only, as tests do, still goes). Throws
+// WorkError when it cannot be created.
+class TemporaryFolder {
+ public:
+  explicit TemporaryFolder(const std::string& prefix);
+  ~TemporaryFolder();
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+
+  const std::string& path() const { return path_; }
+  // `name` inside the folder.
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
 }  // namespace tg

@@ -27,31 +27,6 @@ bool ends_with(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// A fresh private folder under TMPDIR (or /tmp), removed on destruction.
-class TemporaryFolder {
- public:
-  TemporaryFolder() {
-    const char* base = std::getenv("TMPDIR");
-    std::string pattern = std::string(base && *base ? base : "/tmp") + "/touchgrasp-gnuplot-XXXXXX";
-    std::vector<char> buffer(pattern.begin(), pattern.end());
-    buffer.push_back('\0');
-    if (mkdtemp(buffer.data()) == nullptr) {
-      throw WorkError(pattern + ": cannot create a temporary folder: " + std::strerror(errno));
-    }
-    path_ = buffer.data();
-  }
-  ~TemporaryFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TemporaryFolder(const TemporaryFolder&) = delete;
-  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
 std::string first_error_line(const std::string& log) {
   std::istringstream lines(log);
   std::string line, first;
@@ -81,7 +56,7 @@ std::string terminal_for(const std::string& output_path, int width, int height) 
 }
 
 void run_gnuplot(const std::string& script, const std::string& output_path, const std::string& gnuplot) {
-  TemporaryFolder folder;
+  const TemporaryFolder folder("touchgrasp-gnuplot");
   const std::string script_path = folder.path() + "/picture.gp";
   const std::string log_path = folder.path() + "/gnuplot.log";
   {

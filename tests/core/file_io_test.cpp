@@ -7,7 +7,8 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
-#include "temp_folder.h"
+#include "support/expect_throw.h"
+#include "support/temp_folder.h"
 
 namespace tg {
 namespace {

@@ -8,7 +8,8 @@
 #include "core/mesh.h"
 #include "core/mesh_io.h"
 #include "core/ply_io.h"
-#include "temp_folder.h"
+#include "support/expect_throw.h"
+#include "support/temp_folder.h"
 
 namespace tg {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "core/ply_io.h"
 #include "core/random.h"
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 namespace tg {
 namespace {

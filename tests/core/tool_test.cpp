@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/tool.h"
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 namespace tg {
 namespace {

@@ -7,26 +7,15 @@
 #include <cmath>
 #include <string>
 
-#include "core/mesh_io.h"
-#include "core/random.h"
 #include "faces/faces.h"
-#include "surface/sampling.h"
+#include "support/sampled_object.h"
 
 namespace tg {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-OrientedCloud sample_object(const std::string& name, std::size_t count, std::uint64_t seed, double position_noise,
-                            double normal_noise_deg) {
-  const TriangleMesh mesh = read_mesh(std::string(TOUCHGRASP_SOURCE_DIR) + "/data/objects/" + name);
-  SurfaceSamplingOptions options;
-  options.count = count;
-  options.position_noise = position_noise;
-  options.normal_noise_deg = normal_noise_deg;
-  Random random(seed);
-  return sample_surface(mesh, options, random, name).cloud;
-}
+using testing::sample_object;
 
 double degrees_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / kPi;

@@ -4,26 +4,18 @@
 #include <cmath>
 #include <string>
 
-#include "core/mesh_io.h"
-#include "core/random.h"
 #include "faces/faces.h"
 #include "grasp/grasp.h"
 #include "hand/hand_profile.h"
-#include "surface/sampling.h"
+#include "support/sampled_object.h"
 
 namespace tg {
 namespace {
 
 GraspSet grasps_of(const std::string& name, std::size_t count, std::uint64_t seed, double position_noise,
                    double normal_noise_deg) {
-  const TriangleMesh mesh = read_mesh(std::string(TOUCHGRASP_SOURCE_DIR) + "/data/objects/" + name);
-  SurfaceSamplingOptions sampling;
-  sampling.count = count;
-  sampling.position_noise = position_noise;
-  sampling.normal_noise_deg = normal_noise_deg;
-  Random random(seed);
-  const OrientedCloud cloud = sample_surface(mesh, sampling, random, name).cloud;
-  const HandProfile hand = read_hand_profile(std::string(TOUCHGRASP_SOURCE_DIR) + "/data/hands/frh4.json");
+  const OrientedCloud cloud = testing::sample_object(name, count, seed, position_noise, normal_noise_deg);
+  const HandProfile hand = read_hand_profile(testing::data_path("hands/frh4.json"));
   return plan_grasps(extract_faces(cloud, FaceExtractionOptions{}), hand.filters, hand.geometry);
 }
 

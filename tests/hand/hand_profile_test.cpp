@@ -10,22 +10,16 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
+#include "support/data_path.h"
+#include "support/temp_folder.h"
 
 namespace tg {
 namespace {
 
-std::string bundled_profile() { return std::string(TOUCHGRASP_SOURCE_DIR) + "/data/hands/frh4.json"; }
+std::string bundled_profile() { return testing::data_path("hands/frh4.json"); }
 
 class HandProfileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    folder_ = std::filesystem::path(::testing::TempDir()) /
-              ("tg-hand-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(folder_);
-    std::filesystem::create_directories(folder_);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
-
   // The bundled profile with `edit` applied, written to the test folder.
   std::string write_edited(const std::function<void(Json&)>& edit) {
     Json json = JsonDocument::read(bundled_profile(), "hand-profile", 1).json();
@@ -47,7 +41,8 @@ class HandProfileTest : public ::testing::Test {
     }
   }
 
-  std::filesystem::path folder_;
+  const tg::testing::TempFolder temp_;
+  const std::filesystem::path folder_{temp_.path()};
 };
 
 TEST_F(HandProfileTest, ReadsTheBundledProfile) {

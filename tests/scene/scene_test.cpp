@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/temp_folder.h"
 
 namespace tg {
 namespace {
@@ -16,14 +17,10 @@ namespace {
 class SceneTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = std::filesystem::path(::testing::TempDir()) /
-              ("tg-scene-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_ / "objects");
     // The reader only checks that the mesh exists; its content is the mesh reader's business.
     std::ofstream(folder_ / "objects" / "thing.off") << "OFF\n0 0 0\n";
   }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
 
   Scene parse(const std::string& text) { return parse_scene(text, "test.json", folder_.string()); }
 
@@ -38,7 +35,8 @@ class SceneTest : public ::testing::Test {
     }
   }
 
-  std::filesystem::path folder_;
+  const tg::testing::TempFolder temp_;
+  const std::filesystem::path folder_{temp_.path()};
 };
 
 const char* kMinimal = R"({"format": "scene", "version": 1,

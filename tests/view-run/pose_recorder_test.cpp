@@ -11,16 +11,14 @@
 #include "scene/scene.h"
 #include "sim/pose_recorder.h"
 #include "sim/simulation.h"
+#include "support/bundled_robot.h"
 
 namespace tg {
 namespace {
 
-std::string data(const std::string& relative) { return std::string(TOUCHGRASP_SOURCE_DIR) + "/data/" + relative; }
+using testing::data_path;
 
-const RobotModel& robot() {
-  static const RobotModel model = RobotModel::load(data("hands/frh4.json"));
-  return model;
-}
+const RobotModel& robot() { return testing::bundled_robot(); }
 
 std::string temp_path(const std::string& name) {
   const std::filesystem::path folder = std::filesystem::path(TOUCHGRASP_BINARY_DIR) / "tests" / "pose_recorder_test.work";
@@ -31,7 +29,7 @@ std::string temp_path(const std::string& name) {
 // Steps a fresh simulation of the sphere scene `steps` control steps with the
 // TCP moving, observing each step.
 void record(PoseRecorder& recorder, int steps) {
-  Simulation sim(read_scene(data("scenes/sphere.json")), robot(), SimulationOptions{});
+  Simulation sim(read_scene(data_path("scenes/sphere.json")), robot(), SimulationOptions{});
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d(0.0, 0.0, 0.05);
   for (int s = 0; s < steps; ++s) {
