@@ -11,6 +11,9 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/error.h"
+#include "core/json_io.h"
+
 namespace tg::fuzz {
 
 // Readers that only take a path get the input through one temporary file per
@@ -44,6 +47,24 @@ class ScratchFile {
 
 inline std::string as_string(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+// The input as a JSON document of `format` and `version`, parsed and checked
+// as the document readers do (JsonDocument::parse).
+inline JsonDocument as_document(const std::uint8_t* data, std::size_t size, const std::string& format, int version) {
+  return JsonDocument::parse(as_string(data, size), "fuzz.json", format, version);
+}
+
+// Runs `read` (the reader under test) on one input, the body of every
+// LLVMFuzzerTestOneInput: the InputError of bad input ends it quietly,
+// anything else escapes to the fuzzer.
+template <class Read>
+int run_reader(Read&& read) {
+  try {
+    read();
+  } catch (const InputError&) {
+  }
+  return 0;
 }
 
 }  // namespace tg::fuzz

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "support/check_refuses.h"
+#include "support/test_meshes.h"
 
 namespace tg {
 namespace {
@@ -16,11 +18,18 @@ OrientedCloud small_cloud() {
   return cloud;
 }
 
-TriangleMesh tetrahedron() {
-  TriangleMesh mesh;
-  mesh.vertices = {{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}, {0, 0, 0.1}};
-  mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-  return mesh;
+TriangleMesh tetrahedron() { return testing::tetrahedron_mesh(0.1); }
+
+// Success when `result` counts exactly one difference and reports it with `text`.
+::testing::AssertionResult one_difference_naming(const Comparison& result, const std::string& text) {
+  if (result.difference_count != 1 || result.differences.size() != 1) {
+    return ::testing::AssertionFailure() << result.difference_count << " differences, " << result.differences.size()
+                                         << " reported, expected one";
+  }
+  if (result.differences[0].find(text) == std::string::npos) {
+    return ::testing::AssertionFailure() << "\"" << result.differences[0] << "\" lacks \"" << text << "\"";
+  }
+  return ::testing::AssertionSuccess();
 }
 
 Json scores() {
@@ -36,10 +45,7 @@ TEST(CompareClouds, IdenticalCloudsAreTheSame) {
 TEST(CompareClouds, MovedPointIsADifferenceNamingItsIndex) {
   OrientedCloud actual = small_cloud();
   actual.positions[2].z() += 1e-3;
-  const Comparison result = compare_clouds(small_cloud(), actual, {});
-  EXPECT_EQ(result.difference_count, 1u);
-  ASSERT_EQ(result.differences.size(), 1u);
-  EXPECT_NE(result.differences[0].find("point 2"), std::string::npos) << result.differences[0];
+  EXPECT_TRUE(one_difference_naming(compare_clouds(small_cloud(), actual, {}), "point 2"));
 }
 
 TEST(CompareClouds, MovedPointIsADifferenceInOrderedModeToo) {
@@ -71,18 +77,14 @@ TEST(CompareClouds, OrderDoesNotMatterUnlessOrdered) {
 TEST(CompareClouds, TurnedNormalIsADifference) {
   OrientedCloud actual = small_cloud();
   actual.normals[1] = Eigen::Vector3d(0, 0.0998334, 0.9950042);  // about 0.1 rad
-  const Comparison result = compare_clouds(small_cloud(), actual, {});
-  ASSERT_EQ(result.difference_count, 1u);
-  EXPECT_NE(result.differences[0].find("normal"), std::string::npos) << result.differences[0];
+  EXPECT_TRUE(one_difference_naming(compare_clouds(small_cloud(), actual, {}), "normal"));
 }
 
 TEST(CompareClouds, CountsAreComparedFirst) {
   OrientedCloud actual = small_cloud();
   actual.positions.pop_back();
   actual.normals.pop_back();
-  const Comparison result = compare_clouds(small_cloud(), actual, {});
-  ASSERT_EQ(result.difference_count, 1u);
-  EXPECT_NE(result.differences[0].find("point count: 4 vs 3"), std::string::npos) << result.differences[0];
+  EXPECT_TRUE(one_difference_naming(compare_clouds(small_cloud(), actual, {}), "point count: 4 vs 3"));
 }
 
 TEST(CompareClouds, SensorsAndStepsCompareExactly) {
@@ -115,9 +117,7 @@ TEST(CompareClouds, ReportsAreCappedButAllDifferencesCounted) {
 TEST(CompareMeshes, MissingFaceIsADifference) {
   TriangleMesh actual = tetrahedron();
   actual.triangles.pop_back();
-  const Comparison result = compare_meshes(tetrahedron(), actual, {});
-  ASSERT_EQ(result.difference_count, 1u);
-  EXPECT_NE(result.differences[0].find("face count: 4 vs 3"), std::string::npos) << result.differences[0];
+  EXPECT_TRUE(one_difference_naming(compare_meshes(tetrahedron(), actual, {}), "face count: 4 vs 3"));
 }
 
 TEST(CompareMeshes, MovedVertexAndChangedFaceAreDifferences) {
@@ -129,9 +129,7 @@ TEST(CompareMeshes, MovedVertexAndChangedFaceAreDifferences) {
   EXPECT_EQ(compare_meshes(tetrahedron(), actual, {}).difference_count, 1u);
   actual = tetrahedron();
   actual.triangles[2] = {0, 2, 3};
-  const Comparison result = compare_meshes(tetrahedron(), actual, {});
-  ASSERT_EQ(result.difference_count, 1u);
-  EXPECT_NE(result.differences[0].find("face 2"), std::string::npos);
+  EXPECT_TRUE(one_difference_naming(compare_meshes(tetrahedron(), actual, {}), "face 2"));
 }
 
 TEST(CompareJson, ChangedScoreIsADifferenceWithItsPointer) {
@@ -195,12 +193,8 @@ TEST(CompareJson, IgnoredFieldsAreSkippedWithWildcards) {
 }
 
 TEST(CompareOptionsCheck, RefusesNegativeToleranceAndBadPointer) {
-  CompareOptions options;
-  options.tolerance_position = -1.0;
-  EXPECT_THROW(options.check(), InputError);
-  options = CompareOptions();
-  options.ignore = {"timings"};
-  EXPECT_THROW(options.check(), InputError);
+  EXPECT_TRUE(testing::check_refuses<CompareOptions>([](auto& o) { o.tolerance_position = -1.0; }));
+  EXPECT_TRUE(testing::check_refuses<CompareOptions>([](auto& o) { o.ignore = {"timings"}; }));
 }
 
 TEST(DetectKind, FromContent) {
@@ -213,9 +207,7 @@ TEST(DetectKind, FromContent) {
 }
 
 TEST(CompareBytes, FirstDifferenceIsLocated) {
-  const Comparison result = compare_bytes("line one\nline two\n", "line one\nline 2\n", {});
-  ASSERT_EQ(result.difference_count, 1u);
-  EXPECT_NE(result.differences[0].find("line 2"), std::string::npos) << result.differences[0];
+  EXPECT_TRUE(one_difference_naming(compare_bytes("line one\nline two\n", "line one\nline 2\n", {}), "line 2"));
 }
 
 }  // namespace

@@ -134,37 +134,23 @@ TEST_F(CoreToolTest, ParamsFileAppliesValuesAndFlagsOverrideIt) {
 
 TEST_F(CoreToolTest, ParamsFileErrorsNameFileAndKey) {
   testing::TempFolder folder;
-  const std::string unknown = folder.file("unknown.json");
-  write_file_atomically(unknown, R"({"radius": 0.25, "raduis": 1})");
-  ToolRun r = run({"in.ply", "-o", "x", "--params", unknown});
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find(unknown + ": unknown parameter \"raduis\""), std::string::npos) << r.err;
+  // A params file `name` holding `json` is refused (status 2) with `message`.
+  const auto expect_refused = [&](const std::string& name, const std::string& json, const std::string& message) {
+    SCOPED_TRACE(name);
+    write_file_atomically(folder.file(name), json);
+    const ToolRun r = run({"in.ply", "-o", "x", "--params", folder.file(name)});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  };
+  expect_refused("unknown.json", R"({"radius": 0.25, "raduis": 1})",
+                 folder.file("unknown.json") + ": unknown parameter \"raduis\"");
+  expect_refused("output.json", R"({"output": "elsewhere"})", "unknown parameter \"output\"");
+  expect_refused("malformed.json", "{\"radius\": }", folder.file("malformed.json") + ": line 1 column 12: invalid JSON");
+  expect_refused("nested.json", R"({"radius": {"value": 1}})",
+                 folder.file("nested.json") + ": /radius: expected a string, number or boolean");
+  expect_refused("bad_value.json", R"({"iterations": "many"})", "iterations");
 
-  const std::string output_key = folder.file("output.json");
-  write_file_atomically(output_key, R"({"output": "elsewhere"})");
-  r = run({"in.ply", "-o", "x", "--params", output_key});
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("unknown parameter \"output\""), std::string::npos) << r.err;
-
-  const std::string malformed = folder.file("malformed.json");
-  write_file_atomically(malformed, "{\"radius\": }");
-  r = run({"in.ply", "-o", "x", "--params", malformed});
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find(malformed + ": line 1 column 12: invalid JSON"), std::string::npos) << r.err;
-
-  const std::string nested = folder.file("nested.json");
-  write_file_atomically(nested, R"({"radius": {"value": 1}})");
-  r = run({"in.ply", "-o", "x", "--params", nested});
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find(nested + ": /radius: expected a string, number or boolean"), std::string::npos) << r.err;
-
-  const std::string bad_value = folder.file("bad_value.json");
-  write_file_atomically(bad_value, R"({"iterations": "many"})");
-  r = run({"in.ply", "-o", "x", "--params", bad_value});
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("iterations"), std::string::npos) << r.err;
-
-  r = run({"in.ply", "-o", "x", "--params", folder.file("missing.json")});
+  const ToolRun r = run({"in.ply", "-o", "x", "--params", folder.file("missing.json")});
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
 }

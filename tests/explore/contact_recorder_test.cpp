@@ -18,6 +18,12 @@ SensedContact contact(Sensor sensor, const Eigen::Vector3d& p, const Eigen::Vect
   return c;
 }
 
+// A pad pressing down onto the plane z = 0, tilted by `degrees` about x.
+Eigen::Vector3d pad_tilted_about_x(double degrees) {
+  const double tilt = degrees * 3.14159265358979 / 180.0;
+  return Eigen::Vector3d(0, std::sin(tilt), -std::cos(tilt));
+}
+
 TEST(ContactRecorder, SkipsContactsCloserThanTheMinimumSpacing) {
   ContactRecorderOptions options;
   options.min_spacing = 0.002;
@@ -44,9 +50,8 @@ TEST(ContactRecorder, NormalIsTheOppositeOfTheMeanPadOrientationInTheNeighbourho
   options.normal_radius = 0.01;
   ContactRecorder recorder(options);
   // Pads pressing down onto a plane z = 0, tilted by +-20 degrees about x.
-  const double tilt = 20.0 * 3.14159265358979 / 180.0;
-  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, std::sin(tilt), -std::cos(tilt))), 1);
-  recorder.record(contact(Sensor::middle, Eigen::Vector3d(0.005, 0, 0), Eigen::Vector3d(0, -std::sin(tilt), -std::cos(tilt))), 1);
+  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), pad_tilted_about_x(20.0)), 1);
+  recorder.record(contact(Sensor::middle, Eigen::Vector3d(0.005, 0, 0), pad_tilted_about_x(-20.0)), 1);
   // Far away, facing +x: must not count for the first two.
   recorder.record(contact(Sensor::thumb, Eigen::Vector3d(0.05, 0, 0), Eigen::Vector3d(1, 0, 0)), 2);
   const OrientedCloud cloud = recorder.cloud();
@@ -62,11 +67,9 @@ TEST(ContactRecorder, SkippedContactsStillCountForNormals) {
   options.normal_radius = 0.01;
   ContactRecorder recorder(options);
   // Pads tilted by +-15 degrees about x (within the outlier angle of each other).
-  const double tilt = 15.0 * 3.14159265358979 / 180.0;
-  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, std::sin(tilt), -std::cos(tilt))), 1);
+  recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), pad_tilted_about_x(15.0)), 1);
   // Skipped for spacing, but its pad orientation averages in.
-  EXPECT_EQ(recorder.record(contact(Sensor::index, Eigen::Vector3d(0.0005, 0, 0),
-                                    Eigen::Vector3d(0, -std::sin(tilt), -std::cos(tilt))), 2), -1);
+  EXPECT_EQ(recorder.record(contact(Sensor::index, Eigen::Vector3d(0.0005, 0, 0), pad_tilted_about_x(-15.0)), 2), -1);
   const OrientedCloud cloud = recorder.cloud();
   ASSERT_EQ(cloud.size(), 1u);
   EXPECT_TRUE(cloud.normals[0].isApprox(Eigen::Vector3d(0, 0, 1), 1e-12));

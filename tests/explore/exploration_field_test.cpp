@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/random.h"
 #include "explore/estimate.h"
+#include "support/check_refuses.h"
 
 namespace tg {
 namespace {
@@ -19,9 +20,7 @@ TEST(ExplorationField, InitialFieldIsAnAttractiveGridOverTheEstimateOnly) {
   SourcePlacementOptions placement;
   placement.estimate_grid = 4;
   ExplorationField field = make_field(placement);
-  ObjectEstimate estimate;
-  estimate.center_W = Eigen::Vector3d(0.4, 0.0, 0.2);
-  estimate.size = 0.09;
+  const ObjectEstimate estimate{Eigen::Vector3d(0.4, 0.0, 0.2), 0.09};
   field.seed_estimate(estimate);
   const PotentialField& f = field.field();
   EXPECT_EQ(f.live_count(SourceKind::attractive), 64u);
@@ -86,9 +85,7 @@ TEST(ExplorationField, TrapDeletesTheNearestAttractiveSourcesOnly) {
   SourcePlacementOptions placement;
   placement.estimate_grid = 3;
   ExplorationField field = make_field(placement);
-  ObjectEstimate estimate;
-  estimate.center_W = Eigen::Vector3d(0.4, 0.0, 0.2);
-  estimate.size = 0.2;  // grid spacing 0.1
+  const ObjectEstimate estimate{Eigen::Vector3d(0.4, 0.0, 0.2), 0.2};  // grid spacing 0.1
   field.seed_estimate(estimate);
   // A repulsive source (at a cell centre, out of the grid sources' reach): never deleted by a trap.
   field.on_contact(Eigen::Vector3d(0.35, 0.05, 0.15), 1);
@@ -288,22 +285,10 @@ TEST(ExplorationField, TooFewContactsAreNotTriangulated) {
 }
 
 TEST(ExplorationField, OptionsAreChecked) {
-  SourcePlacementOptions placement;
-  placement.gap_interval = 0;
-  try {
-    placement.check();
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gap-interval"), std::string::npos);
-  }
-  placement = SourcePlacementOptions{};
-  placement.estimate_reach_fraction = 1.5;
-  try {
-    placement.check();
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("estimate-reach-fraction"), std::string::npos);
-  }
+  using testing::check_refuses;
+  EXPECT_TRUE(check_refuses<SourcePlacementOptions>([](auto& o) { o.gap_interval = 0; }, "gap-interval"));
+  EXPECT_TRUE(check_refuses<SourcePlacementOptions>([](auto& o) { o.estimate_reach_fraction = 1.5; },
+                                                    "estimate-reach-fraction"));
 }
 
 TEST(RoughEstimate, IsTheTrueBoxDisturbedByTheSeededError) {

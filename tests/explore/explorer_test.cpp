@@ -10,6 +10,7 @@
 #include "evaluate/cloud_evaluation.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
+#include "support/check_refuses.h"
 #include "surface/mesh_distance.h"
 
 namespace tg {
@@ -131,21 +132,12 @@ TEST(Explorer, RepresentativeContactIsTheMedoidOfTheSensorsLastPhysicsStep) {
 }
 
 TEST(Explorer, OptionsAreChecked) {
-  ExplorerOptions o;
-  o.fingertip_max_speed = 0.0;
-  EXPECT_THROW(o.check(), InputError);
-  o = ExplorerOptions{};
-  o.placement.gap_count = -1;
-  EXPECT_THROW(o.check(), InputError);
-  o = ExplorerOptions{};
-  o.placement.estimate_reach_fraction = -0.1;
-  EXPECT_THROW(o.check(), InputError);
-  o = ExplorerOptions{};
-  o.trap_deletions_tcp = -1;
-  EXPECT_THROW(o.check(), InputError);
-  o = ExplorerOptions{};
-  o.trap_deletions_fingertip = -1;
-  EXPECT_THROW(o.check(), InputError);
+  using testing::check_refuses;
+  EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.fingertip_max_speed = 0.0; }));
+  EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.placement.gap_count = -1; }));
+  EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.placement.estimate_reach_fraction = -0.1; }));
+  EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.trap_deletions_tcp = -1; }));
+  EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.trap_deletions_fingertip = -1; }));
   EXPECT_EQ(normal_source_from_name("pad"), NormalSource::pad);
   EXPECT_FALSE(normal_source_from_name("pads").has_value());
 }

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/random.h"
 #include "explore/spatial_hash_grid.h"
+#include "support/check_refuses.h"
 
 namespace tg {
 namespace {
@@ -170,14 +171,8 @@ TEST(PotentialField, BookkeepingCountsByOriginAndNeverReusesIds) {
 }
 
 TEST(PotentialField, OptionsAreChecked) {
-  PotentialFieldOptions options;
-  options.attractive_softening = 0.0;
-  try {
-    options.check();
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("attractive-softening"), std::string::npos);
-  }
+  EXPECT_TRUE(testing::check_refuses<PotentialFieldOptions>([](auto& o) { o.attractive_softening = 0.0; },
+                                                           "attractive-softening"));
 }
 
 TEST(Velocity, SpeedIsBoundedAndContinuous) {

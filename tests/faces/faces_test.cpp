@@ -7,7 +7,9 @@
 
 #include "core/error.h"
 #include "faces/faces.h"
-#include "shapes.h"
+#include "support/check_refuses.h"
+#include "support/sampled_object.h"
+#include "support/test_meshes.h"
 
 namespace tg {
 namespace {
@@ -30,6 +32,8 @@ double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
 }
 
+double degrees(double radians) { return radians * 180.0 / 3.14159265358979323846; }
+
 // Every true face is matched by exactly one found face with its normal
 // within 2 degrees and its area within 10 %.
 void expect_box_faces(const FaceSet& set) {
@@ -37,7 +41,7 @@ void expect_box_faces(const FaceSet& set) {
   for (const TrueFace& truth : box_faces()) {
     int matches = 0;
     for (const Face& face : set.faces) {
-      if (test::degrees(angle(face.normal, truth.normal)) > 2.0) continue;
+      if (degrees(angle(face.normal, truth.normal)) > 2.0) continue;
       ++matches;
       EXPECT_NEAR(face.area, truth.area, 0.10 * truth.area) << "face normal " << truth.normal.transpose();
     }
@@ -46,7 +50,7 @@ void expect_box_faces(const FaceSet& set) {
 }
 
 TEST(ExtractFaces, BoxGivesItsSixFaces) {
-  const OrientedCloud cloud = test::sample(test::box_mesh(0.05, 0.07, 0.15, kCentre), 4000, 11);
+  const OrientedCloud cloud = testing::sample_cloud(testing::box_mesh(0.05, 0.07, 0.15, kCentre), 4000, 11);
   const FaceSet set = extract_faces(cloud, FaceExtractionOptions{});
   expect_box_faces(set);
   EXPECT_LE(set.unassigned_count, cloud.size() / 200);  // a few points at corners
@@ -56,12 +60,12 @@ TEST(ExtractFaces, BoxGivesItsSixFaces) {
 }
 
 TEST(ExtractFaces, NoisyBoxStillGivesItsSixFaces) {
-  const OrientedCloud cloud = test::sample(test::box_mesh(0.05, 0.07, 0.15, kCentre), 4000, 12, 0.001, 5.0);
+  const OrientedCloud cloud = testing::sample_cloud(testing::box_mesh(0.05, 0.07, 0.15, kCentre), 4000, 12, 0.001, 5.0);
   expect_box_faces(extract_faces(cloud, FaceExtractionOptions{}));
 }
 
 TEST(ExtractFaces, BoxWithEstimatedNormals) {
-  OrientedCloud cloud = test::sample(test::box_mesh(0.05, 0.07, 0.15, kCentre), 4000, 13);
+  OrientedCloud cloud = testing::sample_cloud(testing::box_mesh(0.05, 0.07, 0.15, kCentre), 4000, 13);
   cloud.normals.clear();
   FaceExtractionOptions options;
   EXPECT_THROW(
@@ -85,7 +89,7 @@ TEST(ExtractFaces, BoxWithEstimatedNormals) {
   for (const TrueFace& truth : box_faces()) {
     int matches = 0;
     for (std::size_t f = 0; f < 6; ++f) {
-      if (test::degrees(angle(set.faces[f].normal, truth.normal)) > 2.0) continue;
+      if (degrees(angle(set.faces[f].normal, truth.normal)) > 2.0) continue;
       ++matches;
       EXPECT_NEAR(set.faces[f].area, truth.area, 0.25 * truth.area);
     }
@@ -96,7 +100,7 @@ TEST(ExtractFaces, BoxWithEstimatedNormals) {
 
 TEST(ExtractFaces, CylinderCapsAreLargestAndSideFacesArePlanar) {
   const FaceExtractionOptions options;
-  const OrientedCloud cloud = test::sample(test::cylinder_mesh(0.03, 0.12, 96, kCentre), 5000, 14);
+  const OrientedCloud cloud = testing::sample_cloud(testing::cylinder_mesh(0.03, 0.12, 96, kCentre), 5000, 14);
   const FaceSet set = extract_faces(cloud, options);
   ASSERT_GE(set.faces.size(), 3u);
   EXPECT_GT(std::abs(set.faces[0].normal.z()), std::cos(2.0 * 3.14159265 / 180.0));
@@ -117,7 +121,7 @@ TEST(ExtractFaces, CylinderCapsAreLargestAndSideFacesArePlanar) {
 }
 
 TEST(ExtractFaces, FacesAreSortedByAreaThenId) {
-  const OrientedCloud cloud = test::sample(test::cylinder_mesh(0.03, 0.12, 96, kCentre), 3000, 15);
+  const OrientedCloud cloud = testing::sample_cloud(testing::cylinder_mesh(0.03, 0.12, 96, kCentre), 3000, 15);
   const FaceSet set = extract_faces(cloud, FaceExtractionOptions{});
   for (std::size_t i = 1; i < set.faces.size(); ++i) {
     const Face& a = set.faces[i - 1];
@@ -188,26 +192,21 @@ TEST(ExtractFaces, DegenerateCloudsGiveValidResults) {
 }
 
 TEST(ExtractFaces, RadiusNeighbourhoodGivesTheSameBoxFaces) {
-  const OrientedCloud cloud = test::sample(test::box_mesh(0.05, 0.07, 0.15, kCentre), 4000, 16);
+  const OrientedCloud cloud = testing::sample_cloud(testing::box_mesh(0.05, 0.07, 0.15, kCentre), 4000, 16);
   FaceExtractionOptions options;
   options.radius = 0.008;
   expect_box_faces(extract_faces(cloud, options));
 }
 
 TEST(ExtractFaces, OptionsAreChecked) {
-  FaceExtractionOptions options;
-  options.angle_threshold = 0.0;
-  EXPECT_THROW(options.check(), InputError);
-  options = FaceExtractionOptions{};
-  options.neighbours = 1;
-  EXPECT_THROW(options.check(), InputError);
-  options = FaceExtractionOptions{};
-  options.max_plane_distance = -1.0;
-  EXPECT_THROW(options.check(), InputError);
+  using testing::check_refuses;
+  EXPECT_TRUE(check_refuses<FaceExtractionOptions>([](auto& o) { o.angle_threshold = 0.0; }));
+  EXPECT_TRUE(check_refuses<FaceExtractionOptions>([](auto& o) { o.neighbours = 1; }));
+  EXPECT_TRUE(check_refuses<FaceExtractionOptions>([](auto& o) { o.max_plane_distance = -1.0; }));
 }
 
 TEST(FacesDocument, RoundTrip) {
-  const OrientedCloud cloud = test::sample(test::box_mesh(0.05, 0.07, 0.15, kCentre), 1000, 17);
+  const OrientedCloud cloud = testing::sample_cloud(testing::box_mesh(0.05, 0.07, 0.15, kCentre), 1000, 17);
   FaceSet set = extract_faces(cloud, FaceExtractionOptions{});
   set.source = "box.ply";
   const Json json = faces_to_json(set);

@@ -9,6 +9,7 @@
 #include "geometry/pca.h"
 #include "geometry/polygon.h"
 #include "geometry/triangulation.h"
+#include "support/check_refuses.h"
 
 namespace tg {
 namespace {
@@ -334,12 +335,8 @@ TEST(Triangulation, IsDeterministic) {
 }
 
 TEST(Triangulation, OptionsAreChecked) {
-  TriangulationOptions options;
-  options.beta = 2.0;
-  EXPECT_THROW(options.check(), InputError);
-  options = TriangulationOptions{};
-  options.merge_distance = -1.0;
-  EXPECT_THROW(options.check(), InputError);
+  EXPECT_TRUE(testing::check_refuses<TriangulationOptions>([](auto& o) { o.beta = 2.0; }));
+  EXPECT_TRUE(testing::check_refuses<TriangulationOptions>([](auto& o) { o.merge_distance = -1.0; }));
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
-#include "test_meshes.h"
+#include "support/test_meshes.h"
 
 namespace tg {
 namespace {
@@ -49,7 +49,7 @@ TEST(ClosestPointOnTriangle, DegenerateTriangles) {
 }
 
 TEST(MeshDistance, BoxDistancesFacesEdgesCornersAndInside) {
-  const TriangleMesh box = test::box_mesh(0.05, 0.07, 0.15);
+  const TriangleMesh box = testing::box_mesh(0.05, 0.07, 0.15);
   const MeshDistance distance(box);
   // Above the +z face: straight down, normal +z.
   ClosestPoint c = distance.closest({0.01, -0.02, 0.075 + 0.03});
@@ -72,7 +72,7 @@ TEST(MeshDistance, BoxDistancesFacesEdgesCornersAndInside) {
 
 TEST(MeshDistance, SphereDistancesMatchTheRadius) {
   const double radius = 0.04;
-  const TriangleMesh sphere = test::sphere_mesh(radius, 5);  // 8192 triangles
+  const TriangleMesh sphere = testing::sphere_mesh(radius, 5);  // 8192 triangles
   const MeshDistance distance(sphere);
   Random random(4);
   // The faceted sphere lies inside the true one by at most r (1 - cos(edge angle)) < 0.1 mm here.
@@ -97,7 +97,7 @@ TEST(MeshDistance, AgreesWithBruteForceOnRandomQueries) {
     for (int k = 0; k < 3; ++k) soup.vertices.push_back(center + size * random.unit_vector());
     soup.triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
   }
-  for (const TriangleMesh& mesh : {soup, test::sphere_mesh(0.5, 4)}) {
+  for (const TriangleMesh& mesh : {soup, testing::sphere_mesh(0.5, 4)}) {
     const MeshDistance distance(mesh);
     for (int i = 0; i < 3000; ++i) {
       const Eigen::Vector3d q(random.uniform(-2, 2), random.uniform(-2, 2), random.uniform(-2, 2));

@@ -7,41 +7,44 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "test_meshes.h"
+#include "support/test_meshes.h"
 
 namespace tg {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// `count` samples of `mesh` without noise, drawn with `seed`.
+SurfaceSamples noiseless_samples(const TriangleMesh& mesh, std::size_t count, std::uint64_t seed) {
+  SurfaceSamplingOptions options;
+  options.count = count;
+  Random random(seed);
+  return sample_surface(mesh, options, random);
+}
+
 TEST(SampleSurface, CountsPerFaceAreProportionalToArea) {
   // 5 x 7 x 15 cm box: face areas 35, 75 and 105 cm^2 differ a lot, so uniform
   // per-triangle sampling would fail by far.
-  const TriangleMesh box = test::box_mesh(0.05, 0.07, 0.15);
-  SurfaceSamplingOptions options;
-  options.count = 200000;
-  Random random(42);
-  const SurfaceSamples samples = sample_surface(box, options, random);
-  ASSERT_EQ(samples.cloud.size(), options.count);
-  ASSERT_EQ(samples.triangles.size(), options.count);
+  const TriangleMesh box = testing::box_mesh(0.05, 0.07, 0.15);
+  const std::size_t count = 200000;
+  const SurfaceSamples samples = noiseless_samples(box, count, 42);
+  ASSERT_EQ(samples.cloud.size(), count);
+  ASSERT_EQ(samples.triangles.size(), count);
   std::vector<double> counts(box.triangle_count(), 0.0);
   for (int t : samples.triangles) counts.at(t) += 1.0;
   const double total_area = surface_area(box);
   for (std::size_t t = 0; t < box.triangle_count(); ++t) {
     const double p = triangle_area(box, t) / total_area;
-    const double expected = p * options.count;
-    const double sigma = std::sqrt(options.count * p * (1.0 - p));
+    const double expected = p * count;
+    const double sigma = std::sqrt(count * p * (1.0 - p));
     // 4.5 sigma: a correct sampler fails this with probability ~1e-5 per triangle.
     EXPECT_NEAR(counts[t], expected, 4.5 * sigma) << "triangle " << t;
   }
 }
 
 TEST(SampleSurface, PointsLieOnTheirTriangleAndNormalsAreTheFaceNormals) {
-  const TriangleMesh box = test::box_mesh(0.05, 0.07, 0.15);
-  SurfaceSamplingOptions options;
-  options.count = 5000;
-  Random random(3);
-  const SurfaceSamples samples = sample_surface(box, options, random);
+  const TriangleMesh box = testing::box_mesh(0.05, 0.07, 0.15);
+  const SurfaceSamples samples = noiseless_samples(box, 5000, 3);
   const Eigen::Vector3d half(0.025, 0.035, 0.075);
   for (std::size_t i = 0; i < samples.cloud.size(); ++i) {
     const Eigen::Vector3d& p = samples.cloud.positions[i];
@@ -63,25 +66,23 @@ TEST(SampleSurface, UniformWithinATriangle) {
   TriangleMesh triangle;
   triangle.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   triangle.triangles = {{0, 1, 2}};
-  SurfaceSamplingOptions options;
-  options.count = 100000;
-  Random random(9);
-  const SurfaceSamples samples = sample_surface(triangle, options, random);
+  const std::size_t count = 100000;
+  const SurfaceSamples samples = noiseless_samples(triangle, count, 9);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   std::size_t corner = 0;
   for (const Eigen::Vector3d& p : samples.cloud.positions) {
     mean += p;
     if (p.x() + p.y() < 0.5) ++corner;
   }
-  mean /= static_cast<double>(options.count);
+  mean /= static_cast<double>(count);
   // Standard error of each coordinate: sqrt(1/18 / n) ~ 7.5e-4.
   EXPECT_NEAR(mean.x(), 1.0 / 3.0, 4e-3);
   EXPECT_NEAR(mean.y(), 1.0 / 3.0, 4e-3);
-  EXPECT_NEAR(static_cast<double>(corner) / options.count, 0.25, 0.006);
+  EXPECT_NEAR(static_cast<double>(corner) / count, 0.25, 0.006);
 }
 
 TEST(SampleSurface, PositionNoiseIsAlongTheNormalWithTheGivenSpread) {
-  const TriangleMesh sphere = test::sphere_mesh(0.04, 3);
+  const TriangleMesh sphere = testing::sphere_mesh(0.04, 3);
   SurfaceSamplingOptions clean;
   clean.count = 40000;
   SurfaceSamplingOptions noisy = clean;
@@ -103,7 +104,7 @@ TEST(SampleSurface, PositionNoiseIsAlongTheNormalWithTheGivenSpread) {
 }
 
 TEST(SampleSurface, NormalNoiseTiltsByAHalfNormalAngle) {
-  const TriangleMesh box = test::box_mesh(0.05, 0.07, 0.15);
+  const TriangleMesh box = testing::box_mesh(0.05, 0.07, 0.15);
   SurfaceSamplingOptions options;
   options.count = 40000;
   options.normal_noise_deg = 10.0;
@@ -129,7 +130,7 @@ TEST(SampleSurface, TiltNormalRotatesByTheAngle) {
 }
 
 TEST(SampleSurface, SameSeedSamePointsOtherSeedOtherPoints) {
-  const TriangleMesh sphere = test::sphere_mesh(0.04, 2);
+  const TriangleMesh sphere = testing::sphere_mesh(0.04, 2);
   SurfaceSamplingOptions options;
   options.count = 100;
   options.position_noise = 0.001;
@@ -144,7 +145,7 @@ TEST(SampleSurface, SameSeedSamePointsOtherSeedOtherPoints) {
 }
 
 TEST(SampleSurface, RefusesBadOptionsAndMeshesWithoutArea) {
-  const TriangleMesh box = test::box_mesh(1, 1, 1);
+  const TriangleMesh box = testing::box_mesh(1, 1, 1);
   Random random(1);
   SurfaceSamplingOptions options;
   options.count = 0;
@@ -169,14 +170,11 @@ TEST(SampleSurface, RefusesBadOptionsAndMeshesWithoutArea) {
 }
 
 TEST(SampleSurface, SkipsZeroAreaTriangles) {
-  TriangleMesh mesh = test::box_mesh(1, 1, 1);
+  TriangleMesh mesh = testing::box_mesh(1, 1, 1);
   mesh.vertices.push_back({5, 5, 5});
   mesh.triangles.push_back({8, 8, 8});  // degenerate, last: the clamp path
   mesh.triangles.insert(mesh.triangles.begin(), {0, 0, 1});  // degenerate, first
-  SurfaceSamplingOptions options;
-  options.count = 20000;
-  Random random(2);
-  const SurfaceSamples samples = sample_surface(mesh, options, random);
+  const SurfaceSamples samples = noiseless_samples(mesh, 20000, 2);
   for (int t : samples.triangles) {
     EXPECT_NE(t, 0);
     EXPECT_NE(t, static_cast<int>(mesh.triangle_count()) - 1);

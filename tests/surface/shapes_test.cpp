@@ -7,10 +7,10 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "support/test_meshes.h"
 #include "surface/mesh_topology.h"
 #include "surface/simplify.h"
 #include "surface/simulation_copy.h"
-#include "test_meshes.h"
 
 namespace tg {
 namespace {
@@ -72,11 +72,11 @@ TEST(Shapes, UnknownKindNamesTheKnownOnes) {
 }
 
 TEST(MeshTopology, ProblemsInWords) {
-  TriangleMesh box = test::box_mesh(0.1, 0.1, 0.1);
+  TriangleMesh box = testing::box_mesh(0.1, 0.1, 0.1);
   EXPECT_EQ(topology_problems(mesh_topology(box)), "");
   box.triangles.pop_back();
   EXPECT_EQ(topology_problems(mesh_topology(box)), "not closed: 3 boundary edges (holes)");
-  TriangleMesh fin = test::box_mesh(0.1, 0.1, 0.1);
+  TriangleMesh fin = testing::box_mesh(0.1, 0.1, 0.1);
   fin.vertices.emplace_back(0.3, 0.0, 0.0);
   fin.triangles.push_back({0, 1, static_cast<int>(fin.vertices.size() - 1)});
   EXPECT_NE(topology_problems(mesh_topology(fin)).find("not manifold: 1 edges shared by three or more triangles"),
@@ -84,7 +84,7 @@ TEST(MeshTopology, ProblemsInWords) {
 }
 
 TEST(ConvexHull, OfAnOpenBoxIsTheClosedBox) {
-  TriangleMesh open_box = test::box_mesh(0.1, 0.2, 0.3);
+  TriangleMesh open_box = testing::box_mesh(0.1, 0.2, 0.3);
   open_box.triangles.resize(10);  // the +x face removed: a hole
   const TriangleMesh hull = convex_hull(open_box);
   EXPECT_TRUE(mesh_topology(hull).outward());
@@ -100,7 +100,7 @@ TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
   const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tg-simulation-copy-cache";
   std::filesystem::remove_all(folder);
   ::setenv("TOUCHGRASP_CACHE_DIR", folder.c_str(), 1);
-  const TriangleMesh sphere = test::sphere_mesh(0.04, 4);  // 2048 triangles
+  const TriangleMesh sphere = testing::sphere_mesh(0.04, 4);  // 2048 triangles
   const SimulationCopy fresh = simulation_copy(sphere, 500, "sphere", 3);
   EXPECT_TRUE(fresh.simplified);
   EXPECT_FALSE(fresh.from_cache);
@@ -130,7 +130,7 @@ TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
 }
 
 TEST(SimulationCopy, NonManifoldMeshIsKeptAndSaysWhy) {
-  TriangleMesh fin = test::sphere_mesh(0.04, 3);
+  TriangleMesh fin = testing::sphere_mesh(0.04, 3);
   fin.vertices.emplace_back(0.3, 0.0, 0.0);
   fin.triangles.push_back({fin.triangles[0][0], fin.triangles[0][1], static_cast<int>(fin.vertices.size() - 1)});
   const SimulationCopy copy = simulation_copy(fin, 100, "fin.obj", 1);

@@ -3,15 +3,15 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "support/test_meshes.h"
 #include "surface/deviation.h"
 #include "surface/mesh_topology.h"
-#include "test_meshes.h"
 
 namespace tg {
 namespace {
 
 TEST(SimplifyMesh, SphereStaysAClosedOutwardSphereNearTheOriginal) {
-  const TriangleMesh sphere = test::sphere_mesh(0.04, 5);  // 8192 triangles
+  const TriangleMesh sphere = testing::sphere_mesh(0.04, 5);  // 8192 triangles
   SimplifyOptions options;
   options.target_triangles = 1000;
   const TriangleMesh simple = simplify_mesh(sphere, options);
@@ -30,7 +30,7 @@ TEST(SimplifyMesh, SphereStaysAClosedOutwardSphereNearTheOriginal) {
 }
 
 TEST(SimplifyMesh, SameInputSameOutput) {
-  const TriangleMesh sphere = test::sphere_mesh(1.0, 4);
+  const TriangleMesh sphere = testing::sphere_mesh(1.0, 4);
   SimplifyOptions options;
   options.target_triangles = 300;
   const TriangleMesh a = simplify_mesh(sphere, options);
@@ -40,14 +40,14 @@ TEST(SimplifyMesh, SameInputSameOutput) {
 }
 
 TEST(SimplifyMesh, SmallMeshIsReturnedUnchanged) {
-  const TriangleMesh box = test::box_mesh(1, 2, 3);
+  const TriangleMesh box = testing::box_mesh(1, 2, 3);
   const TriangleMesh same = simplify_mesh(box, SimplifyOptions());
   EXPECT_EQ(same.vertices, box.vertices);
   EXPECT_EQ(same.triangles, box.triangles);
 }
 
 TEST(SimplifyMesh, RefusesNonManifoldInputNamingIt) {
-  TriangleMesh fin = test::sphere_mesh(1.0, 2);
+  TriangleMesh fin = testing::sphere_mesh(1.0, 2);
   fin.vertices.push_back({0, 0, 5});
   fin.triangles.push_back({fin.triangles[0][0], fin.triangles[0][1], static_cast<int>(fin.vertices.size()) - 1});
   SimplifyOptions options;
@@ -63,7 +63,7 @@ TEST(SimplifyMesh, RefusesNonManifoldInputNamingIt) {
 }
 
 TEST(MeasureDeviation, ZeroForTheSameMeshAndExactForAScaledBox) {
-  const TriangleMesh box = test::box_mesh(0.05, 0.07, 0.15);
+  const TriangleMesh box = testing::box_mesh(0.05, 0.07, 0.15);
   DeviationOptions options;
   options.samples = 5000;
   // Zero up to the rounding of barycentric sample points.

@@ -110,6 +110,21 @@ struct Image {
   const std::array<int, 3>& at(int x, int y) const { return rgb[static_cast<std::size_t>(y) * width + x]; }
 };
 
+// Success when chromium's --dump-dom run `r` exited 0 and the page finished
+// drawing without an error, on the page or on the console; `status` gets the
+// page's status attributes.
+::testing::AssertionResult drawn_without_errors(const CommandRun& r, std::map<std::string, std::string>& status) {
+  if (r.status != 0) return ::testing::AssertionFailure() << "chromium exited " << r.status << "\n" << r.err;
+  status = page_status(r.out);
+  if (status.count("ready") != 1) {
+    return ::testing::AssertionFailure() << "the page did not finish drawing\n" << r.err.substr(0, 4000);
+  }
+  if (status.at("errors") != "0") return ::testing::AssertionFailure() << status.at("errors") << " errors on the page";
+  const std::string console = console_errors(r.err);
+  if (!console.empty()) return ::testing::AssertionFailure() << "errors on the console:\n" << console;
+  return ::testing::AssertionSuccess();
+}
+
 Image read_png(const fs::path& path) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
@@ -137,11 +152,8 @@ TEST(ViewRunBrowser, ScrubbingShowsExactlyTheContactsUpToTheStepWithoutErrors) {
     std::size_t expected = 0;
     for (std::uint32_t s : cloud.steps) expected += s <= step ? 1 : 0;
     const CommandRun r = run(chromium(folder, "--dump-dom", "file://" + page.string() + "?step=" + std::to_string(step)), folder);
-    ASSERT_EQ(r.status, 0) << r.err;
-    const auto status = page_status(r.out);
-    ASSERT_EQ(status.count("ready"), 1u) << "the page did not finish drawing\n" << r.err.substr(0, 4000);
-    EXPECT_EQ(status.at("errors"), "0");
-    EXPECT_EQ(console_errors(r.err), "");
+    std::map<std::string, std::string> status;
+    ASSERT_TRUE(drawn_without_errors(r, status));
     EXPECT_EQ(status.at("span"), "exploration");
     EXPECT_EQ(status.at("step"), std::to_string(step));
     EXPECT_EQ(status.at("shown-contacts"), std::to_string(expected)) << "step " << step;
@@ -211,11 +223,8 @@ TEST(ViewRunBrowser, AFullRunLoadsWithoutErrorsAndScrubsIntoTheExecution) {
   // The sampled cloud has no steps (all 0): the exploration span is step 0
   // alone, attempt 1 follows, so position 201 is its control step 200.
   const CommandRun r = run(chromium(folder, "--dump-dom", "file://" + page.string() + "?step=201"), folder);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto status = page_status(r.out);
-  ASSERT_EQ(status.count("ready"), 1u) << "the page did not finish drawing\n" << r.err.substr(0, 4000);
-  EXPECT_EQ(status.at("errors"), "0");
-  EXPECT_EQ(console_errors(r.err), "");
+  std::map<std::string, std::string> status;
+  ASSERT_TRUE(drawn_without_errors(r, status));
   EXPECT_EQ(status.at("span"), "attempt 1");
   EXPECT_EQ(status.at("step"), "200");
   EXPECT_EQ(status.at("shown-contacts"), "1500");

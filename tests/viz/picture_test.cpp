@@ -9,6 +9,9 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "support/check_refuses.h"
+#include "support/temp_folder.h"
+#include "support/test_meshes.h"
 #include "viz/charts.h"
 #include "viz/collect.h"
 #include "viz/figures.h"
@@ -22,25 +25,13 @@
 namespace tg {
 namespace {
 
-std::string temporary_folder(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("touchgrasp-viz-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder.string();
-}
-
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
 }
 
-TriangleMesh tetrahedron() {
-  TriangleMesh mesh;
-  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-  return mesh;
-}
+TriangleMesh tetrahedron() { return testing::tetrahedron_mesh(1.0); }
 
 TEST(Camera, DefaultGnuplotViewLooksFromTheFrontRightAbove) {
   // gnuplot's `set view 0,0` looks straight down with x to the right, y up.
@@ -103,12 +94,8 @@ TEST(Picture, ShadingDependsOnTheNormalAgainstTheLight) {
 }
 
 TEST(Picture, BadViewOptionsAreInputErrors) {
-  ViewOptions view;
-  view.width = 5;
-  EXPECT_THROW(view.check(), InputError);
-  view = ViewOptions{};
-  view.elevation_deg = 200.0;
-  EXPECT_THROW(view.check(), InputError);
+  EXPECT_TRUE(testing::check_refuses<ViewOptions>([](auto& view) { view.width = 5; }));
+  EXPECT_TRUE(testing::check_refuses<ViewOptions>([](auto& view) { view.elevation_deg = 200.0; }));
 }
 
 TEST(Charts, BarChartHasOneRowPerBarAndRejectsRaggedData) {
@@ -167,7 +154,8 @@ TEST(Table, SummaryGivesMeanDeviationCountRateIntervalAndReasons) {
 }
 
 TEST(Table, ManifestNeedsDirFirstAndEqualRows) {
-  const std::string folder = temporary_folder("manifest");
+  const testing::TempFolder temp;
+  const std::string& folder = temp.path();
   write_file_atomically(folder + "/runs.tsv", "dir\tdistance_m\nresults/a\t0.3\nresults/b\t0.4\n");
   const Table manifest = read_manifest(folder + "/runs.tsv");
   EXPECT_EQ(manifest.rows.size(), 2u);
@@ -176,7 +164,6 @@ TEST(Table, ManifestNeedsDirFirstAndEqualRows) {
   EXPECT_THROW(read_manifest(folder + "/bad.tsv"), InputError);
   write_file_atomically(folder + "/ragged.tsv", "dir\tx\nresults/a\n");
   EXPECT_THROW(read_manifest(folder + "/ragged.tsv"), InputError);
-  std::filesystem::remove_all(folder);
 }
 
 TEST(TableChart, SuccessColumnColoursBarsBlueAndRed) {
@@ -238,7 +225,8 @@ TEST(SceneVariant, MovesTurnsAndReseedsTheObjectAndItsExplicitBox) {
 }
 
 TEST(Gnuplot, RendersAnSvgWithTheRankColoursAndRefusesUnknownTypes) {
-  const std::string folder = temporary_folder("render");
+  const testing::TempFolder temp;
+  const std::string& folder = temp.path();
   Picture picture;
   picture.add_mesh(tetrahedron(), Rgb{180, 180, 180});
   for (std::size_t rank = 0; rank < rank_colors().size(); ++rank) {
@@ -256,11 +244,11 @@ TEST(Gnuplot, RendersAnSvgWithTheRankColoursAndRefusesUnknownTypes) {
   // A missing gnuplot is a WorkError and leaves no output.
   EXPECT_THROW(render_picture(picture, ViewOptions{}, folder + "/none.png", "no-such-gnuplot-here"), WorkError);
   EXPECT_FALSE(std::filesystem::exists(folder + "/none.png"));
-  std::filesystem::remove_all(folder);
 }
 
 TEST(Gnuplot, PngIsDeterministic) {
-  const std::string folder = temporary_folder("png");
+  const testing::TempFolder temp;
+  const std::string& folder = temp.path();
   Picture picture;
   picture.add_mesh(tetrahedron(), Rgb{180, 180, 180});
   render_picture(picture, ViewOptions{}, folder + "/a.png", "gnuplot");
@@ -268,7 +256,6 @@ TEST(Gnuplot, PngIsDeterministic) {
   const std::string a = read_file(folder + "/a.png");
   EXPECT_EQ(a.substr(1, 3), "PNG");
   EXPECT_EQ(a, read_file(folder + "/b.png"));
-  std::filesystem::remove_all(folder);
 }
 
 }  // namespace
