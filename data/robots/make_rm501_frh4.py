@@ -65,6 +65,14 @@ def joint(name, parent, child, xyz, axis, lower, upper, effort, velocity, fricti
                f'    <dynamics damping="{damping:.6g}" friction="{friction:.6g}"/>\n  </joint>\n')
 
 
+def segment(name, mass, radius, length, along, sign=1):
+    """A straight link: a capsule from the joint to `length` along the link axis
+    'along' (sign -1: the negative direction), its centre of mass halfway."""
+    com = [0.0, 0.0, 0.0]
+    com["xyz".index(along)] = sign * length / 2
+    link(name, inertial_cylinder(mass, radius, length, com, along), [capsule(name, radius, 0.0, sign * length, along)])
+
+
 def fixed(name, parent, child, xyz, rpy=(0, 0, 0)):
     out.append(f'  <joint name="{name}" type="fixed">\n    <parent link="{parent}"/>\n    <child link="{child}"/>\n'
                f'    <origin xyz="{v(xyz)}" rpy="{v(rpy)}"/>\n  </joint>\n')
@@ -85,17 +93,13 @@ joint("waist", "base", "waist_link", (0, 0, BASE_HEIGHT), (0, 0, 1), -2.6, 2.6, 
 link("waist_link", inertial_cylinder(3.0, 0.06, SHOULDER_HEIGHT - BASE_HEIGHT, (0, 0, 0.1), "z"),
      [capsule("waist_link", 0.06, 0.06, SHOULDER_HEIGHT - BASE_HEIGHT, "z")])
 joint("shoulder", "waist_link", "upper_arm", (0, 0, SHOULDER_HEIGHT - BASE_HEIGHT), (0, 1, 0), -0.9, 1.9, 60, 1.5, 2.0, 0.5)
-link("upper_arm", inertial_cylinder(1.2, 0.04, UPPER_ARM, (0, 0, UPPER_ARM / 2), "z"),
-     [capsule("upper_arm", 0.04, 0.0, UPPER_ARM, "z")])
+segment("upper_arm", 1.2, 0.04, UPPER_ARM, "z")
 joint("elbow", "upper_arm", "forearm", (0, 0, UPPER_ARM), (0, 1, 0), -0.2, 2.6, 40, 1.5, 1.5, 0.4)
-link("forearm", inertial_cylinder(0.8, 0.035, FOREARM, (0, 0, FOREARM / 2), "z"),
-     [capsule("forearm", 0.035, 0.0, FOREARM, "z")])
+segment("forearm", 0.8, 0.035, FOREARM, "z")
 joint("wrist_pitch", "forearm", "wrist_pitch_link", (0, 0, FOREARM), (0, 1, 0), -2.0, 2.0, 15, 2.0, 0.5, 0.1)
-link("wrist_pitch_link", inertial_cylinder(0.2, 0.035, WRIST_PITCH_LINK, (0, 0, WRIST_PITCH_LINK / 2), "z"),
-     [capsule("wrist_pitch_link", 0.035, 0.0, WRIST_PITCH_LINK, "z")])
+segment("wrist_pitch_link", 0.2, 0.035, WRIST_PITCH_LINK, "z")
 joint("wrist_roll", "wrist_pitch_link", "wrist_roll_link", (0, 0, WRIST_PITCH_LINK), (0, 0, 1), -3.0, 3.0, 15, 2.0, 0.5, 0.1)
-link("wrist_roll_link", inertial_cylinder(0.2, 0.03, WRIST_ROLL_LINK, (0, 0, WRIST_ROLL_LINK / 2), "z"),
-     [capsule("wrist_roll_link", 0.03, 0.0, WRIST_ROLL_LINK, "z")])
+segment("wrist_roll_link", 0.2, 0.03, WRIST_ROLL_LINK, "z")
 # The sixth axis (added before the TCP, Sec. III): about the palm normal.
 joint("wrist_yaw", "wrist_roll_link", "hand_mount", (0, 0, WRIST_ROLL_LINK), (1, 0, 0), -1.5, 1.5, 15, 2.0, 0.5, 0.1)
 # The hand mount is welded to the palm; its mass is counted in the palm's, so
@@ -127,6 +131,11 @@ FINGER_VELOCITY = 2.0
 FLEX = (0, -1, 0)   # flexion turns the finger toward the palm normal (+z)
 
 
+def finger_joint(name, parent, child, xyz, axis, lower, upper):
+    """A joint of the hand: all of them have the same actuator, friction and damping."""
+    joint(name, parent, child, xyz, axis, lower, upper, FINGER_EFFORT, FINGER_VELOCITY, FINGER_FRICTION, FINGER_DAMPING)
+
+
 PAD_TILT = math.radians(30)   # fingertip pad normal: palmar, tilted toward the tip
 
 
@@ -150,23 +159,22 @@ def tip_link(name, sensor, length, mass, along, sign, radius=FINGER_RADIUS):
 
 
 # Thumb: rotation into opposition (about the palm's long axis), then two flexion joints.
-joint("thumb_rotation", "palm", "thumb_base", (0.025, -0.035, 0), (-1, 0, 0), -0.1, 1.75, FINGER_EFFORT, FINGER_VELOCITY, FINGER_FRICTION, FINGER_DAMPING)
-link("thumb_base", inertial_cylinder(0.03, 0.01, 0.03, (0, -0.015, 0), "y"), [capsule("thumb_base", 0.01, 0.0, -0.03, "y")])
-joint("thumb_mcp", "thumb_base", "thumb_proximal", (0, -0.03, 0), (0, 0, 1), -0.2, 1.3, FINGER_EFFORT, FINGER_VELOCITY, FINGER_FRICTION, FINGER_DAMPING)
-link("thumb_proximal", inertial_cylinder(0.025, 0.0095, 0.04, (0, -0.02, 0), "y"), [capsule("thumb_proximal", 0.0095, 0.0, -0.04, "y")])
-joint("thumb_ip", "thumb_proximal", "thumb_distal", (0, -0.04, 0), (0, 0, 1), 0.0, 1.4, FINGER_EFFORT, FINGER_VELOCITY, FINGER_FRICTION, FINGER_DAMPING)
+finger_joint("thumb_rotation", "palm", "thumb_base", (0.025, -0.035, 0), (-1, 0, 0), -0.1, 1.75)
+segment("thumb_base", 0.03, 0.01, 0.03, "y", -1)
+finger_joint("thumb_mcp", "thumb_base", "thumb_proximal", (0, -0.03, 0), (0, 0, 1), -0.2, 1.3)
+segment("thumb_proximal", 0.025, 0.0095, 0.04, "y", -1)
+finger_joint("thumb_ip", "thumb_proximal", "thumb_distal", (0, -0.04, 0), (0, 0, 1), 0.0, 1.4)
 tip_link("thumb_distal", "thumb", 0.035, 0.02, "y", -1)
 
 # Index and middle: two joints each (the distal interphalangeal joint is
 # coupled rigidly into the distal link); ring and pinkie: one joint each.
 for finger, y, proximal, distal in (("index", -0.033, 0.045, 0.045), ("middle", -0.011, 0.05, 0.05)):
-    joint(f"{finger}_mcp", "palm", f"{finger}_proximal", (PALM_LENGTH, y, 0), FLEX, -0.25, 1.6, FINGER_EFFORT, FINGER_VELOCITY, FINGER_FRICTION, FINGER_DAMPING)
-    link(f"{finger}_proximal", inertial_cylinder(0.03, 0.0095, proximal, (proximal / 2, 0, 0), "x"),
-         [capsule(f"{finger}_proximal", 0.0095, 0.0, proximal, "x")])
-    joint(f"{finger}_pip", f"{finger}_proximal", f"{finger}_distal", (proximal, 0, 0), FLEX, 0.0, 1.75, FINGER_EFFORT, FINGER_VELOCITY, FINGER_FRICTION, FINGER_DAMPING)
+    finger_joint(f"{finger}_mcp", "palm", f"{finger}_proximal", (PALM_LENGTH, y, 0), FLEX, -0.25, 1.6)
+    segment(f"{finger}_proximal", 0.03, 0.0095, proximal, "x")
+    finger_joint(f"{finger}_pip", f"{finger}_proximal", f"{finger}_distal", (proximal, 0, 0), FLEX, 0.0, 1.75)
     tip_link(f"{finger}_distal", finger, distal, 0.02, "x", 1)
 for finger, x, y, length, mass in (("ring", 0.097, 0.011, 0.085, 0.045), ("pinkie", 0.092, 0.033, 0.07, 0.035)):
-    joint(f"{finger}_mcp", "palm", f"{finger}_finger", (x, y, 0), FLEX, -0.25, 1.6, FINGER_EFFORT, FINGER_VELOCITY, FINGER_FRICTION, FINGER_DAMPING)
+    finger_joint(f"{finger}_mcp", "palm", f"{finger}_finger", (x, y, 0), FLEX, -0.25, 1.6)
     tip_link(f"{finger}_finger", finger, length, mass, "x", 1)
 
 print('<?xml version="1.0"?>')
