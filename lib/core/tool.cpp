@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/text.h"
 
 #ifndef TOUCHGRASP_VERSION_STRING
 #error "TOUCHGRASP_VERSION_STRING must be defined by the build (lib/core/CMakeLists.txt)"
@@ -67,17 +68,7 @@ bool flag_value(const std::string& text) {
 // CLI11 prints vector defaults as "[a,b,c]".
 std::vector<std::string> split_default(const std::string& text) {
   if (text.size() < 2 || text.front() != '[' || text.back() != ']') return {text};
-  std::vector<std::string> items;
-  std::string inner = text.substr(1, text.size() - 2);
-  std::size_t start = 0;
-  while (start <= inner.size()) {
-    const std::size_t comma = inner.find(',', start);
-    const std::size_t stop = comma == std::string::npos ? inner.size() : comma;
-    if (stop > start) items.push_back(inner.substr(start, stop - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return items;
+  return split_list(text.substr(1, text.size() - 2));
 }
 
 Json options_as_json(const CLI::App& app, const std::vector<const CLI::Option*>& excluded) {

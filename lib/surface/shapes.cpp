@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -10,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
+#include "core/text.h"
 
 namespace tg {
 
@@ -290,50 +290,62 @@ Shape letter(Random& random, char letter) {
   return shape;
 }
 
+// One builder per kind, in the order of shape_kinds(); each draws the kind's
+// dimensions from `random`.
+struct ShapeBuilder {
+  const char* kind;
+  Shape (*build)(Random& random);
+};
+
+const std::vector<ShapeBuilder>& shape_builders() {
+  static const std::vector<ShapeBuilder> builders{
+      {"superquadric",
+       [](Random& random) {
+         // From box-like (exponent 0.2) to rounder than an ellipsoid (1.0), each
+         // exponent on its own: cylinder- and pillow-like shapes in between.
+         const double e1 = random.uniform(0.2, 1.0), e2 = random.uniform(0.2, 1.0);
+         return superquadric(random, e1, e2, "superquadric");
+       }},
+      {"ellipsoid", [](Random& random) { return superquadric(random, 1.0, 1.0, "ellipsoid"); }},
+      {"rounded-box", rounded_box},
+      {"cylinder", cylinder},
+      {"prism", prism},
+      {"cone", [](Random& random) { return cone(random, false); }},
+      {"truncated-cone", [](Random& random) { return cone(random, true); }},
+      {"capsule", capsule},
+      {"bottle", bottle},
+      {"torus", torus},
+      {"l-shape", [](Random& random) { return letter(random, 'L'); }},
+      {"t-shape", [](Random& random) { return letter(random, 'T'); }},
+      {"u-shape", [](Random& random) { return letter(random, 'U'); }},
+  };
+  return builders;
+}
+
 }  // namespace
 
 const std::vector<std::string>& shape_kinds() {
-  static const std::vector<std::string> kinds{
-      "superquadric", "ellipsoid", "rounded-box", "cylinder", "prism", "cone", "truncated-cone",
-      "capsule",      "bottle",    "torus",       "l-shape",  "t-shape", "u-shape"};
+  static const std::vector<std::string> kinds = [] {
+    std::vector<std::string> names;
+    for (const ShapeBuilder& builder : shape_builders()) names.push_back(builder.kind);
+    return names;
+  }();
   return kinds;
 }
 
 Shape make_shape(const std::string& kind, std::uint64_t seed) {
+  const std::vector<ShapeBuilder>& builders = shape_builders();
+  const auto builder = std::find_if(builders.begin(), builders.end(),
+                                    [&](const ShapeBuilder& b) { return kind == b.kind; });
+  if (builder == builders.end()) {
+    throw InputError("unknown shape kind \"" + kind + "\" (known: " + join(shape_kinds()) + ")");
+  }
   // The kind's name is mixed into the stream (FNV-1a), so kinds that draw
   // alike (the L, T and U outlines) do not get the same dimensions.
   std::uint64_t stream = 0xcbf29ce484222325ULL;
   for (const char c : kind) stream = (stream ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
   Random random(seed ^ stream);
-  Shape shape;
-  if (kind == "superquadric") {
-    // From box-like (exponent 0.2) to rounder than an ellipsoid (1.0), each
-    // exponent on its own: cylinder- and pillow-like shapes in between.
-    const double e1 = random.uniform(0.2, 1.0), e2 = random.uniform(0.2, 1.0);
-    shape = superquadric(random, e1, e2, "superquadric");
-  } else if (kind == "ellipsoid") {
-    shape = superquadric(random, 1.0, 1.0, "ellipsoid");
-  } else if (kind == "rounded-box") {
-    shape = rounded_box(random);
-  } else if (kind == "cylinder") {
-    shape = cylinder(random);
-  } else if (kind == "prism") {
-    shape = prism(random);
-  } else if (kind == "cone" || kind == "truncated-cone") {
-    shape = cone(random, kind == "truncated-cone");
-  } else if (kind == "capsule") {
-    shape = capsule(random);
-  } else if (kind == "bottle") {
-    shape = bottle(random);
-  } else if (kind == "torus") {
-    shape = torus(random);
-  } else if (kind == "l-shape" || kind == "t-shape" || kind == "u-shape") {
-    shape = letter(random, static_cast<char>(std::toupper(static_cast<unsigned char>(kind[0]))));
-  } else {
-    std::string known;
-    for (const std::string& k : shape_kinds()) known += (known.empty() ? "" : ", ") + k;
-    throw InputError("unknown shape kind \"" + kind + "\" (known: " + known + ")");
-  }
+  Shape shape = builder->build(random);
   centre_on_bounding_box(shape.mesh);
   return shape;
 }

@@ -50,22 +50,7 @@ std::size_t Table::column_index(const std::string& column, const std::string& so
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i] == column) return i;
   }
-  std::string known;
-  for (const std::string& c : columns) known += (known.empty() ? "" : ", ") + c;
-  throw InputError(source + ": no column \"" + column + "\" (columns: " + known + ")");
-}
-
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::size_t stop = comma == std::string::npos ? text.size() : comma;
-    if (stop > start) items.push_back(text.substr(start, stop - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return items;
+  throw InputError(source + ": no column \"" + column + "\" (columns: " + join(columns) + ")");
 }
 
 std::string format_csv(const Table& table) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/text.h"  // split_list: the table tools take column names as a list
+
 namespace tg {
 
 struct Table {
@@ -15,10 +17,6 @@ struct Table {
   // Index of `column`; InputError naming `source` when absent.
   std::size_t column_index(const std::string& column, const std::string& source) const;
 };
-
-// The non-empty items of a comma-separated list ("object,variant"), as the
-// table tools take column names.
-std::vector<std::string> split_list(const std::string& text);
 
 std::string format_csv(const Table& table);
 // Throws InputError naming `source` (and the line) for ragged rows or
