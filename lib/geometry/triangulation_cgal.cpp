@@ -116,30 +116,23 @@ class TimeStamp {
   std::size_t stamp_ = static_cast<std::size_t>(-1);
 };
 
-template <class Tds = void>
-class StampedVertexBase : public CGAL::Triangulation_ds_vertex_base_3<Tds>, public TimeStamp {
+// A vertex or cell base of CGAL's triangulation data structure (`Base`) with
+// a time stamp; Rebind_TDS is how CGAL hands it the final structure.
+template <template <class> class Base, class Tds = void>
+class Stamped : public Base<Tds>, public TimeStamp {
  public:
   template <class Tds2>
   struct Rebind_TDS {
-    using Other = StampedVertexBase<Tds2>;
+    using Other = Stamped<Base, Tds2>;
   };
-  using CGAL::Triangulation_ds_vertex_base_3<Tds>::Triangulation_ds_vertex_base_3;
-};
-
-template <class Tds = void>
-class StampedCellBase : public CGAL::Triangulation_ds_cell_base_3<Tds>, public TimeStamp {
- public:
-  template <class Tds2>
-  struct Rebind_TDS {
-    using Other = StampedCellBase<Tds2>;
-  };
-  using CGAL::Triangulation_ds_cell_base_3<Tds>::Triangulation_ds_cell_base_3;
+  using Parent = Base<Tds>;
+  using Parent::Parent;
 };
 
 using AfsrVertexBase = CGAL::Advancing_front_surface_reconstruction_vertex_base_3<
-    Kernel, CGAL::Triangulation_vertex_base_3<Kernel, StampedVertexBase<>>>;
+    Kernel, CGAL::Triangulation_vertex_base_3<Kernel, Stamped<CGAL::Triangulation_ds_vertex_base_3>>>;
 using AfsrCellBase = CGAL::Advancing_front_surface_reconstruction_cell_base_3<
-    Kernel, CGAL::Triangulation_cell_base_3<Kernel, StampedCellBase<>>>;
+    Kernel, CGAL::Triangulation_cell_base_3<Kernel, Stamped<CGAL::Triangulation_ds_cell_base_3>>>;
 using AfsrTds = CGAL::Triangulation_data_structure_3<AfsrVertexBase, AfsrCellBase>;
 using AfsrDelaunay = CGAL::Delaunay_triangulation_3<Kernel, AfsrTds>;
 using AfsrReconstruction = CGAL::Advancing_front_surface_reconstruction<AfsrDelaunay>;
@@ -171,7 +164,7 @@ std::size_t front_serial(const void* element) {
 
 // The advancing front's queue order: by priority, equal priorities by serial.
 // Found by argument-dependent lookup (FrontEntry's types involve
-// StampedVertexBase) and preferred to std::pair's operator< template.
+// the Stamped vertex base) and preferred to std::pair's operator< template.
 bool operator<(const FrontEntry& a, const FrontEntry& b) {
   if (a.first < b.first) return true;
   if (b.first < a.first || a.second == b.second) return false;
