@@ -44,6 +44,19 @@ function(touchgrasp_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Sets `var` to TRUE when every named target exists in this build (a tool may
+# be switched off, or its dependency missing), else FALSE: for tests that run
+# several tools.
+function(touchgrasp_targets_exist var)
+  set(all TRUE)
+  foreach(target ${ARGN})
+    if(NOT TARGET ${target})
+      set(all FALSE)
+    endif()
+  endforeach()
+  set(${var} ${all} PARENT_SCOPE)
+endfunction()
+
 # add_subdirectory for every direct child of the current folder that has a
 # CMakeLists.txt, in name order, so adding a module or a tool touches no
 # shared file.

@@ -6,12 +6,7 @@ set_tests_properties(pipelines.make PROPERTIES LABELS "pipelines" TIMEOUT 300)
 
 set(tg_quick_tools make-scene simulate-explore triangulate extract-faces filter-grasps execute-grasp
     evaluate-cloud render-scene render-cloud render-grasps plot-coverage collect-results plot-bars plot-lines)
-set(tg_quick_ready TRUE)
-foreach(tool ${tg_quick_tools})
-  if(NOT TARGET ${tool})
-    set(tg_quick_ready FALSE)
-  endif()
-endforeach()
+touchgrasp_targets_exist(tg_quick_ready ${tg_quick_tools})
 if(tg_quick_ready)
   add_test(NAME pipelines.quick
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quick_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin)

@@ -6,29 +6,26 @@
 set -euo pipefail
 source_dir=$(cd "$1" && pwd)
 bin_dir=$(cd "$2" && pwd)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "${BASH_SOURCE%/*}/../support/check_script.sh"
 start=$(date +%s)
 if ! make -s -j2 -f "$source_dir/Makefile.experiments" BIN="$bin_dir" quick > make.log 2>&1; then
   echo "FAIL: make quick"; tail -40 make.log; exit 1
 fi
 echo "make quick took $(( $(date +%s) - start )) s"
-failures=0
 recorded=$(ls -d "$source_dir"/data/recorded/*/ 2> /dev/null | wc -l)
 # expect FILE ROWS COLUMN...: the CSV has ROWS data rows and these columns.
 expect() {
   local file=results/quick/$1 rows=$2
   shift 2
-  if [ ! -f "$file" ]; then echo "FAIL: no $file"; failures=$((failures + 1)); return; fi
+  if [ ! -f "$file" ]; then fail "no $file"; return; fi
   local got=$(( $(wc -l < "$file") - 1 ))
-  if [ "$got" != "$rows" ]; then echo "FAIL: $file has $got rows, expected $rows"; cat "$file"; failures=$((failures + 1)); fi
+  if [ "$got" != "$rows" ]; then fail "$file has $got rows, expected $rows"; cat "$file"; fi
   local header
   header=$(head -1 "$file")
   for column in "$@"; do
-    case ",$header," in *",$column,"*) ;; *) echo "FAIL: $file has no column $column ($header)"; failures=$((failures + 1)) ;; esac
+    case ",$header," in *",$column,"*) ;; *) fail "$file has no column $column ($header)" ;; esac
   done
-  echo "ok: $file: $got rows"
+  ok "$file: $got rows"
 }
 expect fig4.csv 1 object contacts affordances coverage success best_success sensed_success
 expect fig5a.csv 2 distance_m seed preset affordances success reason best_success best_reason
@@ -50,16 +47,15 @@ expect benchmark-summary.csv 1 object preset runs best_success_count best_succes
 expect benchmark-ablation.csv 2 object ablation perturbation seed best_success
 expect benchmark-ablation-summary.csv 2 object ablation best_success_rate best_success_ci_low
 # Every run of the benchmark got to a verdict (no run_failed row).
-if grep -q run_failed results/quick/benchmark.csv; then echo "FAIL: a benchmark run failed"; cat results/quick/benchmark.csv; failures=$((failures + 1)); fi
+if grep -q run_failed results/quick/benchmark.csv; then fail "a benchmark run failed"; cat results/quick/benchmark.csv; fi
 # The readable Markdown gives k/n = rate [interval].
-if grep -qE '[0-9]+/2 = [0-9.]+ \[[0-9.]+, [0-9.]+\]' results/quick/benchmark.md; then echo "ok: benchmark.md gives k/n with its interval"
-else echo "FAIL: benchmark.md has no k/n = rate [low, high]"; cat results/quick/benchmark.md; failures=$((failures + 1)); fi
+if grep -qE '[0-9]+/2 = [0-9.]+ \[[0-9.]+, [0-9.]+\]' results/quick/benchmark.md; then ok "benchmark.md gives k/n with its interval"
+else fail "benchmark.md has no k/n = rate [low, high]"; cat results/quick/benchmark.md; fi
 for png in fig5a.png fig5a-success.png fig5b.png fig5b-success.png ablation.png ablation-affordances.png success.png \
            affordances-vs-steps.png benchmark.png benchmark-ablation.png \
            fig4/sphere/scene.png fig4/sphere/cloud.png fig4/sphere/faces.png fig4/sphere/grasp.png fig4/sphere/coverage.png; do
   if [ "$(head -c 4 "results/quick/$png" 2> /dev/null | tail -c 3)" != PNG ]; then
-    echo "FAIL: results/quick/$png is not a PNG"; failures=$((failures + 1))
+    fail "results/quick/$png is not a PNG"
   fi
 done
-[ "$failures" = 0 ] && echo "quick: all CSVs and plots as expected"
-exit $((failures > 0))
+finish "quick: all CSVs and plots as expected"

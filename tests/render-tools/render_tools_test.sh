@@ -7,12 +7,7 @@
 set -euo pipefail
 bin=$(cd "$1" && pwd)
 source_dir=$(cd "$2" && pwd)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
+source "${BASH_SOURCE%/*}/../support/check_script.sh"
 # has FILE TEXT WHAT
 has() { if grep -qF -- "$2" "$1"; then ok "$3"; else fail "$3 ($2 not in $1)"; fi; }
 # refuses WHAT OUTPUT COMMAND...: exit status 2, one error line, no output file.
@@ -168,5 +163,4 @@ has two.csv 'failed,box,,,,,,,,,false,run_failed,false,run_failed,0,,,,failed: s
 printf 'dir\tobject\nmissing\tbox\n' > bad.tsv
 refuses "collect-results on a run without files" bad.csv "$bin/collect-results" bad.tsv -o bad.csv
 
-[ "$failures" = 0 ] && echo "all render tool checks passed"
-exit $((failures > 0))
+finish "all render tool checks passed"
