@@ -18,6 +18,15 @@ SensedContact contact(Sensor sensor, const Eigen::Vector3d& p, const Eigen::Vect
   return c;
 }
 
+// Recording contacts at least `min_spacing` apart, normals from the pads
+// within `normal_radius` (m); the other options at their defaults.
+ContactRecorderOptions recording(double min_spacing, double normal_radius = ContactRecorderOptions{}.normal_radius) {
+  ContactRecorderOptions options;
+  options.min_spacing = min_spacing;
+  options.normal_radius = normal_radius;
+  return options;
+}
+
 // A pad pressing down onto the plane z = 0, tilted by `degrees` about x.
 Eigen::Vector3d pad_tilted_about_x(double degrees) {
   const double tilt = degrees * 3.14159265358979 / 180.0;
@@ -25,9 +34,7 @@ Eigen::Vector3d pad_tilted_about_x(double degrees) {
 }
 
 TEST(ContactRecorder, SkipsContactsCloserThanTheMinimumSpacing) {
-  ContactRecorderOptions options;
-  options.min_spacing = 0.002;
-  ContactRecorder recorder(options);
+  ContactRecorder recorder(recording(0.002));
   const Eigen::Vector3d down(0.0, 0.0, -1.0);
   EXPECT_EQ(recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), down), 3), 0);
   // A resting pad: the same place again, and 1 mm away.
@@ -45,10 +52,7 @@ TEST(ContactRecorder, SkipsContactsCloserThanTheMinimumSpacing) {
 }
 
 TEST(ContactRecorder, NormalIsTheOppositeOfTheMeanPadOrientationInTheNeighbourhood) {
-  ContactRecorderOptions options;
-  options.min_spacing = 0.0;
-  options.normal_radius = 0.01;
-  ContactRecorder recorder(options);
+  ContactRecorder recorder(recording(0.0, 0.01));
   // Pads pressing down onto a plane z = 0, tilted by +-20 degrees about x.
   recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), pad_tilted_about_x(20.0)), 1);
   recorder.record(contact(Sensor::middle, Eigen::Vector3d(0.005, 0, 0), pad_tilted_about_x(-20.0)), 1);
@@ -62,10 +66,7 @@ TEST(ContactRecorder, NormalIsTheOppositeOfTheMeanPadOrientationInTheNeighbourho
 }
 
 TEST(ContactRecorder, SkippedContactsStillCountForNormals) {
-  ContactRecorderOptions options;
-  options.min_spacing = 0.002;
-  options.normal_radius = 0.01;
-  ContactRecorder recorder(options);
+  ContactRecorder recorder(recording(0.002, 0.01));
   // Pads tilted by +-15 degrees about x (within the outlier angle of each other).
   recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0), pad_tilted_about_x(15.0)), 1);
   // Skipped for spacing, but its pad orientation averages in.
@@ -76,9 +77,7 @@ TEST(ContactRecorder, SkippedContactsStillCountForNormals) {
 }
 
 TEST(ContactRecorder, OppositePadsFallBackToTheNearestContact) {
-  ContactRecorderOptions options;
-  options.min_spacing = 0.0;
-  ContactRecorder recorder(options);
+  ContactRecorder recorder(recording(0.0));
   recorder.record(contact(Sensor::thumb, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -1)), 1);
   recorder.record(contact(Sensor::index, Eigen::Vector3d(0, 0, 0.004), Eigen::Vector3d(0, 0, 1)), 1);
   const OrientedCloud cloud = recorder.cloud();
@@ -87,9 +86,7 @@ TEST(ContactRecorder, OppositePadsFallBackToTheNearestContact) {
 }
 
 TEST(ContactRecorder, AnOrientationFarFromTheOthersDoesNotCountForTheNormal) {
-  ContactRecorderOptions options;
-  options.min_spacing = 0.0;
-  options.normal_radius = 0.01;
+  ContactRecorderOptions options = recording(0.0, 0.01);
   options.normal_outlier_angle = 0.5;
   ContactRecorder recorder(options);
   // Four pads press down onto the plane z = 0, a fifth touches with its

@@ -112,9 +112,8 @@ TEST(Charts, BarChartHasOneRowPerBarAndRejectsRaggedData) {
 }
 
 TEST(Table, CsvRoundTripsWithQuotes) {
-  Table table;
-  table.columns = {"dir", "reason"};
-  table.rows = {{"a", "no_path"}, {"b", "said \"no\", twice"}};
+  Table table{{"dir", "reason"},
+              {{"a", "no_path"}, {"b", "said \"no\", twice"}}};
   const std::string csv = format_csv(table);
   EXPECT_NE(csv.find("\"said \"\"no\"\", twice\""), std::string::npos);
   const Table back = parse_csv(csv, "t.csv");
@@ -125,13 +124,12 @@ TEST(Table, CsvRoundTripsWithQuotes) {
 }
 
 TEST(Table, SummaryGivesMeanDeviationCountRateIntervalAndReasons) {
-  Table table;
-  table.columns = {"object", "coverage", "success", "reason"};
-  table.rows = {{"box", "0.2", "true", "none"},
-                {"box", "0.4", "false", "slipped"},
-                {"sphere", "0.5", "true", "none"},
-                {"box", "", "true", "none"},
-                {"sphere", "0.7", "", ""}};
+  Table table{{"object", "coverage", "success", "reason"},
+              {{"box", "0.2", "true", "none"},
+               {"box", "0.4", "false", "slipped"},
+               {"sphere", "0.5", "true", "none"},
+               {"box", "", "true", "none"},
+               {"sphere", "0.7", "", ""}}};
   const Table summary = summarise(table, {"object"}, {"coverage"}, {"success"}, {"reason"}, "t.csv");
   ASSERT_EQ(summary.rows.size(), 2u);
   EXPECT_EQ(summary.columns,
@@ -167,9 +165,8 @@ TEST(Table, ManifestNeedsDirFirstAndEqualRows) {
 }
 
 TEST(TableChart, SuccessColumnColoursBarsBlueAndRed) {
-  Table table;
-  table.columns = {"distance_m", "affordances", "success"};
-  table.rows = {{"0.3", "4", "true"}, {"0.4", "2", "false"}};
+  Table table{{"distance_m", "affordances", "success"},
+              {{"0.3", "4", "true"}, {"0.4", "2", "false"}}};
   TableChartOptions options;
   options.label_columns = {"distance_m"};
   options.value_column = "affordances";
@@ -187,9 +184,8 @@ TEST(TableChart, SuccessColumnColoursBarsBlueAndRed) {
 TEST(TableChart, AMissingValueOfAStackedCategoryCountsZeroButAMissingColumnIsAnError) {
   // summarise() writes only the reasons that occur: no run lifted, so there
   // is no best_reason_none column, and its segment is zero.
-  Table table;
-  table.columns = {"object", "best_reason_no_valid_grasp", "best_reason_slipped"};
-  table.rows = {{"box", "2", "1"}, {"sphere", "0", "3"}};
+  Table table{{"object", "best_reason_no_valid_grasp", "best_reason_slipped"},
+              {{"box", "2", "1"}, {"sphere", "0", "3"}}};
   TableChartOptions options;
   options.label_columns = {"object"};
   options.stack_columns = {"best_reason_none", "best_reason_*"};
