@@ -5,44 +5,15 @@
 
 #include "core/error.h"
 #include "core/mesh_io.h"
-#include "core/random.h"
 #include "execute/grasp_execution.h"
 #include "execute/hand_model.h"
 #include "faces/faces.h"
 #include "grasp/grasp.h"
+#include "sampled_case.h"
 #include "sim/object_mass.h"
-#include "surface/sampling.h"
 
 namespace tg {
 namespace {
-
-// A scene and a cloud sampled from its object's surface (as `sample-surface
-// MESH -n COUNT --seed SEED --scene SCENE` makes it), turned into faces and
-// affordances by the planning stages: a scripted grasp that needs no
-// exploration.
-struct SampledCase {
-  Scene scene;
-  RobotModel robot;
-  OrientedCloud cloud;
-  GraspSet grasps;
-
-  SampledCase(const std::string& scene_name, std::size_t count, std::uint64_t seed)
-      : scene(read_scene(data_directory() + "/scenes/" + scene_name + ".json")),
-        robot(RobotModel::load(scene.robot.urdf, read_hand_profile(scene.robot.hand_profile))) {
-    const TriangleMesh mesh = read_mesh(scene.object.mesh);
-    Random random(seed);
-    SurfaceSamplingOptions sampling;
-    sampling.count = count;
-    cloud = sample_surface(mesh, sampling, random).cloud;
-    const Eigen::Matrix3d R = scene.object.orientation.toRotationMatrix();
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      cloud.positions[i] = R * (scene.object.scale * cloud.positions[i]) + scene.object.position;
-      cloud.normals[i] = R * cloud.normals[i];
-    }
-    const HandProfile& hand = robot.hand();
-    grasps = plan_grasps(extract_faces(cloud, FaceExtractionOptions{}), hand.filters, hand.geometry);
-  }
-};
 
 // The box scene (5 x 7 x 15 cm, standing at (0.4, 0, 0.2)).
 struct BoxCase : SampledCase {

@@ -11,37 +11,25 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/mesh_io.h"
-#include "core/random.h"
 #include "execute/grasp_execution.h"
 #include "execute/hand_model.h"
 #include "faces/faces.h"
 #include "grasp/grasp.h"
 #include "robot/kinematics.h"
+#include "sampled_case.h"
 #include "sim/simulation.h"
-#include "surface/sampling.h"
 
 namespace tg {
 namespace {
 
-struct ScriptedPinch {
-  Scene scene = read_scene(data_directory() + "/scenes/box.json");
-  RobotModel robot = RobotModel::load(scene.robot.urdf, read_hand_profile(scene.robot.hand_profile));
+struct ScriptedPinch : SampledCase {
   Grasp grasp;
   Eigen::Isometry3d X_WH_goal = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_goal;
   std::vector<Sensor> used;
 
-  ScriptedPinch() {
-    const TriangleMesh mesh = read_mesh(scene.object.mesh);
-    Random random(17);
-    SurfaceSamplingOptions sampling;
-    sampling.count = 1500;
-    OrientedCloud cloud = sample_surface(mesh, sampling, random).cloud;
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-      cloud.positions[i] = scene.object.scale * cloud.positions[i] + scene.object.position;
-    const GraspSet grasps = plan_grasps(extract_faces(cloud, FaceExtractionOptions{}), robot.hand().filters,
-                                        robot.hand().geometry);
+  // The box's cloud and affordances as grasp_execution_test's BoxCase has them.
+  ScriptedPinch() : SampledCase("box", 1500, 17) {
     const auto best = std::find_if(grasps.affordances.begin(), grasps.affordances.end(),
                                    [](const Affordance& a) { return a.grasp.has_value(); });
     if (best == grasps.affordances.end()) return;
