@@ -29,6 +29,8 @@ function(touchgrasp_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
+  # Shared test helpers: #include "support/<helper>.h" (tests/support/).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE ${TOUCHGRASP_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     TOUCHGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -40,6 +42,19 @@ function(touchgrasp_unit_test name)
   set(labels unit ${ARG_LABELS})
   string(REPLACE ";" "\\;" labels "${labels}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Sets `var` to TRUE when every named target exists in this build (a tool may
+# be switched off, or its dependency missing), else FALSE: for tests that run
+# several tools.
+function(touchgrasp_targets_exist var)
+  set(all TRUE)
+  foreach(target ${ARGN})
+    if(NOT TARGET ${target})
+      set(all FALSE)
+    endif()
+  endforeach()
+  set(${var} ${all} PARENT_SCOPE)
 endfunction()
 
 # add_subdirectory for every direct child of the current folder that has a
