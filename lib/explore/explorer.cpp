@@ -21,9 +21,6 @@ void require(bool condition, const char* name, const std::string& what) {
 bool positive(double v) { return v > 0.0 && std::isfinite(v); }
 bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
 
-// The sensor of an RCP: a fingertip's own, the palm for the TCP.
-Sensor sensor_of(Rcp rcp) { return rcp == Rcp::tcp ? Sensor::palm : static_cast<Sensor>(rcp); }
-
 Json per_origin(const std::array<std::size_t, kSourceOriginCount>& counts) {
   Json j = Json::object();
   for (int o = 0; o < kSourceOriginCount; ++o) j[source_origin_name(static_cast<SourceOrigin>(o))] = counts[o];
@@ -324,7 +321,7 @@ class Explorer {
     // 5. Attractive sources reached without contact.
     for (int r = 0; r < kRcpCount; ++r) {
       const auto rcp = static_cast<Rcp>(r);
-      field_.on_rcp(sim_.rcp_position_W(rcp), touched_[static_cast<std::size_t>(sensor_of(rcp))]);
+      field_.on_rcp(sim_.rcp_position_W(rcp), touched_[static_cast<std::size_t>(sensor_at(rcp))]);
     }
 
     // 6. Gap sources.
@@ -364,7 +361,7 @@ class Explorer {
         force += options_.tcp_fingertip_weight * mean / kFingerCount;
       }
     }
-    const auto sensor = static_cast<std::size_t>(sensor_of(rcp));
+    const auto sensor = static_cast<std::size_t>(sensor_at(rcp));
     // The contact constraints: the component into the touched sensor's
     // surface is dropped, and the TCP's also into the surfaces its touching
     // fingertips feel (the hand carries the fingers: moving it into such a

@@ -27,14 +27,29 @@
 
 namespace tg {
 
-// The robot control points of Sec. III: the five fingertips and the TCP. The
-// fingertip values equal the corresponding tg::Sensor values.
+// The robot control points of Sec. III, what the controller moves: the five
+// fingertips and the TCP. Not the list of tg::Sensor (core/cloud.h), what
+// feels: the five fingertip pads and the palm. Both lists start with the
+// fingers in the same order, but their sixth entries are different things (the
+// TCP is a frame of the hand, the palm a sensor pad on it): index per-RCP
+// arrays with Rcp, per-sensor arrays with Sensor, and go from one list to the
+// other only through the functions below, never by a cast.
 enum class Rcp : std::uint8_t { thumb = 0, index = 1, middle = 2, ring = 3, pinkie = 4, tcp = 5 };
 constexpr int kRcpCount = 6;
 constexpr int kFingerCount = 5;
 // "thumb" ... "pinkie", "tcp".
 const char* rcp_name(Rcp rcp);
-inline Rcp fingertip_rcp(Sensor finger) { return static_cast<Rcp>(finger); }
+// Inverse of rcp_name; std::nullopt for an unknown name (also "palm").
+std::optional<Rcp> rcp_from_name(const std::string& name);
+// The finger with index 0 (thumb) ... kFingerCount - 1 (pinkie) of the
+// per-finger arrays (ControlCommand::finger_joint_targets).
+Sensor finger_sensor(int finger_index);
+// The RCP at a finger's tip; the palm is no finger (a programming error).
+Rcp fingertip_rcp(Sensor finger);
+// The RCP that moves a sensor: a fingertip's for its pad, the TCP for the palm.
+Rcp rcp_at(Sensor sensor);
+// The sensor an RCP carries: a fingertip's pad, the palm for the TCP.
+Sensor sensor_at(Rcp rcp);
 
 // A collision shape of a link. URDF <cylinder> elements become capsules
 // inscribed in the cylinder (same radius and overall length, rounded ends):
@@ -154,6 +169,14 @@ class RobotModel {
   Eigen::Isometry3d joint_transform(int joint, double angle) const;
 
  private:
+  // The steps of load() after the URDF's tree is read; `where` starts the
+  // messages ("<urdf> with its hand profile: ").
+  void number_dofs();
+  void join_sensors(const std::string& where);
+  void join_control_points(const std::string& where);
+  void join_fingers(const std::string& where);
+  void join_initial_configuration(const std::string& where);
+
   std::string name_;
   std::string urdf_path_;
   HandProfile hand_;
