@@ -184,7 +184,7 @@ struct ControlCommand {
   // rad/s); not both.
   std::optional<Eigen::Quaterniond> palm_orientation_W;
   std::optional<Eigen::Vector3d> palm_angular_velocity_W;
-  // Direct joint control of a finger (index with tg::Sensor thumb..pinkie):
+  // Direct joint control of a finger (index f: the finger finger_sensor(f)):
   // target angles in the order of the profile's finger joints. Overrides that
   // finger's RCP velocity. Use finger_targets() for open/closed.
   std::array<std::optional<std::vector<double>>, kFingerCount> finger_joint_targets;
@@ -237,11 +237,15 @@ struct PalmPose {
   Eigen::Vector3d normal_W;         // outward palm normal (palm_normal_in_tcp rotated)
 };
 
+struct SimModel;
+struct SimData;
+
 class Simulation {
  public:
   // Builds the world: the robot at its initial configuration (from the hand
   // profile), the object mesh from scene.object (scaled, posed), gravity and
-  // friction from scene.physics. The robot model must outlive the simulation.
+  // friction from scene.physics. The simulation keeps its own copy of the
+  // scene, the robot model and the options (robot() returns that copy).
   // InputError for an unreadable mesh, bad options, a robot link that moves
   // but has no mass, (fixture mode) a mesh that encloses no volume, or an
   // object that intersects or encloses a robot geometry at the initial
@@ -322,8 +326,10 @@ class Simulation {
   const SimulationOptions& options() const;
 
  private:
-  struct World;
-  std::unique_ptr<World> world_;
+  // The world as built, and its state (sim/sim_world.h). data_ is declared
+  // first so that it outlives the model: ODE's joints point into it.
+  std::unique_ptr<SimData> data_;
+  std::unique_ptr<const SimModel> model_;
 };
 
 }  // namespace tg
