@@ -15,29 +15,26 @@
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
 
+#include "bundled_robot.h"
+
 namespace tg {
 namespace {
 
 std::string data(const std::string& relative) { return std::string(TOUCHGRASP_SOURCE_DIR) + "/data/" + relative; }
 
-const RobotModel& bundled() {
-  static const RobotModel model = RobotModel::load(data("hands/frh4.json"));
-  return model;
-}
-
 std::vector<Eigen::Isometry3d> poses(const Eigen::VectorXd& q) {
-  return link_poses(bundled(), Eigen::Isometry3d::Identity(), q);
+  return link_poses(bundled_robot(), Eigen::Isometry3d::Identity(), q);
 }
 
 int link(const std::string& name) {
-  const int index = bundled().find_link(name);
+  const int index = bundled_robot().find_link(name);
   EXPECT_GE(index, 0) << name;
   return index;
 }
 
 // The chain of revolute joint names from the root to `link_name`.
 std::vector<std::string> revolute_chain(const std::string& link_name) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   std::vector<std::string> chain;
   for (int l = robot.find_link(link_name); robot.links()[l].parent_joint >= 0;) {
     const RobotJoint& joint = robot.joints()[robot.links()[l].parent_joint];
@@ -81,7 +78,7 @@ double shape_distance(const RobotShape& shape, const Eigen::Isometry3d& X_WS, co
 }
 
 TEST(RobotModelTest, UrdfLoadsWithoutWarnings) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   EXPECT_TRUE(robot.urdf_messages().empty());
   for (const std::string& message : robot.urdf_messages()) ADD_FAILURE() << message;
   EXPECT_EQ(robot.name(), "rm501_frh4");
@@ -105,14 +102,14 @@ TEST(RobotModelTest, KinematicTreeIsTheRm501WithAnFrh4Hand) {
   EXPECT_EQ(revolute_chain("ring_finger"), with_arm({"ring_mcp"}));
   EXPECT_EQ(revolute_chain("pinkie_finger"), with_arm({"pinkie_mcp"}));
   // The tcp frame is welded to the palm.
-  const RobotJoint& tcp_joint = bundled().joints()[bundled().links()[link("tcp")].parent_joint];
+  const RobotJoint& tcp_joint = bundled_robot().joints()[bundled_robot().links()[link("tcp")].parent_joint];
   EXPECT_EQ(tcp_joint.type, JointType::fixed);
   EXPECT_EQ(tcp_joint.parent_link, link("palm"));
 
   // Axes in the zero configuration (arm pointing up): waist vertical, shoulder,
   // elbow and wrist pitch parallel and horizontal, wrist roll along the
   // forearm, the sixth axis perpendicular to both.
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const std::vector<Eigen::Isometry3d> X_WL = poses(Eigen::VectorXd::Zero(robot.dof_count()));
   auto axis_W = [&](const std::string& joint_name) {
     const RobotJoint& joint = robot.joints()[robot.find_joint(joint_name)];
@@ -137,7 +134,7 @@ TEST(RobotModelTest, KinematicTreeIsTheRm501WithAnFrh4Hand) {
 }
 
 TEST(RobotModelTest, MassesAndInertiasArePlausible) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   double hand_mass = 0.0;
   for (const RobotLink& l : robot.links()) {
     // Massless links are frames welded to a massive link (their mass is counted there).
@@ -155,7 +152,7 @@ TEST(RobotModelTest, MassesAndInertiasArePlausible) {
     EXPECT_FALSE(l.shapes.empty()) << l.name;
   }
   for (int f = 0; f < kFingerCount; ++f) {
-    for (const int dof : robot.finger(static_cast<Sensor>(f)).dofs) {
+    for (const int dof : robot.finger(finger_sensor(f)).dofs) {
       const double m = robot.links()[robot.dof_joint(dof).child_link].mass;
       EXPECT_GE(m, 0.01) << robot.dof_joint(dof).name;   // tens of grams
       EXPECT_LE(m, 0.1) << robot.dof_joint(dof).name;
@@ -168,7 +165,7 @@ TEST(RobotModelTest, MassesAndInertiasArePlausible) {
 }
 
 TEST(RobotModelTest, JointLimitsFrictionAndInitialConfiguration) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   for (int dof = 0; dof < robot.dof_count(); ++dof) {
     const RobotJoint& joint = robot.dof_joint(dof);
     EXPECT_LT(joint.lower, joint.upper) << joint.name;
@@ -189,7 +186,7 @@ TEST(RobotModelTest, JointLimitsFrictionAndInitialConfiguration) {
 }
 
 TEST(RobotModelTest, SensorPadsLieOnTheirSensorGeometry) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const std::vector<Eigen::Isometry3d> X_WL = poses(robot.initial_configuration());
   for (int s = 0; s < kSensorCount; ++s) {
     const Sensor sensor = static_cast<Sensor>(s);
@@ -214,20 +211,45 @@ TEST(RobotModelTest, SensorPadsLieOnTheirSensorGeometry) {
 }
 
 TEST(RobotModelTest, FingertipControlPointsAreThePadCentres) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const std::vector<Eigen::Isometry3d> X_WL = poses(robot.initial_configuration());
   for (int f = 0; f < kFingerCount; ++f) {
-    const Sensor finger = static_cast<Sensor>(f);
+    const Sensor finger = finger_sensor(f);
     EXPECT_LT((rcp_position(robot, X_WL, fingertip_rcp(finger)) - sensor_center(robot, X_WL, finger)).norm(), 1e-12)
         << sensor_name(finger);
   }
   EXPECT_EQ(robot.control_point(Rcp::tcp).link, robot.tcp_link());
 }
 
+TEST(RobotModelTest, RcpsAndSensorsCorrespondThroughTheMappingOnly) {
+  // Each finger is a sensor and an RCP of the same name.
+  for (int f = 0; f < kFingerCount; ++f) {
+    const Sensor finger = finger_sensor(f);
+    EXPECT_NE(finger, Sensor::palm);
+    EXPECT_EQ(std::string(rcp_name(fingertip_rcp(finger))), sensor_name(finger));
+    EXPECT_EQ(rcp_at(finger), fingertip_rcp(finger));
+    EXPECT_EQ(sensor_at(fingertip_rcp(finger)), finger);
+  }
+  // The sixth entries differ: the palm is moved by the TCP, the TCP carries the palm.
+  EXPECT_EQ(rcp_at(Sensor::palm), Rcp::tcp);
+  EXPECT_EQ(sensor_at(Rcp::tcp), Sensor::palm);
+  for (int r = 0; r < kRcpCount; ++r) {
+    const Rcp rcp = static_cast<Rcp>(r);
+    EXPECT_EQ(rcp_from_name(rcp_name(rcp)), rcp) << rcp_name(rcp);
+    EXPECT_EQ(rcp_at(sensor_at(rcp)), rcp) << rcp_name(rcp);
+  }
+  EXPECT_FALSE(rcp_from_name("palm").has_value());
+  EXPECT_FALSE(rcp_from_name("wrist").has_value());
+  // The palm sensor sits on the TCP's rigid group: the palm link carries both.
+  const RobotModel& robot = bundled_robot();
+  EXPECT_EQ(robot.sensor(Sensor::palm).link, robot.palm_link());
+  EXPECT_EQ(robot.control_point(rcp_at(Sensor::palm)).link, robot.tcp_link());
+}
+
 TEST(RobotModelTest, EachRcpSitsAtTheCentreOfMassOfItsRigidBody) {
   // ODE's linear motor (the virtual actuator) drives a body's centre of mass;
   // the simulation relies on the RCP being there (docs/robot.md).
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const std::vector<Eigen::Isometry3d> X_WL = poses(robot.initial_configuration());
   for (int r = 0; r < kRcpCount; ++r) {
     const Rcp rcp = static_cast<Rcp>(r);
@@ -258,7 +280,7 @@ TEST(RobotModelTest, EachRcpSitsAtTheCentreOfMassOfItsRigidBody) {
 // pad normal within 45 degrees of the line to the other pad): what the hand
 // can span in a grasp.
 double opposed_span(Sensor finger) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   double span = 0.0;
   for (int a = 0; a <= 20; ++a) {
     for (int b = 0; b <= 20; ++b) {
@@ -285,7 +307,7 @@ double opposed_span(Sensor finger) {
 }
 
 TEST(RobotModelTest, HandProfileParametersFitTheHand) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const HandProfile& hand = robot.hand();
   // d_max: the hand's span bounds the face distance the planner admits.
   const double index_span = opposed_span(Sensor::index);
@@ -313,7 +335,7 @@ TEST(RobotModelTest, HandProfileParametersFitTheHand) {
 }
 
 TEST(KinematicsTest, ZeroConfigurationPointsUp) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const std::vector<Eigen::Isometry3d> X_WL = poses(Eigen::VectorXd::Zero(robot.dof_count()));
   const Eigen::Isometry3d X_WT = tcp_pose(robot, X_WL);
   // Shoulder 0.30, upper arm 0.35, forearm 0.30, wrist 0.04 + 0.05 + 0.03, palm to TCP 0.05 (docs/robot.md).
@@ -324,7 +346,7 @@ TEST(KinematicsTest, ZeroConfigurationPointsUp) {
 }
 
 TEST(KinematicsTest, BasePoseMovesEveryLink) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const Eigen::Isometry3d X_WB = base_pose(Eigen::Vector3d(0.1, 0.2, 0.0), M_PI / 2);
   const std::vector<Eigen::Isometry3d> moved = link_poses(robot, X_WB, robot.initial_configuration());
   const std::vector<Eigen::Isometry3d> at_origin = poses(robot.initial_configuration());
@@ -334,7 +356,7 @@ TEST(KinematicsTest, BasePoseMovesEveryLink) {
 }
 
 TEST(KinematicsTest, InitialConfigurationHoldsTheHandAboveTheWorkspace) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const std::vector<Eigen::Isometry3d> X_WL = poses(robot.initial_configuration());
   const Eigen::Isometry3d X_WT = tcp_pose(robot, X_WL);
   // Above a 20 cm object at (0.4, 0, 0.2) with clearance, palm facing down.
@@ -344,7 +366,7 @@ TEST(KinematicsTest, InitialConfigurationHoldsTheHandAboveTheWorkspace) {
 }
 
 TEST(KinematicsTest, IkReachesAllAroundATwentyCentimetreObject) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   const Eigen::Vector3d centre(0.40, 0.0, 0.20);
   const double half = 0.10, approach = robot.hand().geometry.approach_distance;
   const Eigen::Vector3d directions[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
@@ -363,7 +385,7 @@ TEST(KinematicsTest, IkReachesAllAroundATwentyCentimetreObject) {
     EXPECT_TRUE((result.q.array() <= robot.upper_limits().array()).all());
     // Fingers untouched.
     for (int f = 0; f < kFingerCount; ++f) {
-      for (const int dof : robot.finger(static_cast<Sensor>(f)).dofs) {
+      for (const int dof : robot.finger(finger_sensor(f)).dofs) {
         EXPECT_EQ(result.q[dof], robot.initial_configuration()[dof]);
       }
     }
@@ -373,7 +395,7 @@ TEST(KinematicsTest, IkReachesAllAroundATwentyCentimetreObject) {
 // The reach stated in docs/robot.md: a sphere of radius 4 cm at (x, 0, 0.2),
 // the TCP at the approach distance outside it with the palm facing its centre.
 bool reachable(double x, const Eigen::Vector3d& direction) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   TcpTarget target;
   target.p_W = Eigen::Vector3d(x, 0.0, 0.2) + direction * (0.04 + robot.hand().geometry.approach_distance);
   target.palm_normal_W = -direction;
@@ -397,7 +419,7 @@ TEST(KinematicsTest, ReachIsAsDocumented) {
 }
 
 TEST(KinematicsTest, IkReportsAnUnreachableTarget) {
-  const RobotModel& robot = bundled();
+  const RobotModel& robot = bundled_robot();
   TcpTarget target;
   target.p_W = Eigen::Vector3d(1.5, 0.0, 0.3);
   IkOptions options;

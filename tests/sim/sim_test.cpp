@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/mesh_io.h"
@@ -16,15 +18,12 @@
 #include "sim/snapshot.h"
 #include "surface/mesh_distance.h"
 
+#include "../robot/bundled_robot.h"
+
 namespace tg {
 namespace {
 
 std::string data(const std::string& relative) { return std::string(TOUCHGRASP_SOURCE_DIR) + "/data/" + relative; }
-
-const RobotModel& robot() {
-  static const RobotModel model = RobotModel::load(data("hands/frh4.json"));
-  return model;
-}
 
 const TriangleMesh& sphere_mesh() {
   static const TriangleMesh mesh = read_mesh(data("objects/sphere.off"));
@@ -49,8 +48,8 @@ Scene sphere_scene(const Eigen::Vector3d& centre, double scale = 1.0) {
 Scene free_space() { return sphere_scene(Eigen::Vector3d(2.0, 2.0, 2.0)); }
 
 double max_limit_violation(const Eigen::VectorXd& q) {
-  const Eigen::VectorXd below = robot().lower_limits() - q;
-  const Eigen::VectorXd above = q - robot().upper_limits();
+  const Eigen::VectorXd below = bundled_robot().lower_limits() - q;
+  const Eigen::VectorXd above = q - bundled_robot().upper_limits();
   return std::max({0.0, below.maxCoeff(), above.maxCoeff()});
 }
 
@@ -84,8 +83,8 @@ double step_and_measure_stops(Simulation& sim, const ControlCommand& command) {
 double max_axis_misalignment(const Simulation& sim) {
   const std::vector<Eigen::Isometry3d> X_WL = sim.link_poses_W();
   double worst = 0.0;
-  for (int dof = 0; dof < robot().dof_count(); ++dof) {
-    const RobotJoint& joint = robot().dof_joint(dof);
+  for (int dof = 0; dof < bundled_robot().dof_count(); ++dof) {
+    const RobotJoint& joint = bundled_robot().dof_joint(dof);
     const Eigen::Vector3d in_parent = (X_WL[joint.parent_link] * joint.X_PJ).linear() * joint.axis_J;
     const Eigen::Vector3d in_child = X_WL[joint.child_link].linear() * joint.axis_J;
     worst = std::max(worst, std::acos(std::clamp(in_parent.dot(in_child), -1.0, 1.0)));
@@ -113,36 +112,36 @@ ControlCommand random_command(Random& random, const Eigen::Vector3d& towards, co
   }
   for (int f = 0; f < kFingerCount; ++f) {
     if (random.uniform() < 0.3) {
-      command.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), random.uniform(-0.5, 1.5));
+      command.finger_joint_targets[f] = finger_targets(bundled_robot(), finger_sensor(f), random.uniform(-0.5, 1.5));
     }
   }
-  if (random.uniform() < 0.02) command.joint_targets = robot().initial_configuration();
+  if (random.uniform() < 0.02) command.joint_targets = bundled_robot().initial_configuration();
   return command;
 }
 
 TEST(SimulationTest, StartsAtTheInitialConfiguration) {
-  Simulation sim(free_space(), robot(), SimulationOptions{});
-  EXPECT_LT((sim.joint_angles() - robot().initial_configuration()).cwiseAbs().maxCoeff(), 1e-9);
-  const std::vector<Eigen::Isometry3d> X_WL = link_poses(robot(), sim.base_pose_W(), robot().initial_configuration());
+  Simulation sim(free_space(), bundled_robot(), SimulationOptions{});
+  EXPECT_LT((sim.joint_angles() - bundled_robot().initial_configuration()).cwiseAbs().maxCoeff(), 1e-9);
+  const std::vector<Eigen::Isometry3d> X_WL = link_poses(bundled_robot(), sim.base_pose_W(), bundled_robot().initial_configuration());
   for (int r = 0; r < kRcpCount; ++r) {
-    EXPECT_LT((sim.rcp_position_W(static_cast<Rcp>(r)) - rcp_position(robot(), X_WL, static_cast<Rcp>(r))).norm(), 1e-9);
+    EXPECT_LT((sim.rcp_position_W(static_cast<Rcp>(r)) - rcp_position(bundled_robot(), X_WL, static_cast<Rcp>(r))).norm(), 1e-9);
   }
   EXPECT_EQ(sim.time(), 0.0);
   EXPECT_EQ(sim.control_step_index(), 0);
   EXPECT_DOUBLE_EQ(sim.control_period(), 0.04);
   // Teleporting reads back: ODE's hinge angles follow the URDF's sign and zero.
-  Eigen::VectorXd q = robot().initial_configuration();
-  q[robot().find_dof("elbow")] = 1.0;
-  q[robot().find_dof("wrist_roll")] = -0.5;
-  q[robot().find_dof("thumb_mcp")] = 0.7;
+  Eigen::VectorXd q = bundled_robot().initial_configuration();
+  q[bundled_robot().find_dof("elbow")] = 1.0;
+  q[bundled_robot().find_dof("wrist_roll")] = -0.5;
+  q[bundled_robot().find_dof("thumb_mcp")] = 0.7;
   sim.set_configuration(q);
   EXPECT_LT((sim.joint_angles() - q).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(SimulationTest, HoldsStillWithoutCommands) {
-  Simulation sim(free_space(), robot(), SimulationOptions{});
+  Simulation sim(free_space(), bundled_robot(), SimulationOptions{});
   for (int i = 0; i < 100; ++i) sim.step_control(ControlCommand{});
-  EXPECT_LT((sim.joint_angles() - robot().initial_configuration()).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT((sim.joint_angles() - bundled_robot().initial_configuration()).cwiseAbs().maxCoeff(), 1e-3);
   EXPECT_EQ(sim.control_step_index(), 100);
   EXPECT_EQ(sim.physics_step_index(), 1000);
   EXPECT_NEAR(sim.time(), 4.0, 1e-12);
@@ -158,12 +157,12 @@ Eigen::Vector3d measured_velocity(Simulation& sim, Rcp rcp, const ControlCommand
 
 TEST(SimulationTest, FingertipTracksFiveCentimetresPerSecondInFreeSpace) {
   for (const Sensor finger : {Sensor::index, Sensor::middle, Sensor::ring, Sensor::pinkie, Sensor::thumb}) {
-    Simulation sim(free_space(), robot(), SimulationOptions{});
+    Simulation sim(free_space(), bundled_robot(), SimulationOptions{});
     // A direction the finger can move on its own (an arm-free motion): the
     // fingertip's path when its last joint flexes, taken anew every control
     // step (a fixed straight line would need the arm to give way, which its
     // 2 Nm joint friction does not against a 2 N fingertip actuator).
-    const RobotJoint& last = robot().dof_joint(robot().finger(finger).dofs.back());
+    const RobotJoint& last = bundled_robot().dof_joint(bundled_robot().finger(finger).dofs.back());
     double along = 0.0;
     int measured = 0;
     for (int i = 0; i < 15; ++i) {
@@ -185,7 +184,7 @@ TEST(SimulationTest, FingertipTracksFiveCentimetresPerSecondInFreeSpace) {
 }
 
 TEST(SimulationTest, TcpTracksItsVelocityAndThePalmItsOrientation) {
-  Simulation sim(free_space(), robot(), SimulationOptions{});
+  Simulation sim(free_space(), bundled_robot(), SimulationOptions{});
   const Eigen::Quaterniond start = sim.palm_pose().orientation_W;
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d(0.05, 0.0, -0.02);
@@ -211,16 +210,16 @@ TEST(SimulationTest, DirectJointControlOpensAndClosesFingers) {
   // with the hinges twisted by 0.02 rad).
   SimulationOptions options;
   options.hand_self_collision = false;
-  Simulation sim(free_space(), robot(), options);
+  Simulation sim(free_space(), bundled_robot(), options);
   ControlCommand close;
-  for (int f = 0; f < kFingerCount; ++f) close.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), 1.0);
+  for (int f = 0; f < kFingerCount; ++f) close.finger_joint_targets[f] = finger_targets(bundled_robot(), finger_sensor(f), 1.0);
   // It overrides an RCP velocity of the same finger.
   close.rcp_velocity_W[static_cast<int>(Rcp::index)] = Eigen::Vector3d(0.0, 0.0, 0.1);
   for (int i = 0; i < 50; ++i) sim.step_control(close);
-  const Eigen::VectorXd closed = robot().with_fingers(robot().initial_configuration(), 1.0);
+  const Eigen::VectorXd closed = bundled_robot().with_fingers(bundled_robot().initial_configuration(), 1.0);
   for (int f = 0; f < kFingerCount; ++f) {
-    for (const int dof : robot().finger(static_cast<Sensor>(f)).dofs) {
-      EXPECT_NEAR(sim.joint_angles()[dof], closed[dof], 0.05) << robot().dof_joint(dof).name;
+    for (const int dof : bundled_robot().finger(finger_sensor(f)).dofs) {
+      EXPECT_NEAR(sim.joint_angles()[dof], closed[dof], 0.05) << bundled_robot().dof_joint(dof).name;
     }
   }
   // Controller-free return to the initial configuration (large reconfiguration).
@@ -234,7 +233,7 @@ TEST(SimulationTest, NoJointPassesItsStop) {
   // Every command pushes hard into the limits: RCPs at 0.5 m/s, fingers
   // driven far beyond their ranges, the palm turned at speed.
   for (const int seed : {7, 1, 2}) {
-    Simulation sim(per_physics_step(sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20))), robot(), SimulationOptions{});
+    Simulation sim(per_physics_step(sphere_scene(Eigen::Vector3d(0.40, 0.0, 0.20))), bundled_robot(), SimulationOptions{});
     Random random(seed);
     double worst = 0.0;
     double twist = 0.0;
@@ -245,11 +244,11 @@ TEST(SimulationTest, NoJointPassesItsStop) {
       command.palm_angular_velocity_W = 1.5 * random.unit_vector();
       if (i % 100 >= 50) {
         for (int f = 0; f < kFingerCount; ++f) {
-          command.finger_joint_targets[f] = finger_targets(robot(), static_cast<Sensor>(f), i % 2 ? 3.0 : -2.0);
+          command.finger_joint_targets[f] = finger_targets(bundled_robot(), finger_sensor(f), i % 2 ? 3.0 : -2.0);
         }
       }
       if (i % 150 == 149) {
-        Eigen::VectorXd beyond = robot().upper_limits().array() + 1.0;
+        Eigen::VectorXd beyond = bundled_robot().upper_limits().array() + 1.0;
         command.joint_targets = beyond;
       }
       worst = std::max(worst, step_and_measure_stops(sim, command));
@@ -288,21 +287,30 @@ TactileSensorModel ideal_sensing() {
   return model;
 }
 
+// The sensor model without noise or dropout (taxels and threshold as default).
+TactileSensorModel noiseless_sensing() {
+  TactileSensorModel model;
+  model.position_noise = 0.0;
+  model.orientation_noise_deg = 0.0;
+  model.dropout = 0.0;
+  return model;
+}
+
 PressResult press_onto_sphere(Sensor sensor, std::optional<double> max_force = std::nullopt,
                               const TactileSensorModel& model = ideal_sensing()) {
-  Simulation probe(free_space(), robot(), SimulationOptions{});
+  Simulation probe(free_space(), bundled_robot(), SimulationOptions{});
   const Eigen::Vector3d pad = probe.sensor_center_W(sensor);
   const Eigen::Vector3d normal = probe.sensor_normal_W(sensor);
   const double scale = sensor == Sensor::palm ? 1.0 : 0.5;
   const Eigen::Vector3d centre = pad + normal * (scale * sphere_radius() + 0.003);
   Scene scene = sphere_scene(centre, scale);
   scene.sensor_model = model;
-  Simulation sim(scene, robot(), SimulationOptions{});
+  Simulation sim(scene, bundled_robot(), SimulationOptions{});
   const MeshDistance surface(sim.object_mesh_W());
   ControlCommand command;
-  command.rcp_velocity_W[static_cast<int>(sensor == Sensor::palm ? Rcp::tcp : fingertip_rcp(sensor))] = 0.05 * normal;
+  command.rcp_velocity_W[static_cast<int>(rcp_at(sensor))] = 0.05 * normal;
   if (sensor == Sensor::palm) command.palm_orientation_W = sim.palm_pose().orientation_W;
-  if (max_force) command.rcp_max_force[static_cast<int>(sensor == Sensor::palm ? Rcp::tcp : fingertip_rcp(sensor))] = *max_force;
+  if (max_force) command.rcp_max_force[static_cast<int>(rcp_at(sensor))] = *max_force;
   PressResult result;
   int first = -1;
   for (int i = 0; i < 40 && (first < 0 || i <= first + 5); ++i) {
@@ -424,7 +432,7 @@ struct PlatePress {
 // 3 mm in front of its pad, facing it, for 60 physics steps (one physics
 // step per control step, so that each reading's pre-step pose is known).
 PlatePress press_index_onto_plate(const TactileSensorModel& model, std::uint64_t seed = 1, double max_force = 2.0) {
-  Simulation probe(free_space(), robot(), SimulationOptions{});
+  Simulation probe(free_space(), bundled_robot(), SimulationOptions{});
   const Eigen::Vector3d pad = probe.sensor_center_W(Sensor::index);
   const Eigen::Vector3d normal = probe.sensor_normal_W(Sensor::index);
   Scene scene = per_physics_step(free_space());
@@ -432,7 +440,7 @@ PlatePress press_index_onto_plate(const TactileSensorModel& model, std::uint64_t
   scene.object.orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), -normal);
   scene.sensor_model = model;
   scene.seed = seed;
-  Simulation sim(scene, robot(), plate_mesh(), SimulationOptions{});
+  Simulation sim(scene, bundled_robot(), plate_mesh(), SimulationOptions{});
   PlatePress press;
   press.plate_origin_W = scene.object.position;
   press.plate_normal_W = -normal;
@@ -458,7 +466,7 @@ double plate_distance(const PlatePress& press, const Eigen::Vector3d& p_W) {
 }
 
 const RobotShape& index_sensor_shape() {
-  for (const RobotShape& shape : robot().links()[robot().sensor(Sensor::index).link].shapes) {
+  for (const RobotShape& shape : bundled_robot().links()[bundled_robot().sensor(Sensor::index).link].shapes) {
     if (shape.sensor == Sensor::index) return shape;
   }
   throw std::logic_error("no index sensor shape");
@@ -488,11 +496,8 @@ TEST(TactileSensorModelTest, FingertipOnAPlateReportsPointsNearButNotOnIt) {
 }
 
 TEST(TactileSensorModelTest, WithoutNoiseThePointLiesOnTheSensorsOwnSurface) {
-  TactileSensorModel model;
-  model.position_noise = 0.0;
-  model.orientation_noise_deg = 0.0;
+  TactileSensorModel model = noiseless_sensing();
   model.taxel_pitch = 0.0;
-  model.dropout = 0.0;
   const PlatePress press = press_index_onto_plate(model);
   ASSERT_GT(press.sensed.size(), 20u);
   const RobotShape& shape = index_sensor_shape();
@@ -500,7 +505,7 @@ TEST(TactileSensorModelTest, WithoutNoiseThePointLiesOnTheSensorsOwnSurface) {
   double deepest = 0.0;
   for (std::size_t i = 0; i < press.sensed.size(); ++i) {
     const TactileContact& c = press.sensed[i];
-    const Eigen::Isometry3d X_WS = press.poses[i][robot().sensor(Sensor::index).link] * shape.X_LS;
+    const Eigen::Isometry3d X_WS = press.poses[i][bundled_robot().sensor(Sensor::index).link] * shape.X_LS;
     const Eigen::Vector3d p_S = X_WS.inverse() * c.p_W;
     const Eigen::Vector3d axis_point(0.0, 0.0, std::clamp(p_S.z(), -half, half));
     EXPECT_NEAR((p_S - axis_point).norm(), shape.radius, 1e-9);
@@ -515,10 +520,7 @@ TEST(TactileSensorModelTest, WithoutNoiseThePointLiesOnTheSensorsOwnSurface) {
 }
 
 TEST(TactileSensorModelTest, TaxelQuantisationPutsPositionsOnTheSensorsGrid) {
-  TactileSensorModel model;
-  model.position_noise = 0.0;
-  model.orientation_noise_deg = 0.0;
-  model.dropout = 0.0;
+  const TactileSensorModel model = noiseless_sensing();
   const PlatePress press = press_index_onto_plate(model);
   ASSERT_GT(press.sensed.size(), 20u);
   const RobotShape& shape = index_sensor_shape();
@@ -526,7 +528,7 @@ TEST(TactileSensorModelTest, TaxelQuantisationPutsPositionsOnTheSensorsGrid) {
   const double half = 0.5 * shape.length - r;
   const double sector = 2.0 * M_PI / std::round(2.0 * M_PI * r / model.taxel_pitch);
   for (std::size_t i = 0; i < press.sensed.size(); ++i) {
-    const Eigen::Isometry3d X_WS = press.poses[i][robot().sensor(Sensor::index).link] * shape.X_LS;
+    const Eigen::Isometry3d X_WS = press.poses[i][bundled_robot().sensor(Sensor::index).link] * shape.X_LS;
     const Eigen::Vector3d p_S = X_WS.inverse() * press.sensed[i].p_W;
     const Eigen::Vector3d d = (p_S - Eigen::Vector3d(0.0, 0.0, std::clamp(p_S.z(), -half, half))) / r;
     // Arc length along the meridian: the axis, then over the cap.
@@ -591,12 +593,12 @@ TEST(TactileSensorModelTest, SceneReadsAndChecksTheModel) {
   EXPECT_THROW(bad.check("test"), InputError);
   Scene scene = per_physics_step(free_space());
   scene.sensor_model.taxel_pitch = -1.0;
-  EXPECT_THROW(Simulation(scene, robot(), SimulationOptions{}), InputError);
+  EXPECT_THROW(Simulation(scene, bundled_robot(), SimulationOptions{}), InputError);
 }
 
 TEST(SimulationTest, ContactsWithAnythingButTheObjectAreNotSensed) {
   // The object far away; the fingertips driven into the ground and into each other.
-  Simulation sim(free_space(), robot(), SimulationOptions{});
+  Simulation sim(free_space(), bundled_robot(), SimulationOptions{});
   ControlCommand down;
   for (int r = 0; r < kRcpCount; ++r) down.rcp_velocity_W[r] = Eigen::Vector3d(0.0, 0.0, -0.15);
   int other = 0;
@@ -612,7 +614,7 @@ TEST(SimulationTest, ContactsWithAnythingButTheObjectAreNotSensed) {
 
 TEST(SimulationTest, StaysFiniteForOneHundredThousandStepsOfRandomCommands) {
   const Eigen::Vector3d centre(0.40, 0.0, 0.20);
-  Simulation sim(per_physics_step(sphere_scene(centre)), robot(), SimulationOptions{});
+  Simulation sim(per_physics_step(sphere_scene(centre)), bundled_robot(), SimulationOptions{});
   Random random(11);
   ControlCommand command;
   long sensed = 0;
@@ -639,7 +641,7 @@ TEST(SimulationTest, StaysFiniteForOneHundredThousandStepsOfRandomCommands) {
 TEST(SimulationTest, CaughtStepIsSolvedAgainFromRestAndTheRunGoesOn) {
   SimulationOptions options;
   options.max_linear_speed = 0.06;
-  Simulation sim(per_physics_step(free_space()), robot(), options);
+  Simulation sim(per_physics_step(free_space()), bundled_robot(), options);
   const Eigen::Vector3d start = sim.rcp_position_W(Rcp::tcp);
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d(0.1, 0.0, 0.0);
@@ -657,11 +659,11 @@ TEST(SimulationTest, CaughtStepIsSolvedAgainFromRestAndTheRunGoesOn) {
 
 TEST(SimulationTest, SameSeedGivesIdenticalTrajectories) {
   // The sphere just below the fingers, so that contacts come early.
-  const Simulation probe(free_space(), robot(), SimulationOptions{});
+  const Simulation probe(free_space(), bundled_robot(), SimulationOptions{});
   const Eigen::Vector3d centre = probe.sensor_center_W(Sensor::middle) + Eigen::Vector3d(0, 0, -sphere_radius() - 0.02);
   // Stepped side by side: the two must not disturb each other either.
-  Simulation a(sphere_scene(centre), robot(), SimulationOptions{});
-  Simulation b(sphere_scene(centre), robot(), SimulationOptions{});
+  Simulation a(sphere_scene(centre), bundled_robot(), SimulationOptions{});
+  Simulation b(sphere_scene(centre), bundled_robot(), SimulationOptions{});
   Random commands_a(5), commands_b(5);
   long contacts = 0;
   for (int i = 0; i < 400; ++i) {
@@ -683,7 +685,7 @@ TEST(SimulationTest, SameSeedGivesIdenticalTrajectories) {
 TEST(SimulationTest, DivergenceEndsTheRunWithAClearError) {
   SimulationOptions options;
   options.max_linear_speed = 0.01;  // a "runaway" threshold below the commanded speed
-  Simulation sim(free_space(), robot(), options);
+  Simulation sim(free_space(), bundled_robot(), options);
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d(0.1, 0.0, 0.0);
   try {
@@ -701,7 +703,7 @@ TEST(SimulationTest, FixtureHoldsTheObjectUntilReleased) {
   options.object_mode = ObjectMode::fixture;
   // High and away from the hand, so that it falls freely for 0.2 s.
   const Eigen::Vector3d centre(0.40, 0.40, 0.60);
-  Simulation sim(sphere_scene(centre), robot(), options);
+  Simulation sim(sphere_scene(centre), bundled_robot(), options);
   EXPECT_TRUE(sim.fixture_active());
   for (int i = 0; i < 10; ++i) sim.step_control(ControlCommand{});
   EXPECT_LT((sim.object_pose_W().translation() - centre).norm(), 1e-4);
@@ -724,12 +726,12 @@ struct PadPress {
   int points = 0;      // contact points of that step
 };
 PadPress press_index_pad(const SimulationOptions& options) {
-  Simulation probe(free_space(), robot(), SimulationOptions{});
+  Simulation probe(free_space(), bundled_robot(), SimulationOptions{});
   const Eigen::Vector3d pad = probe.sensor_center_W(Sensor::index);
   const Eigen::Vector3d normal = probe.sensor_normal_W(Sensor::index);
   const double radius = 0.5 * sphere_radius();
   const Eigen::Vector3d centre = pad + normal * (radius + 0.003);
-  Simulation sim(sphere_scene(centre, 0.5), robot(), options);
+  Simulation sim(sphere_scene(centre, 0.5), bundled_robot(), options);
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(Rcp::index)] = 0.05 * normal;
   command.rcp_max_force[static_cast<int>(Rcp::index)] = 2.0;
@@ -767,24 +769,22 @@ TEST(SimulationTest, CompliantFingertipsYieldLikeASpring) {
 }
 
 TEST(SimulationTest, OptionsAreChecked) {
-  SimulationOptions options;
-  options.solver_iterations = 0;
-  EXPECT_THROW(options.check(), InputError);
-  options = SimulationOptions{};
-  options.finger_inertia = -1e-5;
-  EXPECT_THROW(options.check(), InputError);
-  options = SimulationOptions{};
-  options.hinge_warm_start = 1.5;
-  EXPECT_THROW(options.check(), InputError);
-  options = SimulationOptions{};
-  options.stop_resolves = -1;
-  EXPECT_THROW(options.check(), InputError);
-  options = SimulationOptions{};
-  options.contact_erp = 2.0;
-  EXPECT_THROW(Simulation(free_space(), robot(), options), InputError);
-  options = SimulationOptions{};
-  options.fingertip_contact_stiffness = -1.0;
-  EXPECT_THROW(options.check(), InputError);
+  const std::vector<std::function<void(SimulationOptions&)>> out_of_range = {
+      [](SimulationOptions& o) { o.solver_iterations = 0; },
+      [](SimulationOptions& o) { o.finger_inertia = -1e-5; },
+      [](SimulationOptions& o) { o.hinge_warm_start = 1.5; },
+      [](SimulationOptions& o) { o.stop_resolves = -1; },
+      [](SimulationOptions& o) { o.fingertip_contact_stiffness = -1.0; },
+  };
+  for (const auto& spoil : out_of_range) {
+    SimulationOptions options;
+    spoil(options);
+    EXPECT_THROW(options.check(), InputError);
+  }
+  // The constructor checks them too.
+  SimulationOptions bad_erp;
+  bad_erp.contact_erp = 2.0;
+  EXPECT_THROW(Simulation(free_space(), bundled_robot(), bad_erp), InputError);
   EXPECT_NO_THROW(SimulationOptions{}.check());
   EXPECT_EQ(SimulationOptions{}.to_json().at("max_contacts_per_geom_pair"), 3);
   EXPECT_EQ(SimulationOptions{}.to_json().at("finger_inertia"), 3e-5);
@@ -795,7 +795,7 @@ TEST(SimulationTest, OptionsAreChecked) {
 TEST(SimulationTest, SimplifiedObjectCopyStaysCloseToTheOriginal) {
   SimulationOptions options;
   options.max_object_triangles = 1000;
-  Simulation sim(sphere_scene(Eigen::Vector3d(0.4, 0, 0.2)), robot(), options);
+  Simulation sim(sphere_scene(Eigen::Vector3d(0.4, 0, 0.2)), bundled_robot(), options);
   EXPECT_LE(sim.object_mesh_W().triangle_count(), 1000u);
   EXPECT_GT(sim.object_simplification_error(), 0.0);
   EXPECT_LT(sim.object_simplification_error(), 0.002);
@@ -805,7 +805,7 @@ TEST(SimulationTest, SimplifiedObjectCopyStaysCloseToTheOriginal) {
 // robot at the start is refused with the scene file and the link named.
 std::string construction_error(const Scene& scene, const SimulationOptions& options = {}) {
   try {
-    Simulation sim(scene, robot(), options);
+    Simulation sim(scene, bundled_robot(), options);
   } catch (const InputError& error) {
     return error.what();
   }
@@ -813,7 +813,7 @@ std::string construction_error(const Scene& scene, const SimulationOptions& opti
 }
 
 TEST(SimulationFaultTest, ObjectIntersectingTheRobotAtTheStartIsRefused) {
-  const Simulation probe(free_space(), robot(), SimulationOptions{});
+  const Simulation probe(free_space(), bundled_robot(), SimulationOptions{});
   // The sphere centred on the TCP, in the palm.
   const Scene in_palm = sphere_scene(probe.palm_pose().p_W);
   const std::string message = construction_error(in_palm);
@@ -907,7 +907,7 @@ TEST(ObjectMassTest, OpenMeshFallsBackToTheHullAndSceneMassWins) {
 }
 
 TEST(SnapshotTest, MeshCoversRobotAndObject) {
-  Simulation sim(sphere_scene(Eigen::Vector3d(0.4, 0, 0.2)), robot(), SimulationOptions{});
+  Simulation sim(sphere_scene(Eigen::Vector3d(0.4, 0, 0.2)), bundled_robot(), SimulationOptions{});
   const ColoredMesh picture = robot_mesh(sim);
   EXPECT_EQ(picture.colors.rgb.size(), picture.mesh.vertex_count());
   SnapshotOptions no_object;

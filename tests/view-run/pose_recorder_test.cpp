@@ -12,15 +12,12 @@
 #include "sim/pose_recorder.h"
 #include "sim/simulation.h"
 
+#include "../robot/bundled_robot.h"
+
 namespace tg {
 namespace {
 
 std::string data(const std::string& relative) { return std::string(TOUCHGRASP_SOURCE_DIR) + "/data/" + relative; }
-
-const RobotModel& robot() {
-  static const RobotModel model = RobotModel::load(data("hands/frh4.json"));
-  return model;
-}
 
 std::string temp_path(const std::string& name) {
   const std::filesystem::path folder = std::filesystem::path(TOUCHGRASP_BINARY_DIR) / "tests" / "pose_recorder_test.work";
@@ -31,7 +28,7 @@ std::string temp_path(const std::string& name) {
 // Steps a fresh simulation of the sphere scene `steps` control steps with the
 // TCP moving, observing each step.
 void record(PoseRecorder& recorder, int steps) {
-  Simulation sim(read_scene(data("scenes/sphere.json")), robot(), SimulationOptions{});
+  Simulation sim(read_scene(data("scenes/sphere.json")), bundled_robot(), SimulationOptions{});
   ControlCommand command;
   command.rcp_velocity_W[static_cast<int>(Rcp::tcp)] = Eigen::Vector3d(0.0, 0.0, 0.05);
   for (int s = 0; s < steps; ++s) {
@@ -41,23 +38,23 @@ void record(PoseRecorder& recorder, int steps) {
 }
 
 TEST(PoseRecorder, KeepsTheFirstStepEveryMultipleAndTheLast) {
-  PoseRecorder recorder(robot(), "test", 5);
+  PoseRecorder recorder(bundled_robot(), "test", 5);
   record(recorder, 12);
   const PoseRecording recording = recorder.recording();
   ASSERT_EQ(recording.segments.size(), 1u);
   std::vector<long> steps;
   for (const PoseFrame& frame : recording.segments[0].frames) steps.push_back(frame.step);
   EXPECT_EQ(steps, (std::vector<long>{1, 5, 10, 12}));
-  EXPECT_EQ(recording.links.size(), robot().links().size());
-  for (const PoseFrame& frame : recording.segments[0].frames) EXPECT_EQ(frame.X_WL.size(), robot().links().size());
+  EXPECT_EQ(recording.links.size(), bundled_robot().links().size());
+  for (const PoseFrame& frame : recording.segments[0].frames) EXPECT_EQ(frame.X_WL.size(), bundled_robot().links().size());
   // The TCP moved up: the last frame's palm is higher than the first's.
-  const int palm = robot().palm_link();
+  const int palm = bundled_robot().palm_link();
   EXPECT_GT(recording.segments[0].frames.back().X_WL[palm].translation().z(),
             recording.segments[0].frames.front().X_WL[palm].translation().z() + 1e-3);
 }
 
 TEST(PoseRecorder, ANewSimulationStartsANewSegment) {
-  PoseRecorder recorder(robot(), "execute-grasp", 4);
+  PoseRecorder recorder(bundled_robot(), "execute-grasp", 4);
   record(recorder, 6);
   record(recorder, 3);
   const PoseRecording recording = recorder.recording();
@@ -68,7 +65,7 @@ TEST(PoseRecorder, ANewSimulationStartsANewSegment) {
 }
 
 TEST(PoseRecorder, WritesAndReadsBackWithinTheRounding) {
-  PoseRecorder recorder(robot(), "simulate-explore", 3);
+  PoseRecorder recorder(bundled_robot(), "simulate-explore", 3);
   record(recorder, 7);
   const PoseRecording written = recorder.recording();
   const std::string path = temp_path("round-trip.poses.json");
@@ -105,7 +102,7 @@ TEST(PoseRecorder, ReaderRefusesAFrameWithTheWrongLinkCount) {
 }
 
 TEST(PoseRecorder, RefusesEveryBelowOne) {
-  EXPECT_THROW(PoseRecorder(robot(), "t", 0), InputError);
+  EXPECT_THROW(PoseRecorder(bundled_robot(), "t", 0), InputError);
   PoseRecordingOptions options;
   options.every = 0;
   EXPECT_THROW(options.check(), InputError);
