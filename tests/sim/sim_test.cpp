@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -680,6 +681,23 @@ TEST(SimulationTest, SameSeedGivesIdenticalTrajectories) {
     contacts += static_cast<long>(a.contacts().size());
   }
   EXPECT_GT(contacts, 0);
+}
+
+TEST(SimulationTest, KeepsItsOwnRobotModelWhenTheCallersIsGone) {
+  const Eigen::Vector3d centre(0.40, 0.0, 0.20);
+  auto callers_robot = std::make_unique<RobotModel>(bundled_robot());
+  Simulation sim(sphere_scene(centre), *callers_robot, SimulationOptions{});
+  EXPECT_NE(&sim.robot(), callers_robot.get());
+  callers_robot.reset();
+  Simulation reference(sphere_scene(centre), bundled_robot(), SimulationOptions{});
+  Random commands(9), reference_commands(9);
+  for (int i = 0; i < 50; ++i) {
+    sim.step_control(random_command(commands, centre, sim));
+    reference.step_control(random_command(reference_commands, centre, reference));
+    ASSERT_EQ(sim.joint_angles(), reference.joint_angles()) << "control step " << i;
+  }
+  EXPECT_EQ(sim.robot().links().size(), bundled_robot().links().size());
+  EXPECT_EQ(sim.robot().urdf_path(), bundled_robot().urdf_path());
 }
 
 TEST(SimulationTest, DivergenceEndsTheRunWithAClearError) {
