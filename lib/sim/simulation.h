@@ -60,6 +60,8 @@
 #include "core/mesh.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
+#include "sim/control_command.h"
+#include "sim/tactile_contact.h"
 
 namespace tg {
 
@@ -170,64 +172,6 @@ struct SimulationOptions {
   // Throws InputError naming the option when a value is out of range.
   void check() const;
   Json to_json() const;
-};
-
-// What the controller asks for during one control step. Every part is
-// optional; an absent part applies no virtual actuator.
-struct ControlCommand {
-  // Desired linear velocity (world, m/s) of each RCP (index with tg::Rcp).
-  std::array<std::optional<Eigen::Vector3d>, kRcpCount> rcp_velocity_W;
-  // Force bound (N) of an RCP's virtual actuator for this command; unset:
-  // SimulationOptions::fingertip_max_force / tcp_max_force.
-  std::array<std::optional<double>, kRcpCount> rcp_max_force;
-  // Palm (TCP frame) orientation target, or a desired angular velocity (world,
-  // rad/s); not both.
-  std::optional<Eigen::Quaterniond> palm_orientation_W;
-  std::optional<Eigen::Vector3d> palm_angular_velocity_W;
-  // Direct joint control of a finger (index f: the finger finger_sensor(f)):
-  // target angles in the order of the profile's finger joints. Overrides that
-  // finger's RCP velocity. Use finger_targets() for open/closed.
-  std::array<std::optional<std::vector<double>>, kFingerCount> finger_joint_targets;
-  // Controller-free motion: every DoF driven to these angles by joint motors
-  // (e.g. the initial configuration for a large reconfiguration); when set,
-  // all other parts of the command are ignored.
-  std::optional<Eigen::VectorXd> joint_targets;
-};
-
-// Target angles for a finger at `closure` between open (0) and closed (1).
-std::vector<double> finger_targets(const RobotModel& robot, Sensor finger, double closure);
-
-// A sensed contact (what the tactile sensor reports).
-struct TactileContact {
-  Sensor sensor;
-  // Contact position, world (m): the sensor model's reading, a point of the
-  // sensor's surface (ideal sensing: of the object's).
-  Eigen::Vector3d p_W;
-  // The sensor's outward pad normal at that moment (world, unit). It points
-  // out of the pad, i.e. into the object: the object's outward surface
-  // normal estimate is -pad_normal_W.
-  Eigen::Vector3d pad_normal_W;
-  long physics_step = 0;            // index of the physics step (since the start) that produced it
-  // Outward normal of the sensor's shape at the reported point (the taxel's
-  // normal, with the model's orientation noise), world, unit; it points into
-  // the object like pad_normal_W.
-  Eigen::Vector3d surface_normal_W = Eigen::Vector3d::UnitZ();
-};
-
-// Any contact between a robot link and the object during the last control step
-// (sensed or not), e.g. to detect a collision of the arm on approach. Ground
-// truth of the physics, for evaluation and debugging only: no controller
-// decision may use it (what the robot feels is Simulation::contacts()).
-struct RobotObjectContact {
-  int link = -1;                    // RobotModel link index
-  std::optional<Sensor> sensor;     // set when the geometry was a sensor
-  Eigen::Vector3d p_W;              // ODE's contact point (inside the overlap, not moved onto either surface)
-  long physics_step = 0;
-  // Force the link exerted on the object through this contact in that
-  // physics step (world, N): what a force sensor in the link would feel,
-  // reversed. Not part of the tactile reading (the paper's sensors report
-  // no force); for judging and debugging grasps.
-  Eigen::Vector3d force_on_object_W = Eigen::Vector3d::Zero();
 };
 
 // Pose of the palm: the TCP frame.
