@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.h"
 #include "sim/object_mass.h"
@@ -17,6 +18,8 @@
 #include "surface/simulation_copy.h"
 
 namespace tg {
+
+static_assert(std::is_same_v<dTriIndex, std::uint32_t>, "SimModel::object_indices holds ODE's dTriIndex");
 
 namespace {
 
@@ -77,7 +80,7 @@ void build_object_geom(SimModel& model, const Eigen::Vector3d& offset) {
   }
   model.object_indices.clear();
   for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) model.object_indices.push_back(static_cast<dTriIndex>(t[k]));
+    for (int k = 0; k < 3; ++k) model.object_indices.push_back(static_cast<std::uint32_t>(t[k]));
   }
   model.object_data = dGeomTriMeshDataCreate();
   dGeomTriMeshDataBuildSingle(model.object_data, model.object_vertices.data(), 3 * sizeof(float),

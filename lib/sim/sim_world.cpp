@@ -1,8 +1,14 @@
 #include "sim/sim_world.h"
 
+#include <ode/ode.h>
+
+#include <type_traits>
+
 namespace tg {
 
-Eigen::Isometry3d to_isometry(const dReal* position, const dReal* rotation) {
+static_assert(std::is_same_v<dReal, double>, "sim_world.h declares ODE's vectors as double: ODE must be built with dDOUBLE");
+
+Eigen::Isometry3d to_isometry(const double* position, const double* rotation) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(position[0], position[1], position[2]);
   // ODE stores a 3x4 row-major rotation.
@@ -12,7 +18,7 @@ Eigen::Isometry3d to_isometry(const dReal* position, const dReal* rotation) {
   return X;
 }
 
-void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 rotation) {
+void to_ode_rotation(const Eigen::Matrix3d& R, double rotation[12]) {
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) rotation[r * 4 + c] = R(r, c);
     rotation[r * 4 + 3] = 0.0;
@@ -28,6 +34,16 @@ SimModel::~SimModel() {
   if (robot_space != nullptr) dSpaceDestroy(robot_space);
   if (world != nullptr) dWorldDestroy(world);   // destroys bodies and joints
 }
+
+const GeomInfo& SimModel::info(dGeomID geom) const {
+  return geom_info[reinterpret_cast<std::uintptr_t>(dGeomGetData(geom)) - 1];
+}
+
+Eigen::Isometry3d SimModel::body_pose(int body) const {
+  return to_isometry(dBodyGetPosition(bodies[body]), dBodyGetRotation(bodies[body]));
+}
+
+double SimModel::joint_angle(int dof) const { return dJointGetHingeAngle(hinges[dof]); }
 
 Eigen::Vector3d SimModel::rcp_position(Rcp rcp) const {
   const RobotControlPoint& point = robot.control_point(rcp);

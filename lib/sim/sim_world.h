@@ -23,13 +23,11 @@
 //   tactile_sensing.cpp  the tactile readings of sensor contacts
 //   stepping.cpp         one physics step, the watchdog and its recovery
 
-#include <ode/ode.h>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
-#include <deque>
+#include <list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,12 +38,34 @@
 #include "scene/scene.h"
 #include "sim/simulation.h"
 
+// ODE's handle and record types as ODE's common.h and contact.h declare
+// them, so that <ode/ode.h> stays in the .cpp files (docs/architecture.md:
+// no heavy third-party header in a header); every .cpp of lib/sim that uses
+// ODE includes it. ODE is built in double precision (dReal is double;
+// sim_world.cpp checks).
+struct dxWorld;
+struct dxSpace;
+struct dxBody;
+struct dxGeom;
+struct dxJoint;
+struct dxJointGroup;
+struct dxTriMeshData;
+struct dJointFeedback;
+struct dContact;
+typedef struct dxWorld* dWorldID;
+typedef struct dxSpace* dSpaceID;
+typedef struct dxBody* dBodyID;
+typedef struct dxGeom* dGeomID;
+typedef struct dxJoint* dJointID;
+typedef struct dxJointGroup* dJointGroupID;
+typedef struct dxTriMeshData* dTriMeshDataID;
+
 namespace tg {
 
-// --- ODE <-> Eigen ---
-Eigen::Isometry3d to_isometry(const dReal* position, const dReal* rotation);
-void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 rotation);
-inline Eigen::Vector3d to_vector(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+// --- ODE <-> Eigen (ODE's vectors are dReal[3], its rotations dMatrix3: 3x4 row-major) ---
+Eigen::Isometry3d to_isometry(const double* position, const double* rotation);
+void to_ode_rotation(const Eigen::Matrix3d& R, double rotation[12]);
+inline Eigen::Vector3d to_vector(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 // The force bound of an RCP's linear motor when the command sets none.
 inline double default_rcp_max_force(const SimulationOptions& options, Rcp rcp) {
@@ -100,7 +120,7 @@ struct SimModel {
   // precision: OPCODE works in floats and would convert doubles on every
   // triangle fetch (3e-8 m resolution at 0.5 m is far below contact accuracy).
   std::vector<float> object_vertices;
-  std::vector<dTriIndex> object_indices;
+  std::vector<std::uint32_t> object_indices;       // ODE's dTriIndex (object_building.cpp checks)
   TriangleMesh object_mesh_O;                      // as collided, object (mesh) frame, scaled
   // Unit normal of each triangle of object_mesh_O (object frame), outward
   // when object_normals_outward; see use_surface_normal() in contacts.cpp.
@@ -116,12 +136,8 @@ struct SimModel {
   SimModel(const SimModel&) = delete;
   SimModel& operator=(const SimModel&) = delete;
 
-  const GeomInfo& info(dGeomID geom) const {
-    return geom_info[reinterpret_cast<std::uintptr_t>(dGeomGetData(geom)) - 1];
-  }
-  Eigen::Isometry3d body_pose(int body) const {
-    return to_isometry(dBodyGetPosition(bodies[body]), dBodyGetRotation(bodies[body]));
-  }
+  const GeomInfo& info(dGeomID geom) const;
+  Eigen::Isometry3d body_pose(int body) const;
   Eigen::Isometry3d link_pose(int link) const {
     const int body = link_body[link];
     return body < 0 ? X_BodyLink[link] : body_pose(body) * X_BodyLink[link];
@@ -130,7 +146,7 @@ struct SimModel {
   Eigen::Vector3d rcp_position(Rcp rcp) const;
   Eigen::Vector3d rcp_velocity(Rcp rcp) const;
   Eigen::Vector3d sensor_normal(Sensor sensor) const;
-  double joint_angle(int dof) const { return dJointGetHingeAngle(hinges[dof]); }
+  double joint_angle(int dof) const;
   // The object triangle a robot-object contact touches (ODE's
   // dContactGeom::side1/2 for the trimesh), or -1 when ODE names none.
   int touched_triangle(const dContact& contact, bool object_is_first) const;
@@ -155,10 +171,10 @@ struct SimData {
   std::vector<TactileContact> contacts;
   std::vector<RobotObjectContact> object_contacts;
   // ODE writes each robot-object contact joint's forces here during the step
-  // (a deque: ODE keeps the pointers); pending_forces[i] says which
-  // object_contacts entry contact_feedback[i] belongs to and in which of the
+  // (a list: ODE keeps the pointers); pending_forces[i] says which
+  // object_contacts entry the i-th feedback belongs to and in which of the
   // feedback's slots the robot's body is.
-  std::deque<dJointFeedback> contact_feedback;
+  std::list<dJointFeedback> contact_feedback;
   struct PendingForce {
     std::size_t contact;
     bool robot_is_first;
@@ -183,7 +199,7 @@ struct SimData {
 // start): the state a step is solved from.
 struct BodyState {
   dBodyID body;
-  std::array<dReal, 19> x;
+  std::array<double, 19> x;   // position, quaternion, linear and angular velocity, force, torque
 };
 std::vector<BodyState> save_bodies(const SimModel& model);
 void restore_bodies(const std::vector<BodyState>& saved);

@@ -76,12 +76,13 @@ void recover_step(const SimModel& model, SimData& data, const std::vector<BodySt
 
 // Each robot-object contact's force from its joint's feedback.
 void record_contact_forces(SimData& data) {
-  for (std::size_t i = 0; i < data.pending_forces.size(); ++i) {
-    const dJointFeedback& feedback = data.contact_feedback[i];
+  auto feedback = data.contact_feedback.cbegin();
+  for (const SimData::PendingForce& pending : data.pending_forces) {
     // The force on the robot's body, reversed; with a static object the
     // object has no body, so its side of the feedback is not set.
-    const dReal* on_robot = data.pending_forces[i].robot_is_first ? feedback.f1 : feedback.f2;
-    data.object_contacts[data.pending_forces[i].contact].force_on_object_W = -to_vector(on_robot);
+    const dReal* on_robot = pending.robot_is_first ? feedback->f1 : feedback->f2;
+    data.object_contacts[pending.contact].force_on_object_W = -to_vector(on_robot);
+    ++feedback;
   }
 }
 
