@@ -1,3 +1,4 @@
 touchgrasp_module(execute
-  SOURCES hand_model.cpp grasp_execution.cpp result_io.cpp
+  SOURCES hand_model.cpp grasp_execution.cpp result_io.cpp execution_outcome.cpp sensed_verdict.cpp goal_selection.cpp
+          attempt_controller.cpp approach.cpp closing.cpp lift.cpp
   DEPENDS touchgrasp_plan touchgrasp_explore touchgrasp_sim touchgrasp_robot touchgrasp_grasp touchgrasp_scene touchgrasp_core)

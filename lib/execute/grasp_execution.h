@@ -8,41 +8,9 @@
 // verdict, which alone decides a fallback) and from the object's true motion
 // (the ground-truth verdict, for evaluation only).
 //
-// Reasons (the `reason` of a result, "none" on success; every reason but
-// `slipped` is known to the robot and is also its `sensed_reason`):
-//   no_valid_grasp         the grasps file has no valid affordance (a valid
-//                          result, not an error)
-//   unreachable            no IK solution for the TCP pose within the joint
-//                          limits, at the goal or along the path
-//   goal_in_collision      the TCP pose puts the open hand into the cloud
-//                          (or inside it, by the cloud's normals)
-//   start_in_collision     the hand's start pose already touches the cloud
-//   no_path                OMPL found no exact path within the time bound
-//   collision_on_approach  a tactile sensor felt the object while following
-//                          the path (the cloud missed a part); contacts of
-//                          links without a sensor are not felt
-//   approach_blocked       the TCP's virtual actuator saturated on the path:
-//                          the TCP moved at less than approach_stall_ratio of
-//                          its commanded speed for approach_stall_time (an
-//                          unfelt contact of the arm, a joint at its limit)
-//   approach_timeout       the TCP did not reach the goal in time
-//   contact_missing        the thumb and at least one opposing finger did not
-//                          both touch after closing
-//   slipped                (ground truth) after the lift and hold the object
-//                          had not risen with the hand (< lift_ratio of the
-//                          lift) or the thumb and every opposing finger had
-//                          lost contact
-//
-// Sensed reasons of the lift (`sensed_reason`, judge_sensed_hold):
-//   lift_blocked           the TCP rose less than half the commanded lift
-//   contact_lost           the thumb, or every opposing finger, no longer
-//                          feels the object at the end of the hold
-//   no_load                the modelled wrist force sensor does not carry a
-//                          load: its vertical reading after the lift is
-//                          below sensed_min_load. (Not its change from
-//                          before the release: the fixture takes the hand's
-//                          push until then, 7.4 N up on the box, 12.7 N
-//                          down on the explored receiver.)
+// How an attempt ends, and the text of each outcome: execute/execution_outcome.h.
+// The result types: execute/execution_result.h; the sensed verdict:
+// execute/sensed_verdict.h.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -53,6 +21,9 @@
 
 #include "core/cloud.h"
 #include "core/json_io.h"
+#include "execute/execution_outcome.h"
+#include "execute/execution_result.h"
+#include "execute/sensed_verdict.h"
 #include "grasp/grasp.h"
 #include "plan/approach_planner.h"
 #include "plan/collision_checker.h"
@@ -266,121 +237,6 @@ struct ExecutionOptions {
 std::vector<std::string> apply_preset(ExecutionOptions& options, const std::string& preset,
                                       const std::function<bool(const std::string&)>& given);
 
-// The reachability check of one TCP pose.
-struct ReachCheck {
-  bool reached = false;
-  double position_error = 0.0;  // m
-  double angle_error = 0.0;     // rad
-};
-
-// One row of the recorded trajectory.
-struct TrajectorySample {
-  long step = 0;                 // control step
-  double time = 0.0;             // s, simulated
-  Eigen::Vector3d object_p_W;    // object mesh frame origin
-  Eigen::Quaterniond object_q_W;
-  Eigen::Vector3d tcp_p_W;
-  // Mean force the robot exerted on the object over the control step's
-  // physics steps (world, N; the sum over its contacts), and the number of
-  // robot-object contact points: a held object takes its weight from it.
-  Eigen::Vector3d hand_force_W = Eigen::Vector3d::Zero();
-  int contacts = 0;
-  // Sensors touching the object in the control step: bit s set for Sensor s
-  // (thumb 1, index 2, middle 4, ring 8, pinkie 16, palm 32).
-  int touching = 0;
-};
-
-struct PhaseSpan {
-  std::string name;              // approach, preshape, close, hold, lift, hold_lifted
-  long first_step = 0;
-  long last_step = 0;
-};
-
-struct Attempt {
-  int rank = -1;                              // affordance rank in the grasps file
-  int face_1 = 0, face_2 = 0;
-  double score = 0.0;
-  // Ground truth (the object's true motion), for evaluation only.
-  bool success = false;
-  std::string reason = "none";
-  std::string detail;                         // one line, human readable
-  // What the robot senses (judge_sensed_hold): decides the fallback.
-  bool sensed_success = false;
-  std::string sensed_reason = "none";
-  std::string sensed_detail;
-  // Modelled wrist force sensor (ExecutionOptions::wrist_force_noise): mean
-  // load over sensed_load_window before the release and at the end of the
-  // lifted hold (world, N).
-  Eigen::Vector3d wrist_load_before_release_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d wrist_load_lifted_W = Eigen::Vector3d::Zero();
-  Eigen::Isometry3d goal_W = Eigen::Isometry3d::Identity();   // TCP goal pose
-  Eigen::Vector3d pinch_offset_H = Eigen::Vector3d::Zero();   // applied goal shift (hand frame)
-  // Hand-frame direction turned onto the grasp's thumb-to-fingers line (the
-  // TCP's x axis without align_pinch).
-  Eigen::Vector3d pinch_direction_H = Eigen::Vector3d::UnitX();
-  double pinch_closure = 0.0;                                  // closure at which the pinch was taken
-  // The goal variant used (the one reported when every variant failed: the
-  // one that got furthest, IK < planning < path IK, then the smallest IK
-  // position error).
-  bool thumb_swapped = false;                 // thumb on the grasp's finger face (thumb_swapped())
-  bool pinch_turned = false;                  // the hand's pinch direction, not the TCP x axis, on the grasp
-  double goal_roll = 0.0;                     // rad about the palm normal (ExecutionOptions::max_roll)
-  // Opposing fingers that first touched off their face and were opened
-  // (ExecutionOptions::off_face_angle).
-  std::vector<Sensor> fingers_off_face;
-  // The fingertip targets executed: the grasp's, or exchanged (thumb_swapped).
-  std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets;
-  ReachCheck goal_reach;
-  int path_reach_checked = 0;                 // waypoints checked by IK
-  int path_reach_failed = -1;                 // first failing waypoint, -1 when none
-  bool planned = false;
-  PlanResult plan;
-  std::vector<Sensor> fingers_used;           // thumb and the opposing fingers with a target
-  std::vector<Sensor> fingers_in_contact_closed;  // after closing
-  std::vector<Sensor> fingers_in_contact;     // at the end
-  std::vector<double> closure_at_release;     // per used finger (fingers_used order), 0 open .. 1 closed
-  int contacts_at_release = 0;                // robot-object contact points in the control step before the release
-  double object_rise = 0.0;                   // m, after the lift and hold
-  double tcp_rise = 0.0;                      // m
-  double lift_commanded = 0.0;                // m
-  double hold_time = 0.0;                     // s held after the lift
-  // The hand's mean force on the object in the last control step before the
-  // release (world, N; what the fixture took).
-  Eigen::Vector3d hand_force_at_release_W = Eigen::Vector3d::Zero();
-  // Every goal variant tried, in order, with how it ended ("none" for the
-  // one that was executed).
-  struct GoalTrial {
-    bool thumb_swapped = false;
-    bool pinch_turned = false;
-    double roll = 0.0;
-    std::string reason = "none";
-    ReachCheck goal_reach;
-  };
-  std::vector<GoalTrial> goal_trials;
-  std::vector<PhaseSpan> phases;
-  std::vector<TrajectorySample> trajectory;
-  long control_steps = 0;
-  double simulated_time = 0.0;                // s
-  // Wall clock (s).
-  double ik_time = 0.0, planning_time = 0.0, simulation_time = 0.0;
-};
-
-struct ExecutionResult {
-  // The chosen attempt's verdicts (ground truth; sensed).
-  bool success = false;
-  std::string reason = "none";
-  std::string detail;
-  bool sensed_success = false;
-  std::string sensed_reason = "none";
-  // Index into attempts of the reported attempt (the sensed success, or else
-  // the first), -1 when none.
-  int chosen = -1;
-  std::vector<Attempt> attempts;
-  std::size_t cloud_points = 0;
-  std::size_t valid_affordances = 0;
-  double total_time = 0.0;                    // s, wall clock
-};
-
 // Inputs:
 //   scene    the scene (object, robot base, physics)
 //   robot    the robot model of scene.robot
@@ -389,22 +245,6 @@ struct ExecutionResult {
 // The true object mesh enters only the simulation (scene.object.mesh).
 ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
                               const GraspSet& grasps, const ExecutionOptions& options);
-
-// What the robot senses at the end of the lifted hold.
-struct SensedHold {
-  std::vector<Sensor> fingers_in_contact;     // sensors feeling the object
-  double tcp_rise = 0.0;                      // m, from the joint angles
-  double lift_commanded = 0.0;                // m
-  double load_before_release_z = 0.0;         // N, wrist, upwards
-  double load_lifted_z = 0.0;                 // N
-};
-struct SensedVerdict {
-  bool success = false;
-  std::string reason = "none";
-  std::string detail;
-};
-// The sensed verdict of a lift (reasons above).
-SensedVerdict judge_sensed_hold(const SensedHold& hold, const ExecutionOptions& options);
 
 // One attempt on one affordance (the building block of execute_grasp, for tests).
 Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,

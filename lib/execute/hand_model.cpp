@@ -1,5 +1,6 @@
 #include "execute/hand_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -163,6 +164,27 @@ HandCollisionModel hand_collision_model(const RobotModel& robot, const Eigen::Ve
   }
   TG_DEMAND(!hand.shapes.empty());
   return hand;
+}
+
+std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets_of(const Grasp& grasp) {
+  std::vector<std::pair<Sensor, Eigen::Vector3d>> targets{
+      {Sensor::thumb, grasp.thumb}, {Sensor::index, grasp.index}, {Sensor::middle, grasp.middle}};
+  if (grasp.ring) targets.emplace_back(Sensor::ring, *grasp.ring);
+  if (grasp.pinkie) targets.emplace_back(Sensor::pinkie, *grasp.pinkie);
+  return targets;
+}
+
+double finger_closure(const RobotModel& robot, const Eigen::VectorXd& q, Sensor finger) {
+  const RobotFinger& f = robot.finger(finger);
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t j = 0; j < f.dofs.size(); ++j) {
+    const double span = f.closed_angles[j] - f.open_angles[j];
+    if (std::abs(span) < 1e-9) continue;
+    sum += (q[f.dofs[j]] - f.open_angles[j]) / span;
+    ++n;
+  }
+  return n == 0 ? 0.0 : std::clamp(sum / n, 0.0, 1.0);
 }
 
 }  // namespace tg

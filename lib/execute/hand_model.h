@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <utility>
 #include <vector>
 
 #include "grasp/grasp.h"
@@ -108,6 +109,14 @@ double grasp_width(const Grasp& grasp);
 // fingers' middle (hand_pinch().width); the closure of the narrowest pinch
 // when the hand cannot close that far.
 double closure_for_width(const RobotModel& robot, const Eigen::VectorXd& q, double width);
+
+// The fingertip targets of the grasp, thumb first; ring and pinkie only when
+// the grasp uses them.
+std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets_of(const Grasp& grasp);
+
+// How far a finger is closed in q: the mean over its joints of
+// (q - open) / (closed - open), in [0, 1].
+double finger_closure(const RobotModel& robot, const Eigen::VectorXd& q, Sensor finger);
 
 // A rotation that maps the TCP frame's palm normal to normal_W and its
 // direction finger_H (the x axis by default; made perpendicular to the palm

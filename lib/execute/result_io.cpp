@@ -22,10 +22,10 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   Json json;
   json["affordance"] = {{"rank", a.rank}, {"face_1", a.face_1}, {"face_2", a.face_2}, {"score", a.score}};
   json["success"] = a.success;
-  json["reason"] = a.reason;
+  json["reason"] = execution_outcome_name(a.reason);
   json["detail"] = a.detail;
   json["sensed_success"] = a.sensed_success;
-  json["sensed_reason"] = a.sensed_reason;
+  json["sensed_reason"] = execution_outcome_name(a.sensed_reason);
   json["sensed_detail"] = a.sensed_detail;
   json["wrist_load_before_release"] = to_json(a.wrist_load_before_release_W);
   json["wrist_load_lifted"] = to_json(a.wrist_load_lifted_W);
@@ -40,7 +40,7 @@ Json attempt_json(const Attempt& a, bool with_timings) {
     trials.push_back({{"thumb_swapped", t.thumb_swapped},
                       {"pinch_turned", t.pinch_turned},
                       {"roll", t.roll},
-                      {"reason", t.reason},
+                      {"reason", execution_outcome_name(t.reason)},
                       {"goal_reached", t.goal_reach.reached},
                       {"goal_position_error", t.goal_reach.position_error},
                       {"goal_angle_error", t.goal_reach.angle_error}});
@@ -100,10 +100,10 @@ Json result_to_json(const ExecutionResult& result, const ExecutionOptions& optio
                     const Json& tool_options, bool with_timings) {
   Json json = make_document("result", 1);
   json["success"] = result.success;
-  json["reason"] = result.reason;
+  json["reason"] = execution_outcome_name(result.reason);
   json["detail"] = result.detail;
   json["sensed_success"] = result.sensed_success;
-  json["sensed_reason"] = result.sensed_reason;
+  json["sensed_reason"] = execution_outcome_name(result.sensed_reason);
   // Attempts whose sensed verdict differs from the ground truth's.
   int disagreements = 0;
   for (const Attempt& a : result.attempts) disagreements += a.success != a.sensed_success ? 1 : 0;

@@ -58,10 +58,10 @@ TEST(ExecuteGrasp, ScriptedGraspOnABoxLiftsIt) {
   ASSERT_EQ(result.attempts.size(), 1u);
   const Attempt& a = result.attempts.front();
   EXPECT_TRUE(result.success) << result.reason << ": " << result.detail;
-  EXPECT_EQ(result.reason, "none");
+  EXPECT_EQ(result.reason, ExecutionOutcome::none);
   // The robot senses the same: fingers on both faces, the wrist carrying a load.
   EXPECT_TRUE(result.sensed_success) << result.sensed_reason << ": " << a.sensed_detail;
-  EXPECT_EQ(result.sensed_reason, "none");
+  EXPECT_EQ(result.sensed_reason, ExecutionOutcome::none);
   EXPECT_GE(a.object_rise, 0.8 * options.lift_height);
   EXPECT_NEAR(a.hold_time, options.hold_time, 0.05);
   EXPECT_NE(std::find(a.fingers_in_contact.begin(), a.fingers_in_contact.end(), Sensor::thumb),
@@ -125,7 +125,7 @@ TEST(ExecuteGrasp, TurnsTheThumbToTheOtherFaceWhenTheArmCannotReach) {
   options.opposed_targets = false;  // the grasp's own targets, swapped below
   options.swap_thumb = false;
   const Attempt unswapped = execute_affordance(box.scene, box.robot, box.cloud, grasp, options);
-  EXPECT_EQ(unswapped.reason, "unreachable") << unswapped.detail;
+  EXPECT_EQ(unswapped.reason, ExecutionOutcome::unreachable) << unswapped.detail;
   ASSERT_EQ(unswapped.goal_trials.size(), 2u);
   EXPECT_FALSE(unswapped.thumb_swapped);
 
@@ -134,12 +134,12 @@ TEST(ExecuteGrasp, TurnsTheThumbToTheOtherFaceWhenTheArmCannotReach) {
   const Attempt a = execute_affordance(box.scene, box.robot, box.cloud, grasp, options);
   ASSERT_EQ(a.goal_trials.size(), 3u);
   EXPECT_FALSE(a.goal_trials[0].thumb_swapped);
-  EXPECT_EQ(a.goal_trials[0].reason, "unreachable");
+  EXPECT_EQ(a.goal_trials[0].reason, ExecutionOutcome::unreachable);
   EXPECT_FALSE(a.goal_trials[1].thumb_swapped);
-  EXPECT_EQ(a.goal_trials[1].reason, "unreachable");
+  EXPECT_EQ(a.goal_trials[1].reason, ExecutionOutcome::unreachable);
   EXPECT_TRUE(a.goal_trials[2].thumb_swapped);
   EXPECT_TRUE(a.goal_trials[2].pinch_turned);
-  EXPECT_EQ(a.goal_trials[2].reason, "none");
+  EXPECT_EQ(a.goal_trials[2].reason, ExecutionOutcome::none);
   EXPECT_TRUE(a.thumb_swapped);
   // The executed targets: the thumb on the grasp's finger face, index and
   // middle on its thumb face.
@@ -183,7 +183,7 @@ TEST(ExecuteGrasp, RollsTheHandWhenNoGoalIsInReach) {
   options.hold_time = 0.0;
   options.max_roll = 0.0;
   const Attempt unrolled = execute_affordance(box.scene, box.robot, box.cloud, grasp, options);
-  EXPECT_EQ(unrolled.reason, "unreachable");
+  EXPECT_EQ(unrolled.reason, ExecutionOutcome::unreachable);
   ASSERT_EQ(unrolled.goal_trials.size(), 4u);
   for (const Attempt::GoalTrial& t : unrolled.goal_trials) EXPECT_FALSE(t.goal_reach.reached);
 
@@ -197,7 +197,7 @@ TEST(ExecuteGrasp, RollsTheHandWhenNoGoalIsInReach) {
   EXPECT_TRUE(reached.thumb_swapped);
   EXPECT_TRUE(reached.pinch_turned);
   EXPECT_NEAR(reached.roll, options.roll_step, 1e-12);
-  EXPECT_NE(a.reason, "unreachable") << a.detail;
+  EXPECT_NE(a.reason, ExecutionOutcome::unreachable) << a.detail;
 }
 
 TEST(ExecuteGrasp, TheSameGraspWithoutFrictionSlips) {
@@ -207,11 +207,11 @@ TEST(ExecuteGrasp, TheSameGraspWithoutFrictionSlips) {
   const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, box.grasps, ExecutionOptions{});
   ASSERT_EQ(result.attempts.size(), 1u);
   EXPECT_FALSE(result.success);
-  EXPECT_EQ(result.reason, "slipped") << result.detail;
+  EXPECT_EQ(result.reason, ExecutionOutcome::slipped) << result.detail;
   EXPECT_LT(result.attempts.front().object_rise, 0.8 * 0.10);
   // The dropped box is felt as dropped: no finger feels it, the wrist carries nothing.
   EXPECT_FALSE(result.sensed_success);
-  EXPECT_EQ(result.sensed_reason, "contact_lost") << result.attempts.front().sensed_detail;
+  EXPECT_EQ(result.sensed_reason, ExecutionOutcome::contact_lost) << result.attempts.front().sensed_detail;
   EXPECT_LT(std::abs(result.attempts.front().wrist_load_lifted_W.z()), 0.1);
 }
 
@@ -246,7 +246,7 @@ TEST(ExecuteGrasp, FallbackIsNotTriggeredByTheGroundTruth) {
   const Attempt& a = result.attempts.front();
   EXPECT_LT(a.object_rise, options.lift_height);
   EXPECT_FALSE(result.success);
-  EXPECT_EQ(result.reason, "slipped");
+  EXPECT_EQ(result.reason, ExecutionOutcome::slipped);
   EXPECT_TRUE(result.sensed_success) << result.sensed_reason << ": " << a.sensed_detail;
   const Json json = result_to_json(result, options, Json::object(), Json::object(), false);
   EXPECT_EQ(json["verdict_disagreements"], 1);
@@ -273,7 +273,7 @@ TEST(ExecuteGrasp, AnUnfeltContactOnTheApproachDoesNotEndIt) {
   });
   ASSERT_NE(unfelt, a.trajectory.end()) << "the approach never touched the box unfelt";
   EXPECT_GT(approach.last_step, unfelt->step);
-  EXPECT_EQ(a.reason, "approach_blocked") << a.detail;
+  EXPECT_EQ(a.reason, ExecutionOutcome::approach_blocked) << a.detail;
   EXPECT_EQ(a.sensed_reason, a.reason);
   EXPECT_FALSE(a.success);
 }
@@ -291,15 +291,15 @@ SensedHold held_box() {
 TEST(JudgeSensedHold, FingersOnBothSidesAndAWristLoadAreAHold) {
   const SensedVerdict verdict = judge_sensed_hold(held_box(), ExecutionOptions{});
   EXPECT_TRUE(verdict.success);
-  EXPECT_EQ(verdict.reason, "none");
+  EXPECT_EQ(verdict.reason, ExecutionOutcome::none);
 }
 
 TEST(JudgeSensedHold, AThumbAloneIsLostContact) {
   SensedHold hold = held_box();
   hold.fingers_in_contact = {Sensor::thumb, Sensor::palm};
-  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, "contact_lost");
+  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, ExecutionOutcome::contact_lost);
   hold.fingers_in_contact = {Sensor::index, Sensor::middle};
-  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, "contact_lost");
+  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, ExecutionOutcome::contact_lost);
 }
 
 // A hand that pressed down on the fixed object and holds nothing after the
@@ -310,7 +310,7 @@ TEST(JudgeSensedHold, TheLoadAfterTheLiftDecidesNotItsChange) {
   SensedHold hold = held_box();
   hold.load_before_release_z = -5.0;
   hold.load_lifted_z = 0.1;
-  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, "no_load");
+  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, ExecutionOutcome::no_load);
   hold.load_before_release_z = 8.0;
   hold.load_lifted_z = 2.5;
   EXPECT_TRUE(judge_sensed_hold(hold, ExecutionOptions{}).success);
@@ -319,7 +319,7 @@ TEST(JudgeSensedHold, TheLoadAfterTheLiftDecidesNotItsChange) {
 TEST(JudgeSensedHold, AnArmThatDidNotRiseIsBlocked) {
   SensedHold hold = held_box();
   hold.tcp_rise = 0.02;
-  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, "lift_blocked");
+  EXPECT_EQ(judge_sensed_hold(hold, ExecutionOptions{}).reason, ExecutionOutcome::lift_blocked);
 }
 
 TEST(ApplyPreset, PaperIsSectionIVB3) {
@@ -368,7 +368,7 @@ TEST(ExecuteGrasp, NoValidAffordanceIsAValidResult) {
   for (Affordance& a : none.affordances) a.grasp.reset();
   const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, none, ExecutionOptions{});
   EXPECT_FALSE(result.success);
-  EXPECT_EQ(result.reason, "no_valid_grasp");
+  EXPECT_EQ(result.reason, ExecutionOutcome::no_valid_grasp);
   EXPECT_TRUE(result.attempts.empty());
   const Json json = result_to_json(result, ExecutionOptions{}, Json::object(), Json::object(), false);
   EXPECT_EQ(json["format"], "result");
@@ -394,7 +394,7 @@ TEST(ExecuteGrasp, AGoalOutOfTheArmsReachIsUnreachable) {
   grasp.ring.reset();
   grasp.pinkie.reset();
   const Attempt a = execute_affordance(box.scene, box.robot, box.cloud, grasp, ExecutionOptions{});
-  EXPECT_EQ(a.reason, "unreachable");
+  EXPECT_EQ(a.reason, ExecutionOutcome::unreachable);
   EXPECT_FALSE(a.planned);
 }
 
