@@ -74,6 +74,10 @@ std::optional<NormalSource> normal_source_from_name(const std::string& name) {
   return std::nullopt;
 }
 
+const char* exploration_status_name(ExplorationStatus status) {
+  return status == ExplorationStatus::completed ? "completed" : "unreachable";
+}
+
 SimulationOptions ExplorerOptions::exploration_simulation_options() {
   SimulationOptions options;
   options.max_contacts_per_geom_pair = 8;
@@ -187,7 +191,7 @@ class Explorer {
       if (step % options_.log_interval == 0 || last || out_of_reach) result.intervals.push_back(counts(step));
       if (progress) progress(counts(step), sim_);
       if (out_of_reach) {
-        result.status = "unreachable";
+        result.status = ExplorationStatus::unreachable;
         result.message = "object out of reach: no contact and no attractive source reached for " +
                          std::to_string(options_.unreachable_budget) + " control steps (stopped at step " +
                          std::to_string(step) + " of " + std::to_string(options_.steps) + ")";
@@ -414,7 +418,7 @@ ExplorationResult explore_object(const Scene& scene, const RobotModel& robot, co
 Json explore_log_to_json(const ExplorationResult& result, const ExplorerOptions& options,
                          const Json& resolved_options, const Json& scene_json) {
   Json log = make_document("explore-log", 1);
-  log["status"] = result.status;
+  log["status"] = exploration_status_name(result.status);
   log["message"] = result.message;
   log["options"] = resolved_options;
   log["explorer"] = options.to_json();

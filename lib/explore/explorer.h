@@ -164,10 +164,17 @@ struct ExplorationCounts {
   std::size_t large_reconfigurations = 0;
 };
 
+// How an exploration ended (the log's "status").
+enum class ExplorationStatus : std::uint8_t {
+  completed,    // ran all steps
+  unreachable,  // ended early, empty cloud: the object is out of reach
+};
+// "completed", "unreachable".
+const char* exploration_status_name(ExplorationStatus status);
+
 struct ExplorationResult {
-  // "completed" (ran all steps) or "unreachable" (ended early, empty cloud).
-  std::string status = "completed";
-  std::string message;                                 // why, for "unreachable"
+  ExplorationStatus status = ExplorationStatus::completed;
+  std::string message;                                 // why, for unreachable
   OrientedCloud cloud;
   ObjectEstimate estimate;
   std::vector<ExplorationCounts> intervals;            // every log_interval steps, and the last step

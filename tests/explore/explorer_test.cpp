@@ -47,7 +47,7 @@ TEST(Explorer, CountsAgreeWithTheCloudAndContactsLieOnTheSurface) {
   const SphereScene s = sphere_setup();
   const ExplorerOptions o = short_run(300);
   const ExplorationResult r = run(s, o);
-  EXPECT_EQ(r.status, "completed");
+  EXPECT_EQ(r.status, ExplorationStatus::completed);
   EXPECT_EQ(r.steps_done, 300u);
   ASSERT_GT(r.cloud.size(), 5u) << "the hand should reach the sphere within 300 control steps";
   ASSERT_TRUE(r.cloud.consistent());
@@ -98,7 +98,8 @@ TEST(Explorer, ObjectOutOfReachEndsEarlyWithAnEmptyCloud) {
   ExplorerOptions o = short_run(2000);
   o.unreachable_budget = 150;
   const ExplorationResult r = run(s, o);
-  EXPECT_EQ(r.status, "unreachable");
+  EXPECT_EQ(r.status, ExplorationStatus::unreachable);
+  EXPECT_STREQ(exploration_status_name(r.status), "unreachable");
   EXPECT_NE(r.message.find("out of reach"), std::string::npos);
   EXPECT_TRUE(r.cloud.empty());
   EXPECT_LT(r.steps_done, 2000u);

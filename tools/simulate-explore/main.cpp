@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
     };
     const tg::ExplorationResult result = tg::explore_object(scene, robot, mesh_M, estimate, o, progress);
     if (show_progress) std::fprintf(stderr, "\n");
-    if (result.status != "completed") std::fprintf(stderr, "simulate-explore: warning: %s\n", result.message.c_str());
+    if (result.status != tg::ExplorationStatus::completed) std::fprintf(stderr, "simulate-explore: warning: %s\n", result.message.c_str());
     if (result.physics_recoveries > 0) {
       std::fprintf(stderr,
                    "simulate-explore: warning: the physics watchdog caught %ld step(s); each was solved again from "
