@@ -18,11 +18,6 @@ namespace {
 
 std::string errno_text(int error) { return std::strerror(error); }
 
-// Name of a path in messages: "-" is stdin or stdout.
-std::string display_name(const std::string& path, const char* dash_name) {
-  return path == "-" ? std::string(dash_name) : path;
-}
-
 // Reads fd to its end, refusing more than max_bytes. Returns errno or 0.
 int read_all(int fd, std::size_t max_bytes, std::string& contents, bool& too_large) {
   char buffer[1 << 16];
@@ -86,8 +81,12 @@ std::string base_name_of(const std::string& path) {
 
 }  // namespace
 
+std::string input_name(const std::string& path) { return path == "-" ? std::string("<stdin>") : path; }
+
+std::string output_name(const std::string& path) { return path == "-" ? std::string("<stdout>") : path; }
+
 std::string read_file(const std::string& path, std::size_t max_bytes) {
-  const std::string name = display_name(path, "<stdin>");
+  const std::string name = input_name(path);
   int fd = STDIN_FILENO;
   if (path != "-") {
     fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);

@@ -16,6 +16,11 @@ std::string read_file(const std::string& path, std::size_t max_bytes = std::size
 // nothing is left behind on failure.
 void write_file_atomically(const std::string& path, const std::string& contents);
 
+// A path as messages name it: "<stdin>" (input_name) or "<stdout>"
+// (output_name) for "-", else the path itself.
+std::string input_name(const std::string& path);
+std::string output_name(const std::string& path);
+
 // The extension of a path's file name, lower-case and without the dot, ""
 // when it has none: "data/Bunny.PLY" -> "ply".
 std::string lower_extension(const std::string& path);

@@ -12,8 +12,6 @@ namespace {
 
 constexpr int kMaxJsonDepth = 256;
 
-std::string source_name(const std::string& path) { return path == "-" ? std::string("<stdin>") : path; }
-
 // "line L column C" of the byte at 0-based offset `offset` (columns count bytes, from 1).
 std::string line_column(const std::string& text, std::size_t offset) {
   offset = std::min(offset, text.size());
@@ -203,7 +201,7 @@ Eigen::Vector3d JsonView::vector3_or(const std::string& key, const Eigen::Vector
 }
 
 JsonDocument JsonDocument::read(const std::string& path, const std::string& expected_format, int max_version) {
-  return parse(read_file(path), source_name(path), expected_format, max_version);
+  return parse(read_file(path), input_name(path), expected_format, max_version);
 }
 
 JsonDocument JsonDocument::parse(const std::string& text, const std::string& source,

@@ -73,21 +73,18 @@ class LineReader {
   int line_ = 0;
 };
 
-std::optional<double> parse_double(std::string_view word) {
+// The whole word as a number of type T (a leading '+' allowed), or nullopt.
+template <typename T>
+std::optional<T> parse_number(std::string_view word) {
   if (!word.empty() && word[0] == '+') word.remove_prefix(1);
-  double value = 0.0;
+  T value{};
   const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
   if (error != std::errc() || end != word.data() + word.size()) return std::nullopt;
   return value;
 }
 
-std::optional<long long> parse_integer(std::string_view word) {
-  if (!word.empty() && word[0] == '+') word.remove_prefix(1);
-  long long value = 0;
-  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (error != std::errc() || end != word.data() + word.size()) return std::nullopt;
-  return value;
-}
+std::optional<double> parse_double(std::string_view word) { return parse_number<double>(word); }
+std::optional<long long> parse_integer(std::string_view word) { return parse_number<long long>(word); }
 
 void require_triangles(const TriangleMesh& mesh, const std::string& source) {
   if (mesh.triangles.empty()) throw InputError(source + ": empty mesh (no faces)");
@@ -468,7 +465,7 @@ TriangleMesh parse_obj(const std::string& text, const std::string& source, std::
 enum class MeshFormat { ply, off, ascii_stl, binary_stl, obj, unknown };
 
 MeshFormat detect_format(const std::string& bytes, const std::string& source) {
-  if (bytes.compare(0, 4, "ply\n") == 0 || bytes.compare(0, 5, "ply\r\n") == 0) return MeshFormat::ply;
+  if (has_ply_magic(bytes)) return MeshFormat::ply;
   // Binary STL headers may begin with "solid" too: the exact size decides.
   if (is_binary_stl_size(bytes)) return MeshFormat::binary_stl;
   std::size_t first = 0;
@@ -499,29 +496,24 @@ MeshFormat detect_format(const std::string& bytes, const std::string& source) {
   return MeshFormat::unknown;
 }
 
-// Parses any supported format; the material libraries an OBJ file names are
-// collected into `libraries` (other formats have none).
-TriangleMesh parse_any_mesh(const std::string& bytes, const std::string& source, std::vector<MaterialLibrary>& libraries) {
-  TriangleMesh mesh;
+// Parses any supported format, a mesh without triangles included; the
+// material libraries an OBJ file names are collected into `libraries`
+// (other formats have none).
+TriangleMesh parse_by_format(const std::string& bytes, const std::string& source,
+                             std::vector<MaterialLibrary>& libraries) {
   switch (detect_format(bytes, source)) {
-    case MeshFormat::ply:
-      mesh = parse_mesh_ply(bytes, source);
-      break;
-    case MeshFormat::off:
-      mesh = parse_off(bytes, source);
-      break;
-    case MeshFormat::ascii_stl:
-      mesh = parse_ascii_stl(bytes, source);
-      break;
-    case MeshFormat::binary_stl:
-      mesh = parse_binary_stl(bytes, source);
-      break;
-    case MeshFormat::obj:
-      mesh = parse_obj(bytes, source, libraries);
-      break;
-    case MeshFormat::unknown:
-      throw InputError(source + ": unknown mesh format (expected OFF, PLY, STL or OBJ, by content or extension)");
+    case MeshFormat::ply: return parse_mesh_ply(bytes, source);
+    case MeshFormat::off: return parse_off(bytes, source);
+    case MeshFormat::ascii_stl: return parse_ascii_stl(bytes, source);
+    case MeshFormat::binary_stl: return parse_binary_stl(bytes, source);
+    case MeshFormat::obj: return parse_obj(bytes, source, libraries);
+    case MeshFormat::unknown: break;
   }
+  throw InputError(source + ": unknown mesh format (expected OFF, PLY, STL or OBJ, by content or extension)");
+}
+
+TriangleMesh parse_any_mesh(const std::string& bytes, const std::string& source, std::vector<MaterialLibrary>& libraries) {
+  TriangleMesh mesh = parse_by_format(bytes, source, libraries);
   require_triangles(mesh, source);
   return mesh;
 }
@@ -534,7 +526,7 @@ TriangleMesh parse_mesh(const std::string& bytes, const std::string& source) {
 }
 
 TriangleMesh read_mesh(const std::string& path) {
-  if (path == "-") return parse_mesh(read_file(path), "<stdin>");
+  if (path == "-") return parse_mesh(read_file(path), input_name(path));
   std::vector<MaterialLibrary> libraries;
   TriangleMesh mesh = parse_any_mesh(read_file(path), path, libraries);
   // Downloaded OBJ files often name a material file they came without; the
