@@ -1,7 +1,6 @@
 #include "explore/explorer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -9,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "explore/sensor_normal.h"
 
 namespace tg {
@@ -174,7 +174,7 @@ class Explorer {
   ExplorationResult run(const ExplorationProgress& progress) {
     ExplorationResult result;
     result.estimate = estimate_;
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     int steps_without_progress = 0;
     for (int step = 1; step <= options_.steps; ++step) {
       const std::size_t deleted_before = deleted_attractive();
@@ -203,7 +203,7 @@ class Explorer {
     result.reconfigurations = observer_.events();
     result.simulated_time = sim_.time();
     result.physics_recoveries = sim_.recoveries();
-    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.wall_time = clock.seconds();
     return result;
   }
 

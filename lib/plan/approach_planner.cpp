@@ -22,23 +22,17 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "core/error.h"
+#include "core/stopwatch.h"
 
 namespace tg {
 namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 Eigen::Isometry3d pose_of(const ob::State* state) {
   const auto* se3 = state->as<ob::SE3StateSpace::StateType>();
@@ -59,60 +53,46 @@ void set_pose(ob::State* state, const Eigen::Isometry3d& X) {
   se3->rotation().w = q.w();
 }
 
+// A planner of type P with OMPL's defaults but the step `range` (m; 0: OMPL's own).
+template <typename P>
+ob::PlannerPtr ranged(const ob::SpaceInformationPtr& si, double range) {
+  auto p = std::make_shared<P>(si);
+  if (range > 0.0) p->setRange(range);
+  return p;
+}
+
+// The planners by name (PlannerOptions::planner), in the order planner_names lists them.
+struct NamedPlanner {
+  const char* name;
+  ob::PlannerPtr (*make)(const ob::SpaceInformationPtr& si, const PlannerOptions& options);
+};
+const NamedPlanner kPlanners[] = {
+    {"rrtconnect", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::RRTConnect>(si, o.range); }},
+    {"rrt", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::RRT>(si, o.range); }},
+    {"rrtstar", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::RRTstar>(si, o.range); }},
+    {"informedrrtstar",
+     [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::InformedRRTstar>(si, o.range); }},
+    {"prm", [](const ob::SpaceInformationPtr& si, const PlannerOptions&) -> ob::PlannerPtr {
+       return std::make_shared<og::PRM>(si);
+     }},
+    {"prmstar", [](const ob::SpaceInformationPtr& si, const PlannerOptions&) -> ob::PlannerPtr {
+       return std::make_shared<og::PRMstar>(si);
+     }},
+    {"lazyprm", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::LazyPRM>(si, o.range); }},
+    {"bitstar", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) -> ob::PlannerPtr {
+       auto p = std::make_shared<og::BITstar>(si);
+       p->setStopOnSolnImprovement(!o.optimize);
+       return p;
+     }},
+    {"kpiece", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::KPIECE1>(si, o.range); }},
+    {"bkpiece", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::BKPIECE1>(si, o.range); }},
+    {"est", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::EST>(si, o.range); }},
+    {"sbl", [](const ob::SpaceInformationPtr& si, const PlannerOptions& o) { return ranged<og::SBL>(si, o.range); }},
+};
+
 ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si, const PlannerOptions& options) {
-  const double range = options.range;
-  if (name == "rrtconnect") {
-    auto p = std::make_shared<og::RRTConnect>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
-  if (name == "rrt") {
-    auto p = std::make_shared<og::RRT>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
-  if (name == "rrtstar") {
-    auto p = std::make_shared<og::RRTstar>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
-  if (name == "informedrrtstar") {
-    auto p = std::make_shared<og::InformedRRTstar>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
-  if (name == "prm") return std::make_shared<og::PRM>(si);
-  if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
-  if (name == "lazyprm") {
-    auto p = std::make_shared<og::LazyPRM>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
-  if (name == "bitstar") {
-    auto p = std::make_shared<og::BITstar>(si);
-    p->setStopOnSolnImprovement(!options.optimize);
-    return p;
-  }
-  if (name == "kpiece") {
-    auto p = std::make_shared<og::KPIECE1>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
-  if (name == "bkpiece") {
-    auto p = std::make_shared<og::BKPIECE1>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
-  if (name == "est") {
-    auto p = std::make_shared<og::EST>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
-  if (name == "sbl") {
-    auto p = std::make_shared<og::SBL>(si);
-    if (range > 0.0) p->setRange(range);
-    return p;
-  }
+  for (const NamedPlanner& planner : kPlanners)
+    if (name == planner.name) return planner.make(si, options);
   TG_DEMAND(false);  // names are checked by PlannerOptions::check()
   return nullptr;
 }
@@ -141,8 +121,9 @@ std::vector<Eigen::Isometry3d> poses_of(const og::PathGeometric& path) {
 }  // namespace
 
 std::vector<std::string> planner_names() {
-  return {"rrtconnect", "rrt",    "rrtstar", "informedrrtstar", "prm", "prmstar",
-          "lazyprm",    "bitstar", "kpiece", "bkpiece",         "est", "sbl"};
+  std::vector<std::string> names;
+  for (const NamedPlanner& planner : kPlanners) names.emplace_back(planner.name);
+  return names;
 }
 
 void PlannerOptions::check() const {
@@ -285,9 +266,9 @@ PlanResult plan_approach(const CloudCollisionChecker& checker, const Eigen::Isom
   setup.setPlanner(make_planner(options.planner, setup.getSpaceInformation(), options));
   setup.setup();
 
-  const auto search_start = Clock::now();
+  const Stopwatch search_clock;
   const ob::PlannerStatus status = setup.solve(options.time_limit);
-  result.statistics.planning_time = seconds_since(search_start);
+  result.statistics.planning_time = search_clock.seconds();
   result.statistics.ompl_status = status.asString();
   {
     ob::PlannerData data(setup.getSpaceInformation());
@@ -305,7 +286,7 @@ PlanResult plan_approach(const CloudCollisionChecker& checker, const Eigen::Isom
   measure(poses_of(path), options.rotation_weight, result.statistics.raw_path_length, translation, rotation);
   result.statistics.raw_path_states = path.getStateCount();
 
-  const auto simplify_start = Clock::now();
+  const Stopwatch simplify_clock;
   if (options.simplify_rounds > 0) {
     og::PathSimplifier simplifier(setup.getSpaceInformation());
     // Fixed rounds rather than a time budget, so the result does not depend
@@ -317,7 +298,7 @@ PlanResult plan_approach(const CloudCollisionChecker& checker, const Eigen::Isom
     }
     simplifier.collapseCloseVertices(path);
   }
-  result.statistics.simplify_time = seconds_since(simplify_start);
+  result.statistics.simplify_time = simplify_clock.seconds();
 
   result.path = poses_of(path);
   // The exact start and goal, not their float round trip through OMPL.
