@@ -144,6 +144,196 @@ FaceFit fit_face(const std::vector<Eigen::Vector3d>& positions, const std::vecto
   return fit;
 }
 
+// The points that take part: a finite position, and a usable normal when
+// the cloud's are used; `original` maps back to the cloud's indices.
+struct UsablePoints {
+  std::vector<int> original;
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3d> normals;  // unit; empty until estimated when estimate_normals
+};
+
+UsablePoints usable_points(const OrientedCloud& cloud, bool estimate_normals) {
+  UsablePoints points;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.positions[i].allFinite()) continue;
+    if (!estimate_normals) {
+      const Eigen::Vector3d& n = cloud.normals[i];
+      if (!n.allFinite() || !(n.norm() > 1e-12)) continue;
+      points.normals.push_back(n.normalized());
+    }
+    points.original.push_back(static_cast<int>(i));
+    points.positions.push_back(cloud.positions[i]);
+  }
+  return points;
+}
+
+// The neighbours each point's region grows into (without the point
+// itself); estimates the points' normals first when the options ask for it.
+Neighbourhoods growth_neighbourhoods(UsablePoints& points, const FaceExtractionOptions& options) {
+  const auto pcl_cloud = to_pcl(points.positions);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(pcl_cloud);
+  // One k-nearest search serves both the normal estimation and the growing
+  // (the shorter lists are prefixes of the longer).
+  const bool shared_search = options.estimate_normals && options.radius == 0.0;
+  const auto normal_k = static_cast<std::size_t>(options.normal_neighbours);
+  const auto growth_k = static_cast<std::size_t>(options.neighbours);
+  const Neighbourhoods found =
+      search_neighbours(tree, *pcl_cloud, shared_search ? std::max(options.neighbours, options.normal_neighbours)
+                                                        : options.neighbours,
+                        options.radius);
+  if (options.estimate_normals) {
+    points.normals = shared_search
+                         ? normals_from_lists(points.positions, found, normal_k)
+                         : normals_from_lists(points.positions,
+                                              search_neighbours(tree, *pcl_cloud, options.normal_neighbours, 0.0),
+                                              normal_k);
+  }
+  return without_self(found, options.radius > 0.0 ? 0 : growth_k);
+}
+
+// The seeds in the order they are tried: increasing normal spread over the
+// neighbourhood, ties by index.
+std::vector<int> seeds_by_spread(const std::vector<Eigen::Vector3d>& normals, const Neighbourhoods& neighbourhoods) {
+  const std::size_t n = normals.size();
+  std::vector<double> spread(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t count = neighbourhoods.count(i);
+    if (count == 0) continue;
+    double sum = 0.0;
+    const int* neighbours = neighbourhoods.of(i);
+    for (std::size_t k = 0; k < count; ++k) sum += 1.0 - normals[i].dot(normals[static_cast<std::size_t>(neighbours[k])]);
+    spread[i] = sum / static_cast<double>(count);
+  }
+  std::vector<int> seeds(n);
+  std::iota(seeds.begin(), seeds.end(), 0);
+  std::stable_sort(seeds.begin(), seeds.end(), [&](int a, int b) {
+    return spread[static_cast<std::size_t>(a)] < spread[static_cast<std::size_t>(b)];
+  });
+  return seeds;
+}
+
+// Grows regions one seed at a time; a point belongs to at most one face.
+class RegionGrower {
+ public:
+  RegionGrower(const UsablePoints& points, const Neighbourhoods& neighbourhoods, const FaceExtractionOptions& options)
+      : positions_(points.positions),
+        normals_(points.normals),
+        neighbourhoods_(neighbourhoods),
+        options_(options),
+        cos_threshold_(std::cos(options.angle_threshold)),
+        owner_(points.positions.size(), kUnassigned),
+        tried_(points.positions.size(), 0) {}
+
+  // The region of `seed` (untried and unowned), refined against its fitted
+  // plane, in `members` with its fit; false when there is none or it has
+  // fewer than min_points (its points are free again).
+  bool grow(int seed, std::vector<int>& members, FaceFit& fit) {
+    const auto s = static_cast<std::size_t>(seed);
+    if (owner_[s] != kUnassigned || tried_[s]) return false;
+    tried_[s] = 1;
+    flood(seed, members);
+    fit = refine(members);
+    if (members.size() >= static_cast<std::size_t>(options_.min_points)) return true;
+    for (int m : members) owner_[static_cast<std::size_t>(m)] = kUnassigned;
+    return false;
+  }
+
+  // The grown members become face `id`'s.
+  void claim(const std::vector<int>& members, int id) {
+    for (int m : members) owner_[static_cast<std::size_t>(m)] = id;
+  }
+
+ private:
+  static constexpr int kUnassigned = -1;
+  static constexpr int kGrowing = -2;
+
+  // Breadth first from the seed: a neighbour joins when its normal is within
+  // the angle threshold of its neighbour's and of the region's mean normal,
+  // and it lies within max_plane_distance of the region's plane so far.
+  void flood(int seed, std::vector<int>& members) {
+    const auto s = static_cast<std::size_t>(seed);
+    members.assign(1, seed);
+    owner_[s] = kGrowing;
+    Eigen::Vector3d normal_sum = normals_[s];
+    Eigen::Vector3d position_sum = positions_[s];
+    queue_.assign(1, seed);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const auto p = static_cast<std::size_t>(queue_[head]);
+      const int* neighbours = neighbourhoods_.of(p);
+      for (std::size_t k = 0, count = neighbourhoods_.count(p); k < count; ++k) {
+        const auto q = static_cast<std::size_t>(neighbours[k]);
+        if (owner_[q] != kUnassigned) continue;
+        if (normals_[q].dot(normals_[p]) < cos_threshold_) continue;
+        const Eigen::Vector3d region_normal = normal_sum.normalized();
+        if (normals_[q].dot(region_normal) < cos_threshold_) continue;
+        const Eigen::Vector3d centroid = position_sum / static_cast<double>(members.size());
+        if (std::abs((positions_[q] - centroid).dot(region_normal)) > options_.max_plane_distance) continue;
+        owner_[q] = kGrowing;
+        members.push_back(static_cast<int>(q));
+        normal_sum += normals_[q];
+        position_sum += positions_[q];
+        queue_.push_back(static_cast<int>(q));
+      }
+    }
+  }
+
+  // Refinement against the fitted plane, until no member is released.
+  FaceFit refine(std::vector<int>& members) {
+    FaceFit fit = fit_face(positions_, normals_, members, options_);
+    for (;;) {
+      const std::size_t before = members.size();
+      members.erase(std::remove_if(members.begin(), members.end(),
+                                   [&](int m) {
+                                     const auto i = static_cast<std::size_t>(m);
+                                     const bool keep = normals_[i].dot(fit.normal) >= cos_threshold_ &&
+                                                       std::abs((positions_[i] - fit.centroid).dot(fit.normal)) <=
+                                                           options_.max_plane_distance;
+                                     if (!keep) owner_[i] = kUnassigned;
+                                     return !keep;
+                                   }),
+                    members.end());
+      if (members.size() == before || members.empty()) return fit;
+      fit = fit_face(positions_, normals_, members, options_);
+    }
+  }
+
+  const std::vector<Eigen::Vector3d>& positions_;
+  const std::vector<Eigen::Vector3d>& normals_;
+  const Neighbourhoods& neighbourhoods_;
+  const FaceExtractionOptions& options_;
+  const double cos_threshold_;
+  std::vector<int> owner_;  // face id, or one of the two marks
+  std::vector<char> tried_;
+  std::vector<int> queue_;
+};
+
+// Face `id` of the members (sorted here) and their fit: its boundary, the
+// convex hull of the members in the fitted plane, and its area.
+Face make_face(int id, std::vector<int>& members, const FaceFit& fit, const UsablePoints& points) {
+  Face face;
+  face.id = id;
+  face.centroid = fit.centroid;
+  face.normal = fit.normal;
+  face.normal_method = fit.method;
+  face.rms_residual = fit.rms_residual;
+  const PlaneFrame frame = make_plane_frame(fit.centroid, fit.normal);
+  std::vector<Eigen::Vector2d> projected;
+  projected.reserve(members.size());
+  for (int m : members) {
+    const auto i = static_cast<std::size_t>(m);
+    projected.push_back(frame.to_plane(points.positions[i]));
+    face.max_normal_deviation = std::max(face.max_normal_deviation, angle_between(points.normals[i], fit.normal));
+  }
+  const Polygon2 hull = convex_hull(std::move(projected));
+  face.area = polygon_area(hull);
+  for (const Eigen::Vector2d& q : hull) face.boundary.push_back(frame.to_world(q));
+  std::sort(members.begin(), members.end());
+  face.members.reserve(members.size());
+  for (int m : members) face.members.push_back(points.original[static_cast<std::size_t>(m)]);
+  return face;
+}
+
 }  // namespace
 
 void FaceExtractionOptions::check() const {
@@ -187,145 +377,24 @@ FaceSet extract_faces(const OrientedCloud& cloud, const FaceExtractionOptions& o
   result.point_count = cloud.size();
   result.normals = options.estimate_normals ? "estimated" : "given";
   result.options = options.to_json();
-
-  // Only points with a finite position (and a usable normal, when given)
-  // take part; `original` maps back to the cloud's indices.
-  std::vector<int> original;
-  std::vector<Eigen::Vector3d> positions;
-  std::vector<Eigen::Vector3d> normals;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (!cloud.positions[i].allFinite()) continue;
-    if (!options.estimate_normals) {
-      const Eigen::Vector3d& n = cloud.normals[i];
-      if (!n.allFinite() || !(n.norm() > 1e-12)) continue;
-      normals.push_back(n.normalized());
-    }
-    original.push_back(static_cast<int>(i));
-    positions.push_back(cloud.positions[i]);
-  }
-  const PrincipalAxes axes = principal_axes(positions);
+  UsablePoints points = usable_points(cloud, options.estimate_normals);
+  const PrincipalAxes axes = principal_axes(points.positions);
   result.cloud_centroid = axes.centroid;
   result.principal_component = axes.first();
   result.principal_variances = axes.variances;
   result.unassigned_count = cloud.size();
-  const std::size_t n = positions.size();
-  if (n == 0) return result;
+  if (points.positions.empty()) return result;
 
-  const auto pcl_cloud = to_pcl(positions);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(pcl_cloud);
-  // One k-nearest search serves both the normal estimation and the growing
-  // (the shorter lists are prefixes of the longer).
-  const bool shared_search = options.estimate_normals && options.radius == 0.0;
-  const auto normal_k = static_cast<std::size_t>(options.normal_neighbours);
-  const auto growth_k = static_cast<std::size_t>(options.neighbours);
-  const Neighbourhoods found =
-      search_neighbours(tree, *pcl_cloud, shared_search ? std::max(options.neighbours, options.normal_neighbours)
-                                                        : options.neighbours,
-                        options.radius);
-  if (options.estimate_normals) {
-    normals = shared_search ? normals_from_lists(positions, found, normal_k)
-                            : normals_from_lists(positions, search_neighbours(tree, *pcl_cloud, options.normal_neighbours, 0.0),
-                                                 normal_k);
-  }
-  const Neighbourhoods neighbourhoods = without_self(found, options.radius > 0.0 ? 0 : growth_k);
-
-  // Seeds: increasing normal spread over the neighbourhood, ties by index.
-  std::vector<double> spread(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t count = neighbourhoods.count(i);
-    if (count == 0) continue;
-    double sum = 0.0;
-    const int* neighbours = neighbourhoods.of(i);
-    for (std::size_t k = 0; k < count; ++k) sum += 1.0 - normals[i].dot(normals[static_cast<std::size_t>(neighbours[k])]);
-    spread[i] = sum / static_cast<double>(count);
-  }
-  std::vector<int> seeds(n);
-  std::iota(seeds.begin(), seeds.end(), 0);
-  std::stable_sort(seeds.begin(), seeds.end(), [&](int a, int b) { return spread[static_cast<std::size_t>(a)] < spread[static_cast<std::size_t>(b)]; });
-
-  const double cos_threshold = std::cos(options.angle_threshold);
-  constexpr int kUnassigned = -1;
-  constexpr int kGrowing = -2;
-  std::vector<int> owner(n, kUnassigned);  // face id, or one of the two marks
-  std::vector<char> tried(n, 0);
+  const Neighbourhoods neighbourhoods = growth_neighbourhoods(points, options);
+  RegionGrower grower(points, neighbourhoods, options);
   std::vector<int> members;
-  std::vector<int> queue;
-  int next_id = 0;
-
-  for (const int seed : seeds) {
-    const auto s = static_cast<std::size_t>(seed);
-    if (owner[s] != kUnassigned || tried[s]) continue;
-    tried[s] = 1;
-    members.assign(1, seed);
-    owner[s] = kGrowing;
-    Eigen::Vector3d normal_sum = normals[s];
-    Eigen::Vector3d position_sum = positions[s];
-    queue.assign(1, seed);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const auto p = static_cast<std::size_t>(queue[head]);
-      const int* neighbours = neighbourhoods.of(p);
-      for (std::size_t k = 0, count = neighbourhoods.count(p); k < count; ++k) {
-        const auto q = static_cast<std::size_t>(neighbours[k]);
-        if (owner[q] != kUnassigned) continue;
-        if (normals[q].dot(normals[p]) < cos_threshold) continue;
-        const Eigen::Vector3d region_normal = normal_sum.normalized();
-        if (normals[q].dot(region_normal) < cos_threshold) continue;
-        const Eigen::Vector3d centroid = position_sum / static_cast<double>(members.size());
-        if (std::abs((positions[q] - centroid).dot(region_normal)) > options.max_plane_distance) continue;
-        owner[q] = kGrowing;
-        members.push_back(static_cast<int>(q));
-        normal_sum += normals[q];
-        position_sum += positions[q];
-        queue.push_back(static_cast<int>(q));
-      }
-    }
-
-    // Refinement against the fitted plane, until no member is released.
-    FaceFit fit = fit_face(positions, normals, members, options);
-    for (;;) {
-      const std::size_t before = members.size();
-      members.erase(std::remove_if(members.begin(), members.end(),
-                                   [&](int m) {
-                                     const auto i = static_cast<std::size_t>(m);
-                                     const bool keep = normals[i].dot(fit.normal) >= cos_threshold &&
-                                                       std::abs((positions[i] - fit.centroid).dot(fit.normal)) <=
-                                                           options.max_plane_distance;
-                                     if (!keep) owner[i] = kUnassigned;
-                                     return !keep;
-                                   }),
-                    members.end());
-      if (members.size() == before || members.empty()) break;
-      fit = fit_face(positions, normals, members, options);
-    }
-    if (members.size() < static_cast<std::size_t>(options.min_points)) {
-      for (int m : members) owner[static_cast<std::size_t>(m)] = kUnassigned;
-      continue;
-    }
-
-    Face face;
-    face.id = next_id++;
-    for (int m : members) owner[static_cast<std::size_t>(m)] = face.id;
-    face.centroid = fit.centroid;
-    face.normal = fit.normal;
-    face.normal_method = fit.method;
-    face.rms_residual = fit.rms_residual;
-    const PlaneFrame frame = make_plane_frame(fit.centroid, fit.normal);
-    std::vector<Eigen::Vector2d> projected;
-    projected.reserve(members.size());
-    for (int m : members) {
-      const auto i = static_cast<std::size_t>(m);
-      projected.push_back(frame.to_plane(positions[i]));
-      face.max_normal_deviation = std::max(face.max_normal_deviation, angle_between(normals[i], fit.normal));
-    }
-    const Polygon2 hull = convex_hull(std::move(projected));
-    face.area = polygon_area(hull);
-    for (const Eigen::Vector2d& q : hull) face.boundary.push_back(frame.to_world(q));
-    std::sort(members.begin(), members.end());
-    face.members.reserve(members.size());
-    for (int m : members) face.members.push_back(original[static_cast<std::size_t>(m)]);
+  FaceFit fit;
+  for (const int seed : seeds_by_spread(points.normals, neighbourhoods)) {
+    if (!grower.grow(seed, members, fit)) continue;
+    const int id = static_cast<int>(result.faces.size());
+    grower.claim(members, id);
     result.unassigned_count -= members.size();
-    result.faces.push_back(std::move(face));
+    result.faces.push_back(make_face(id, members, fit, points));
   }
   std::stable_sort(result.faces.begin(), result.faces.end(), [](const Face& a, const Face& b) {
     return a.area > b.area || (a.area == b.area && a.id < b.id);
