@@ -118,6 +118,73 @@ std::vector<Eigen::Isometry3d> poses_of(const og::PathGeometric& path) {
   return poses;
 }
 
+// SE(3) within the box of start and goal, padded by bounds_padding (every
+// obstacle within reach of them), rotation weighted by rotation_weight.
+std::shared_ptr<ob::SE3StateSpace> planning_space(const Eigen::Isometry3d& X_WH_start,
+                                                  const Eigen::Isometry3d& X_WH_goal, const PlannerOptions& options) {
+  Eigen::Vector3d lo = X_WH_start.translation().cwiseMin(X_WH_goal.translation());
+  Eigen::Vector3d hi = X_WH_start.translation().cwiseMax(X_WH_goal.translation());
+  lo.array() -= options.bounds_padding;
+  hi.array() += options.bounds_padding;
+  auto space = std::make_shared<ob::SE3StateSpace>();
+  ob::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    bounds.setLow(i, lo[i]);
+    bounds.setHigh(i, hi[i]);
+  }
+  space->setBounds(bounds);
+  // OMPL's SO(3) distance is half the rotation angle.
+  space->setSubspaceWeight(1, 2.0 * options.rotation_weight);
+  return space;
+}
+
+// The problem on setup's space: validity from the checker, start, goal, the
+// path length objective and the planner.
+void set_up_problem(og::SimpleSetup& setup, const ob::StateSpacePtr& space, const CloudCollisionChecker& checker,
+                    const Eigen::Isometry3d& X_WH_start, const Eigen::Isometry3d& X_WH_goal,
+                    const PlannerOptions& options) {
+  setup.setStateValidityChecker(
+      [&checker](const ob::State* state) { return checker.is_valid(pose_of(state)); });
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(options.motion_resolution /
+                                                                  space->getMaximumExtent());
+  ob::ScopedState<ob::SE3StateSpace> start(space), goal(space);
+  set_pose(start.get(), X_WH_start);
+  set_pose(goal.get(), X_WH_goal);
+  setup.setStartAndGoalStates(start, goal);
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation());
+  if (!options.optimize) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  setup.setOptimizationObjective(objective);
+  setup.setPlanner(make_planner(options.planner, setup.getSpaceInformation(), options));
+  setup.setup();
+}
+
+// Fixed rounds rather than a time budget, so the result does not depend on
+// the machine's speed.
+void simplify(og::PathGeometric& path, const ob::SpaceInformationPtr& si, int rounds) {
+  if (rounds <= 0) return;
+  og::PathSimplifier simplifier(si);
+  for (int round = 0; round < rounds; ++round) {
+    const bool reduced = simplifier.reduceVertices(path);
+    const bool shortened = simplifier.shortcutPath(path);
+    if (!reduced && !shortened) break;
+  }
+  simplifier.collapseCloseVertices(path);
+}
+
+// The controller follows the interpolated path: every state of it must be
+// valid, not only the states OMPL's motion validator happened to check.
+// Records the least clearance; false when a state is invalid.
+bool recheck_path(const CloudCollisionChecker& checker, const PlannerOptions& options, PlanResult& result) {
+  double min_clearance = std::numeric_limits<double>::infinity();
+  bool all_valid = true;
+  for (const auto& X : interpolate_path(result.path, 0.5 * options.motion_resolution, options.rotation_weight)) {
+    min_clearance = std::min(min_clearance, checker.clearance(X));
+    all_valid = all_valid && checker.is_valid(X);
+  }
+  result.statistics.min_clearance = min_clearance;
+  return all_valid;
+}
+
 }  // namespace
 
 std::vector<std::string> planner_names() {
@@ -224,48 +291,16 @@ PlanResult plan_approach(const CloudCollisionChecker& checker, const Eigen::Isom
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   PlanResult result;
   result.statistics.planner = options.planner;
-  if (!checker.is_valid(X_WH_start)) {
-    result.status = PlanStatus::start_invalid;
-    result.statistics.ompl_status = "not run";
-    return result;
-  }
-  if (!checker.is_valid(X_WH_goal)) {
-    result.status = PlanStatus::goal_invalid;
+  const bool start_valid = checker.is_valid(X_WH_start);
+  if (!start_valid || !checker.is_valid(X_WH_goal)) {
+    result.status = start_valid ? PlanStatus::goal_invalid : PlanStatus::start_invalid;
     result.statistics.ompl_status = "not run";
     return result;
   }
 
-  // The planning box: start, goal and every obstacle within reach of them.
-  Eigen::Vector3d lo = X_WH_start.translation().cwiseMin(X_WH_goal.translation());
-  Eigen::Vector3d hi = X_WH_start.translation().cwiseMax(X_WH_goal.translation());
-  lo.array() -= options.bounds_padding;
-  hi.array() += options.bounds_padding;
-
-  auto space = std::make_shared<ob::SE3StateSpace>();
-  ob::RealVectorBounds bounds(3);
-  for (int i = 0; i < 3; ++i) {
-    bounds.setLow(i, lo[i]);
-    bounds.setHigh(i, hi[i]);
-  }
-  space->setBounds(bounds);
-  // OMPL's SO(3) distance is half the rotation angle.
-  space->setSubspaceWeight(1, 2.0 * options.rotation_weight);
-
+  const auto space = planning_space(X_WH_start, X_WH_goal, options);
   og::SimpleSetup setup(space);
-  setup.setStateValidityChecker(
-      [&checker](const ob::State* state) { return checker.is_valid(pose_of(state)); });
-  setup.getSpaceInformation()->setStateValidityCheckingResolution(options.motion_resolution /
-                                                                  space->getMaximumExtent());
-  ob::ScopedState<ob::SE3StateSpace> start(space), goal(space);
-  set_pose(start.get(), X_WH_start);
-  set_pose(goal.get(), X_WH_goal);
-  setup.setStartAndGoalStates(start, goal);
-  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation());
-  if (!options.optimize) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-  setup.setOptimizationObjective(objective);
-  setup.setPlanner(make_planner(options.planner, setup.getSpaceInformation(), options));
-  setup.setup();
-
+  set_up_problem(setup, space, checker, X_WH_start, X_WH_goal, options);
   const Stopwatch search_clock;
   const ob::PlannerStatus status = setup.solve(options.time_limit);
   result.statistics.planning_time = search_clock.seconds();
@@ -275,8 +310,7 @@ PlanResult plan_approach(const CloudCollisionChecker& checker, const Eigen::Isom
     setup.getPlanner()->getPlannerData(data);
     result.statistics.planner_states = data.numVertices();
   }
-  const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && setup.haveExactSolutionPath();
-  if (!exact) {
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !setup.haveExactSolutionPath()) {
     result.status = PlanStatus::no_path;
     return result;
   }
@@ -285,19 +319,8 @@ PlanResult plan_approach(const CloudCollisionChecker& checker, const Eigen::Isom
   double translation = 0.0, rotation = 0.0;
   measure(poses_of(path), options.rotation_weight, result.statistics.raw_path_length, translation, rotation);
   result.statistics.raw_path_states = path.getStateCount();
-
   const Stopwatch simplify_clock;
-  if (options.simplify_rounds > 0) {
-    og::PathSimplifier simplifier(setup.getSpaceInformation());
-    // Fixed rounds rather than a time budget, so the result does not depend
-    // on the machine's speed.
-    for (int round = 0; round < options.simplify_rounds; ++round) {
-      const bool reduced = simplifier.reduceVertices(path);
-      const bool shortened = simplifier.shortcutPath(path);
-      if (!reduced && !shortened) break;
-    }
-    simplifier.collapseCloseVertices(path);
-  }
+  simplify(path, setup.getSpaceInformation(), options.simplify_rounds);
   result.statistics.simplify_time = simplify_clock.seconds();
 
   result.path = poses_of(path);
@@ -307,16 +330,7 @@ PlanResult plan_approach(const CloudCollisionChecker& checker, const Eigen::Isom
   result.statistics.path_states = result.path.size();
   measure(result.path, options.rotation_weight, result.statistics.path_length, result.statistics.translation_length,
           result.statistics.rotation_length);
-  // The controller follows the interpolated path: every state of it must be
-  // valid, not only the states OMPL's motion validator happened to check.
-  double min_clearance = std::numeric_limits<double>::infinity();
-  bool all_valid = true;
-  for (const auto& X : interpolate_path(result.path, 0.5 * options.motion_resolution, options.rotation_weight)) {
-    min_clearance = std::min(min_clearance, checker.clearance(X));
-    all_valid = all_valid && checker.is_valid(X);
-  }
-  result.statistics.min_clearance = min_clearance;
-  if (!all_valid) {
+  if (!recheck_path(checker, options, result)) {
     result.status = PlanStatus::no_path;
     result.statistics.ompl_status = "path failed the re-check at half the motion resolution";
     result.path.clear();
