@@ -40,6 +40,69 @@ std::optional<std::uint64_t> parse_count(const std::string& text) {
   return value;
 }
 
+// One line of the header, split into words, and its number from 1.
+struct HeaderLine {
+  std::vector<std::string> words;
+  int number = 0;
+  const std::string& source;
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(source + ": header line " + std::to_string(number) + ": " + what);
+  }
+};
+
+// "format ascii 1.0" or "format binary_little_endian 1.0".
+PlyEncoding format_of(const HeaderLine& line) {
+  const std::vector<std::string>& words = line.words;
+  if (words.size() != 3 || words[2] != "1.0") {
+    line.fail("expected \"format ascii 1.0\" or \"format binary_little_endian 1.0\"");
+  }
+  if (words[1] == "ascii") return PlyEncoding::ascii;
+  if (words[1] == "binary_little_endian") return PlyEncoding::binary_little_endian;
+  if (words[1] == "binary_big_endian") {
+    line.fail("binary_big_endian PLY is not supported (expected ascii or binary_little_endian)");
+  }
+  line.fail("unknown format \"" + words[1] + "\" (expected ascii or binary_little_endian)");
+}
+
+// "element <name> <count>".
+PlyElement element_of(const HeaderLine& line) {
+  const std::vector<std::string>& words = line.words;
+  if (words.size() != 3) line.fail("expected \"element <name> <count>\"");
+  const auto count = parse_count(words[2]);
+  if (!count) line.fail("element count \"" + words[2] + "\" is not a non-negative whole number");
+  PlyElement element;
+  element.name = words[1];
+  element.count = *count;
+  element.header_line = line.number;
+  return element;
+}
+
+// "property <type> <name>" or "property list <count type> <item type> <name>".
+PlyProperty property_of(const HeaderLine& line) {
+  const std::vector<std::string>& words = line.words;
+  PlyProperty property;
+  property.header_line = line.number;
+  if (words.size() >= 2 && words[1] == "list") {
+    if (words.size() != 5) line.fail("expected \"property list <count type> <item type> <name>\"");
+    const auto count_type = ply_type_from_name(words[2]);
+    const auto item_type = ply_type_from_name(words[3]);
+    if (!count_type) line.fail("unknown property type \"" + words[2] + "\"");
+    if (!item_type) line.fail("unknown property type \"" + words[3] + "\"");
+    if (!ply_type_is_integer(*count_type)) line.fail("list count type must be an integer type, found " + words[2]);
+    property.is_list = true;
+    property.count_type = *count_type;
+    property.type = *item_type;
+    property.name = words[4];
+    return property;
+  }
+  if (words.size() != 3) line.fail("expected \"property <type> <name>\"");
+  const auto type = ply_type_from_name(words[1]);
+  if (!type) line.fail("unknown property type \"" + words[1] + "\"");
+  property.type = *type;
+  property.name = words[2];
+  return property;
+}
+
 // Refuses a header whose counts the data cannot possibly hold, before
 // anything is allocated for them (a lying "element vertex 1000000000000").
 // A binary record is at least as long as its scalars and list counts; an
@@ -95,84 +158,44 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
   }
   PlyHeader header;
   bool have_format = false;
-  int line_number = 0;
+  HeaderLine line{{}, 0, source};
   std::size_t position = 0;
-  const auto fail = [&](const std::string& what) {
-    throw InputError(source + ": header line " + std::to_string(line_number) + ": " + what);
-  };
   for (;;) {
     const std::size_t newline = bytes.find('\n', position);
     if (newline == std::string::npos) {
       throw InputError(source + ": header: no end_header line (truncated file or not a PLY file)");
     }
-    std::string line = bytes.substr(position, newline - position);
+    std::string text = bytes.substr(position, newline - position);
     position = newline + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line_number == 1) continue;  // the magic, checked above
-    const std::vector<std::string> words = split_words(line);
-    if (words.empty()) continue;
-    const std::string& keyword = words[0];
+    ++line.number;
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    if (line.number == 1) continue;  // the magic, checked above
+    line.words = split_words(text);
+    if (line.words.empty()) continue;
+    const std::string& keyword = line.words[0];
     if (keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "format") {
-      if (have_format) fail("a second format line");
-      if (words.size() != 3 || words[2] != "1.0") {
-        fail("expected \"format ascii 1.0\" or \"format binary_little_endian 1.0\"");
-      }
-      if (words[1] == "ascii") {
-        header.encoding = PlyEncoding::ascii;
-      } else if (words[1] == "binary_little_endian") {
-        header.encoding = PlyEncoding::binary_little_endian;
-      } else if (words[1] == "binary_big_endian") {
-        fail("binary_big_endian PLY is not supported (expected ascii or binary_little_endian)");
-      } else {
-        fail("unknown format \"" + words[1] + "\" (expected ascii or binary_little_endian)");
-      }
+      if (have_format) line.fail("a second format line");
+      header.encoding = format_of(line);
       have_format = true;
     } else if (keyword == "element") {
-      if (!have_format) fail("element before the format line");
-      if (words.size() != 3) fail("expected \"element <name> <count>\"");
-      const auto count = parse_count(words[2]);
-      if (!count) fail("element count \"" + words[2] + "\" is not a non-negative whole number");
-      PlyElement element;
-      element.name = words[1];
-      element.count = *count;
-      element.header_line = line_number;
-      header.elements.push_back(std::move(element));
+      if (!have_format) line.fail("element before the format line");
+      header.elements.push_back(element_of(line));
     } else if (keyword == "property") {
-      if (header.elements.empty()) fail("property before any element");
-      PlyProperty property;
-      property.header_line = line_number;
-      if (words.size() >= 2 && words[1] == "list") {
-        if (words.size() != 5) fail("expected \"property list <count type> <item type> <name>\"");
-        const auto count_type = ply_type_from_name(words[2]);
-        const auto item_type = ply_type_from_name(words[3]);
-        if (!count_type) fail("unknown property type \"" + words[2] + "\"");
-        if (!item_type) fail("unknown property type \"" + words[3] + "\"");
-        if (!ply_type_is_integer(*count_type)) fail("list count type must be an integer type, found " + words[2]);
-        property.is_list = true;
-        property.count_type = *count_type;
-        property.type = *item_type;
-        property.name = words[4];
-      } else {
-        if (words.size() != 3) fail("expected \"property <type> <name>\"");
-        const auto type = ply_type_from_name(words[1]);
-        if (!type) fail("unknown property type \"" + words[1] + "\"");
-        property.type = *type;
-        property.name = words[2];
-      }
+      if (header.elements.empty()) line.fail("property before any element");
+      PlyProperty property = property_of(line);
       for (const PlyProperty& other : header.elements.back().properties) {
-        if (other.name == property.name) fail("duplicate property \"" + property.name + "\"");
+        if (other.name == property.name) line.fail("duplicate property \"" + property.name + "\"");
       }
       header.elements.back().properties.push_back(std::move(property));
     } else if (keyword == "end_header") {
-      if (words.size() != 1) fail("expected \"end_header\" alone on its line");
-      if (!have_format) fail("end_header without a format line");
+      if (line.words.size() != 1) line.fail("expected \"end_header\" alone on its line");
+      if (!have_format) line.fail("end_header without a format line");
       header.data_offset = position;
-      header.data_line = line_number + 1;
+      header.data_line = line.number + 1;
       return header;
     } else {
-      fail("unknown header keyword \"" + keyword + "\"");
+      line.fail("unknown header keyword \"" + keyword + "\"");
     }
   }
 }
