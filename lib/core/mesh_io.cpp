@@ -101,90 +101,126 @@ bool is_off_keyword(std::string_view word) {
   return prefix.find_first_not_of("STCN") == std::string_view::npos;
 }
 
-TriangleMesh parse_off(const std::string& text, const std::string& source) {
-  LineReader lines(text, true);
-  std::vector<std::string_view> words;
-  const auto fail = [&](const std::string& what) {
-    throw InputError(source + ": line " + std::to_string(lines.line()) + ": " + what);
-  };
-  if (!lines.next(words) || !is_off_keyword(words[0])) {
-    throw InputError(source + ": line " + std::to_string(std::max(lines.line(), 1)) +
-                     ": expected the keyword OFF (not an OFF file)");
-  }
-  // Counts on the keyword line ("OFF 8 6 0") or on the next line.
-  std::vector<std::string_view> counts(words.begin() + 1, words.end());
-  if (counts.size() == 1 && counts[0] == "BINARY") fail("binary OFF is not supported (expected ascii OFF)");
-  if (counts.empty()) {
-    if (!lines.next(words)) fail("unexpected end of file (expected the counts line \"vertices faces edges\")");
-    counts = words;
-  }
-  if (counts.size() < 2 || counts.size() > 3) fail("expected the counts \"vertices faces [edges]\"");
-  const auto vertex_count = parse_integer(counts[0]);
-  const auto face_count = parse_integer(counts[1]);
-  if (!vertex_count || *vertex_count < 0 || !face_count || *face_count < 0 ||
-      (counts.size() == 3 && (!parse_integer(counts[2]) || *parse_integer(counts[2]) < 0))) {
-    fail("expected non-negative whole numbers \"vertices faces [edges]\"");
-  }
-  // Every vertex and face takes a line of at least two bytes: refuse counts
-  // the rest of the file cannot hold, and reserve no more than the shortest
-  // valid vertex line ("0 0 0\n", 6 bytes) allows.
-  const std::uint64_t remaining = lines.remaining_bytes() + 1;
-  const auto vertices = static_cast<std::uint64_t>(*vertex_count);
-  const auto faces = static_cast<std::uint64_t>(*face_count);
-  if (vertices > remaining / 2 || faces > remaining / 2 || (vertices + faces) * 2 > remaining) {
-    fail("the counts " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
-         " faces cannot fit in the remaining " + std::to_string(remaining - 1) + " bytes (truncated file or wrong counts)");
-  }
-  if (*vertex_count > INT_MAX) fail("too many vertices");
+// Reads an ascii OFF file line by line; every failure names the line.
+class OffReader {
+ public:
+  OffReader(const std::string& text, const std::string& source) : lines_(text, true), source_(source) {}
 
-  TriangleMesh mesh;
-  mesh.vertices.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(vertices, remaining / 6)));
-  for (long long i = 0; i < *vertex_count; ++i) {
-    if (!lines.next(words)) {
-      fail("unexpected end of file at vertex " + std::to_string(i) + " (the counts announce " +
-           std::to_string(*vertex_count) + " vertices)");
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(source_ + ": line " + std::to_string(lines_.line()) + ": " + what);
+  }
+
+  // The keyword and the counts, checked against what the rest of the file can hold.
+  void read_counts() {
+    if (!lines_.next(words_) || !is_off_keyword(words_[0])) {
+      throw InputError(source_ + ": line " + std::to_string(std::max(lines_.line(), 1)) +
+                       ": expected the keyword OFF (not an OFF file)");
     }
-    if (words.size() < 3) fail("vertex " + std::to_string(i) + ": expected x y z");
+    // Counts on the keyword line ("OFF 8 6 0") or on the next line.
+    std::vector<std::string_view> counts(words_.begin() + 1, words_.end());
+    if (counts.size() == 1 && counts[0] == "BINARY") fail("binary OFF is not supported (expected ascii OFF)");
+    if (counts.empty()) {
+      if (!lines_.next(words_)) fail("unexpected end of file (expected the counts line \"vertices faces edges\")");
+      counts = words_;
+    }
+    if (counts.size() < 2 || counts.size() > 3) fail("expected the counts \"vertices faces [edges]\"");
+    const auto vertex_count = parse_integer(counts[0]);
+    const auto face_count = parse_integer(counts[1]);
+    if (!vertex_count || *vertex_count < 0 || !face_count || *face_count < 0 ||
+        (counts.size() == 3 && (!parse_integer(counts[2]) || *parse_integer(counts[2]) < 0))) {
+      fail("expected non-negative whole numbers \"vertices faces [edges]\"");
+    }
+    vertex_count_ = *vertex_count;
+    face_count_ = *face_count;
+    // Every vertex and face takes a line of at least two bytes: refuse counts
+    // the rest of the file cannot hold.
+    remaining_ = lines_.remaining_bytes() + 1;
+    const auto vertices = static_cast<std::uint64_t>(vertex_count_);
+    const auto faces = static_cast<std::uint64_t>(face_count_);
+    if (vertices > remaining_ / 2 || faces > remaining_ / 2 || (vertices + faces) * 2 > remaining_) {
+      fail("the counts " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+           " faces cannot fit in the remaining " + std::to_string(remaining_ - 1) +
+           " bytes (truncated file or wrong counts)");
+    }
+    if (vertex_count_ > INT_MAX) fail("too many vertices");
+  }
+
+  long long vertex_count() const { return vertex_count_; }
+  long long face_count() const { return face_count_; }
+  // No more than the shortest valid vertex line ("0 0 0\n", 6 bytes) allows.
+  std::size_t vertices_to_reserve() const {
+    return static_cast<std::size_t>(std::min<std::uint64_t>(static_cast<std::uint64_t>(vertex_count_), remaining_ / 6));
+  }
+
+  Eigen::Vector3d read_vertex(long long i) {
+    if (!lines_.next(words_)) {
+      fail("unexpected end of file at vertex " + std::to_string(i) + " (the counts announce " +
+           std::to_string(vertex_count_) + " vertices)");
+    }
+    if (words_.size() < 3) fail("vertex " + std::to_string(i) + ": expected x y z");
     Eigen::Vector3d v;
     for (int k = 0; k < 3; ++k) {
-      const auto value = parse_double(words[k]);
-      if (!value) fail("vertex " + std::to_string(i) + ": \"" + std::string(words[k]) + "\" is not a number");
+      const auto value = parse_double(words_[k]);
+      if (!value) fail("vertex " + std::to_string(i) + ": \"" + std::string(words_[k]) + "\" is not a number");
       v[k] = *value;
     }
     if (!v.allFinite()) fail("vertex " + std::to_string(i) + ": non-finite coordinate");
-    mesh.vertices.push_back(v);
+    return v;
   }
-  for (long long f = 0; f < *face_count; ++f) {
-    if (!lines.next(words)) {
+
+  // Face f's polygon, fanned into triangles of `mesh`.
+  void read_face(long long f, TriangleMesh& mesh) {
+    if (!lines_.next(words_)) {
       fail("unexpected end of file at face " + std::to_string(f) + " (the counts announce " +
-           std::to_string(*face_count) + " faces)");
+           std::to_string(face_count_) + " faces)");
     }
-    const auto corners = parse_integer(words[0]);
+    const auto corners = parse_integer(words_[0]);
     if (!corners || *corners < 3) {
-      fail("face " + std::to_string(f) + ": expected a corner count of at least 3, found \"" + std::string(words[0]) +
-           "\"");
+      fail("face " + std::to_string(f) + ": expected a corner count of at least 3, found \"" +
+           std::string(words_[0]) + "\"");
     }
-    if (static_cast<long long>(words.size()) - 1 < *corners) {
+    if (static_cast<long long>(words_.size()) - 1 < *corners) {
       fail("face " + std::to_string(f) + ": expected " + std::to_string(*corners) + " vertex indices, found " +
-           std::to_string(words.size() - 1));
+           std::to_string(words_.size() - 1));
     }
     // Values after the indices (a face colour) are ignored.
     std::vector<int> indices;
     for (long long k = 0; k < *corners; ++k) {
-      const auto index = parse_integer(words[1 + k]);
-      if (!index) fail("face " + std::to_string(f) + ": \"" + std::string(words[1 + k]) + "\" is not a vertex index");
-      if (*index < 0 || *index >= *vertex_count) {
+      const auto index = parse_integer(words_[1 + k]);
+      if (!index) fail("face " + std::to_string(f) + ": \"" + std::string(words_[1 + k]) + "\" is not a vertex index");
+      if (*index < 0 || *index >= vertex_count_) {
         fail("face " + std::to_string(f) + ": vertex index " + std::to_string(*index) + " out of range (the mesh has " +
-             std::to_string(*vertex_count) + " vertices)");
+             std::to_string(vertex_count_) + " vertices)");
       }
       indices.push_back(static_cast<int>(*index));
     }
     for (std::size_t k = 1; k + 1 < indices.size(); ++k) mesh.triangles.push_back({indices[0], indices[k], indices[k + 1]});
   }
-  if (lines.next(words)) {
-    fail("content after the last face (the counts announce " + std::to_string(*vertex_count) + " vertices and " +
-         std::to_string(*face_count) + " faces)");
+
+  void require_end() {
+    if (lines_.next(words_)) {
+      fail("content after the last face (the counts announce " + std::to_string(vertex_count_) + " vertices and " +
+           std::to_string(face_count_) + " faces)");
+    }
   }
+
+ private:
+  LineReader lines_;
+  const std::string& source_;
+  std::vector<std::string_view> words_;
+  long long vertex_count_ = 0;
+  long long face_count_ = 0;
+  std::uint64_t remaining_ = 0;
+};
+
+TriangleMesh parse_off(const std::string& text, const std::string& source) {
+  OffReader reader(text, source);
+  reader.read_counts();
+  TriangleMesh mesh;
+  mesh.vertices.reserve(reader.vertices_to_reserve());
+  for (long long i = 0; i < reader.vertex_count(); ++i) mesh.vertices.push_back(reader.read_vertex(i));
+  for (long long f = 0; f < reader.face_count(); ++f) reader.read_face(f, mesh);
+  reader.require_end();
   return mesh;
 }
 
