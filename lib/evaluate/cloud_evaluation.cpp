@@ -107,6 +107,76 @@ Json statistics_to_json(const DistanceStatistics& s) {
   return j;
 }
 
+// Accuracy and normal error through the closest mesh point of each contact.
+void measure_accuracy(const OrientedCloud& cloud, const TriangleMesh& mesh_W, const CloudEvaluationOptions& options,
+                      CloudEvaluation& result) {
+  const MeshDistance distance(mesh_W);
+  std::vector<double> distances;
+  std::vector<double> angles_deg;
+  distances.reserve(cloud.size());
+  std::size_t within = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const ClosestPoint c = distance.closest(cloud.positions[i]);
+    distances.push_back(c.distance);
+    if (c.distance <= options.accuracy_threshold) ++within;
+    if (cloud.has_normals()) {
+      const Eigen::Vector3d n = cloud.normals[i].normalized();
+      const double cosine = std::clamp(n.dot(c.normal), -1.0, 1.0);
+      angles_deg.push_back(std::acos(cosine) * 180.0 / kPi);
+    }
+  }
+  result.distance = statistics_of(distances);
+  result.within_threshold = cloud.empty() ? 0.0 : static_cast<double>(within) / static_cast<double>(cloud.size());
+  if (cloud.has_normals()) result.normal_error_deg = statistics_of(angles_deg);
+}
+
+// Per sample: the earliest step of a contact within `radius` of it (0 for a
+// cloud without steps), kNeverCovered when none is; and how many have one.
+struct SampleCover {
+  std::vector<std::uint32_t> earliest;
+  std::size_t covered = 0;
+};
+
+SampleCover earliest_cover(const OrientedCloud& cloud, const std::vector<Eigen::Vector3d>& samples, double radius) {
+  const ContactCells cells(cloud.positions, radius);
+  SampleCover cover;
+  std::vector<std::uint32_t>& earliest = cover.earliest;
+  earliest.assign(samples.size(), kNeverCovered);
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    std::uint32_t first = kNeverCovered;
+    bool any = false;
+    cells.for_each_within(samples[s], radius, [&](std::size_t i) {
+      any = true;
+      const std::uint32_t step = cloud.has_steps() ? cloud.steps[i] : 0;
+      first = std::min(first, step);
+    });
+    if (any) {
+      ++cover.covered;
+      earliest[s] = first;
+    }
+  }
+  return cover;
+}
+
+// The share of samples covered by each multiple of `interval` up to the
+// cloud's last step (rounded up to a multiple).
+std::vector<std::pair<std::uint32_t, double>> coverage_curve(const std::vector<std::uint32_t>& steps,
+                                                              const std::vector<std::uint32_t>& earliest,
+                                                              std::uint32_t interval) {
+  std::uint32_t last_step = 0;
+  for (const std::uint32_t step : steps) last_step = std::max(last_step, step);
+  const std::uint64_t end = (static_cast<std::uint64_t>(last_step) + interval - 1) / interval * interval;
+  std::vector<std::uint32_t> sorted = earliest;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::pair<std::uint32_t, double>> curve;
+  for (std::uint64_t step = 0; step <= end; step += interval) {
+    const auto upto = std::upper_bound(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(step));
+    const double share = static_cast<double>(upto - sorted.begin()) / static_cast<double>(sorted.size());
+    curve.emplace_back(static_cast<std::uint32_t>(step), share);
+  }
+  return curve;
+}
+
 }  // namespace
 
 void CloudEvaluationOptions::check() const {
@@ -134,33 +204,13 @@ CloudEvaluation evaluate_cloud(const OrientedCloud& cloud, const TriangleMesh& m
   result.contacts = cloud.size();
   result.mesh_area = surface_area(mesh_W);
   if (!(result.mesh_area > 0.0)) throw InputError("mesh: has no surface area");
-
   if (cloud.has_sensors()) {
     result.contacts_per_sensor.assign(kSensorCount, 0);
     for (const std::uint8_t s : cloud.sensors) {
       if (s < kSensorCount) ++result.contacts_per_sensor[s];
     }
   }
-
-  // Accuracy and normal error through the closest mesh point of each contact.
-  const MeshDistance distance(mesh_W);
-  std::vector<double> distances;
-  std::vector<double> angles_deg;
-  distances.reserve(cloud.size());
-  std::size_t within = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const ClosestPoint c = distance.closest(cloud.positions[i]);
-    distances.push_back(c.distance);
-    if (c.distance <= options.accuracy_threshold) ++within;
-    if (cloud.has_normals()) {
-      const Eigen::Vector3d n = cloud.normals[i].normalized();
-      const double cosine = std::clamp(n.dot(c.normal), -1.0, 1.0);
-      angles_deg.push_back(std::acos(cosine) * 180.0 / kPi);
-    }
-  }
-  result.distance = statistics_of(distances);
-  result.within_threshold = cloud.empty() ? 0.0 : static_cast<double>(within) / static_cast<double>(cloud.size());
-  if (cloud.has_normals()) result.normal_error_deg = statistics_of(angles_deg);
+  measure_accuracy(cloud, mesh_W, options, result);
 
   // Coverage on area-weighted samples, each with the earliest step at which
   // a contact within R of it was made.
@@ -171,38 +221,10 @@ CloudEvaluation evaluate_cloud(const OrientedCloud& cloud, const TriangleMesh& m
   Random random(options.sample_seed);
   const SurfaceSamples samples = sample_surface(mesh_W, sampling, random, "mesh");
   result.coverage_samples = samples.cloud.size();
-
-  const ContactCells cells(cloud.positions, options.coverage_radius);
-  std::vector<std::uint32_t> earliest(samples.cloud.size(), kNeverCovered);
-  std::size_t covered = 0;
-  for (std::size_t s = 0; s < samples.cloud.size(); ++s) {
-    std::uint32_t first = kNeverCovered;
-    bool any = false;
-    cells.for_each_within(samples.cloud.positions[s], options.coverage_radius, [&](std::size_t i) {
-      any = true;
-      const std::uint32_t step = cloud.has_steps() ? cloud.steps[i] : 0;
-      first = std::min(first, step);
-    });
-    if (any) {
-      ++covered;
-      earliest[s] = first;
-    }
-  }
-  result.coverage = static_cast<double>(covered) / static_cast<double>(std::max<std::size_t>(1, samples.cloud.size()));
-
-  if (cloud.has_steps()) {
-    std::uint32_t last_step = 0;
-    for (const std::uint32_t step : cloud.steps) last_step = std::max(last_step, step);
-    const std::uint32_t interval = options.curve_interval;
-    const std::uint64_t end = (static_cast<std::uint64_t>(last_step) + interval - 1) / interval * interval;
-    std::vector<std::uint32_t> sorted = earliest;
-    std::sort(sorted.begin(), sorted.end());
-    for (std::uint64_t step = 0; step <= end; step += interval) {
-      const auto upto = std::upper_bound(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(step));
-      const double share = static_cast<double>(upto - sorted.begin()) / static_cast<double>(sorted.size());
-      result.coverage_curve.emplace_back(static_cast<std::uint32_t>(step), share);
-    }
-  }
+  const SampleCover cover = earliest_cover(cloud, samples.cloud.positions, options.coverage_radius);
+  result.coverage =
+      static_cast<double>(cover.covered) / static_cast<double>(std::max<std::size_t>(1, samples.cloud.size()));
+  if (cloud.has_steps()) result.coverage_curve = coverage_curve(cloud.steps, cover.earliest, options.curve_interval);
   return result;
 }
 
