@@ -18,6 +18,67 @@ Json sensors_json(const std::vector<Sensor>& sensors) {
   return list;
 }
 
+Json goal_trials_json(const std::vector<Attempt::GoalTrial>& goal_trials) {
+  Json trials = Json::array();
+  for (const Attempt::GoalTrial& t : goal_trials)
+    trials.push_back({{"thumb_swapped", t.thumb_swapped},
+                      {"pinch_turned", t.pinch_turned},
+                      {"roll", t.roll},
+                      {"reason", execution_outcome_name(t.reason)},
+                      {"goal_reached", t.goal_reach.reached},
+                      {"goal_position_error", t.goal_reach.position_error},
+                      {"goal_angle_error", t.goal_reach.angle_error}});
+  return trials;
+}
+
+// The goal the attempt chose, how it was chosen and whether the arm reaches it.
+void add_goal(Json& json, const Attempt& a) {
+  json["goal"] = pose_json(a.goal_W);
+  json["pinch_offset"] = to_json(a.pinch_offset_H);
+  json["pinch_direction"] = to_json(a.pinch_direction_H);
+  json["pinch_closure"] = a.pinch_closure;
+  json["goal_variant"] = {{"thumb_swapped", a.thumb_swapped}, {"pinch_turned", a.pinch_turned}, {"roll", a.goal_roll}};
+  json["goal_variants_tried"] = goal_trials_json(a.goal_trials);
+  Json targets = Json::object();
+  for (const auto& [finger, p_W] : a.finger_targets) targets[std::string(sensor_name(finger))] = to_json(p_W);
+  json["finger_targets"] = targets;
+  json["reachability"] = {{"goal_reached", a.goal_reach.reached},
+                          {"goal_position_error", a.goal_reach.position_error},
+                          {"goal_angle_error", a.goal_reach.angle_error},
+                          {"path_waypoints_checked", a.path_reach_checked},
+                          {"path_first_unreached", a.path_reach_failed}};
+}
+
+Json plan_json(const Attempt& a, bool with_timings) {
+  if (!a.planned) return nullptr;
+  Json path = Json::array();
+  for (const auto& X : a.plan.path) path.push_back(pose_json(X));
+  return {{"status", plan_status_name(a.plan.status)},
+          {"statistics", a.plan.statistics.to_json(with_timings)},
+          {"path", path}};
+}
+
+Json phases_json(const std::vector<PhaseSpan>& spans) {
+  Json phases = Json::array();
+  for (const PhaseSpan& p : spans)
+    phases.push_back({{"name", p.name}, {"first_step", p.first_step}, {"last_step", p.last_step}});
+  return phases;
+}
+
+Json trajectory_json(const std::vector<TrajectorySample>& trajectory) {
+  Json rows = Json::array();
+  for (const TrajectorySample& s : trajectory) {
+    const Eigen::Quaterniond q = s.object_q_W.normalized();
+    rows.push_back({s.step, s.time, s.object_p_W.x(), s.object_p_W.y(), s.object_p_W.z(), q.x(), q.y(), q.z(), q.w(),
+                    s.tcp_p_W.x(), s.tcp_p_W.y(), s.tcp_p_W.z(), s.hand_force_W.x(), s.hand_force_W.y(),
+                    s.hand_force_W.z(), s.contacts, s.touching});
+  }
+  return {{"columns", {"step", "time", "object_x", "object_y", "object_z", "object_qx", "object_qy", "object_qz",
+                       "object_qw", "tcp_x", "tcp_y", "tcp_z", "hand_force_x", "hand_force_y", "hand_force_z",
+                       "contacts", "touching"}},
+          {"rows", rows}};
+}
+
 Json attempt_json(const Attempt& a, bool with_timings) {
   Json json;
   json["affordance"] = {{"rank", a.rank}, {"face_1", a.face_1}, {"face_2", a.face_2}, {"score", a.score}};
@@ -29,39 +90,9 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   json["sensed_detail"] = a.sensed_detail;
   json["wrist_load_before_release"] = to_json(a.wrist_load_before_release_W);
   json["wrist_load_lifted"] = to_json(a.wrist_load_lifted_W);
-  json["goal"] = pose_json(a.goal_W);
-  json["pinch_offset"] = to_json(a.pinch_offset_H);
-  json["pinch_direction"] = to_json(a.pinch_direction_H);
-  json["pinch_closure"] = a.pinch_closure;
   json["hand_force_at_release"] = to_json(a.hand_force_at_release_W);
-  json["goal_variant"] = {{"thumb_swapped", a.thumb_swapped}, {"pinch_turned", a.pinch_turned}, {"roll", a.goal_roll}};
-  Json trials = Json::array();
-  for (const Attempt::GoalTrial& t : a.goal_trials)
-    trials.push_back({{"thumb_swapped", t.thumb_swapped},
-                      {"pinch_turned", t.pinch_turned},
-                      {"roll", t.roll},
-                      {"reason", execution_outcome_name(t.reason)},
-                      {"goal_reached", t.goal_reach.reached},
-                      {"goal_position_error", t.goal_reach.position_error},
-                      {"goal_angle_error", t.goal_reach.angle_error}});
-  json["goal_variants_tried"] = trials;
-  Json targets = Json::object();
-  for (const auto& [finger, p_W] : a.finger_targets) targets[std::string(sensor_name(finger))] = to_json(p_W);
-  json["finger_targets"] = targets;
-  json["reachability"] = {{"goal_reached", a.goal_reach.reached},
-                          {"goal_position_error", a.goal_reach.position_error},
-                          {"goal_angle_error", a.goal_reach.angle_error},
-                          {"path_waypoints_checked", a.path_reach_checked},
-                          {"path_first_unreached", a.path_reach_failed}};
-  if (a.planned) {
-    Json path = Json::array();
-    for (const auto& X : a.plan.path) path.push_back(pose_json(X));
-    json["plan"] = {{"status", plan_status_name(a.plan.status)},
-                    {"statistics", a.plan.statistics.to_json(with_timings)},
-                    {"path", path}};
-  } else {
-    json["plan"] = nullptr;
-  }
+  add_goal(json, a);
+  json["plan"] = plan_json(a, with_timings);
   json["fingers_used"] = sensors_json(a.fingers_used);
   json["fingers_in_contact_after_closing"] = sensors_json(a.fingers_in_contact_closed);
   json["fingers_off_face"] = sensors_json(a.fingers_off_face);
@@ -74,21 +105,8 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   json["hold_time"] = a.hold_time;
   json["control_steps"] = a.control_steps;
   json["simulated_time"] = a.simulated_time;
-  Json phases = Json::array();
-  for (const PhaseSpan& p : a.phases)
-    phases.push_back({{"name", p.name}, {"first_step", p.first_step}, {"last_step", p.last_step}});
-  json["phases"] = phases;
-  Json rows = Json::array();
-  for (const TrajectorySample& s : a.trajectory) {
-    const Eigen::Quaterniond q = s.object_q_W.normalized();
-    rows.push_back({s.step, s.time, s.object_p_W.x(), s.object_p_W.y(), s.object_p_W.z(), q.x(), q.y(), q.z(), q.w(),
-                    s.tcp_p_W.x(), s.tcp_p_W.y(), s.tcp_p_W.z(), s.hand_force_W.x(), s.hand_force_W.y(),
-                    s.hand_force_W.z(), s.contacts, s.touching});
-  }
-  json["trajectory"] = {{"columns", {"step", "time", "object_x", "object_y", "object_z", "object_qx", "object_qy",
-                                     "object_qz", "object_qw", "tcp_x", "tcp_y", "tcp_z", "hand_force_x",
-                                     "hand_force_y", "hand_force_z", "contacts", "touching"}},
-                        {"rows", rows}};
+  json["phases"] = phases_json(a.phases);
+  json["trajectory"] = trajectory_json(a.trajectory);
   if (with_timings)
     json["timings"] = {{"ik", a.ik_time}, {"planning", a.planning_time}, {"simulation", a.simulation_time}};
   return json;
