@@ -105,22 +105,14 @@ double PlyDataReader::binary_scalar(PlyType type) {
     fail("truncated data: the file ends at byte " + std::to_string(bytes_.size()) + " inside this record");
   }
   switch (type) {
-    case PlyType::int8:
-      return read_binary<std::int8_t>();
-    case PlyType::uint8:
-      return read_binary<std::uint8_t>();
-    case PlyType::int16:
-      return read_binary<std::int16_t>();
-    case PlyType::uint16:
-      return read_binary<std::uint16_t>();
-    case PlyType::int32:
-      return read_binary<std::int32_t>();
-    case PlyType::uint32:
-      return read_binary<std::uint32_t>();
-    case PlyType::float32:
-      return read_binary<float>();
-    case PlyType::float64:
-      return read_binary<double>();
+    case PlyType::int8: return read_binary<std::int8_t>();
+    case PlyType::uint8: return read_binary<std::uint8_t>();
+    case PlyType::int16: return read_binary<std::int16_t>();
+    case PlyType::uint16: return read_binary<std::uint16_t>();
+    case PlyType::int32: return read_binary<std::int32_t>();
+    case PlyType::uint32: return read_binary<std::uint32_t>();
+    case PlyType::float32: return read_binary<float>();
+    case PlyType::float64: return read_binary<double>();
   }
   return 0.0;
 }

@@ -89,22 +89,10 @@ DistanceStatistics statistics_of(std::vector<double> values) {
 }
 
 Json statistics_to_json(const DistanceStatistics& s) {
-  Json j;
-  j["count"] = s.count;
-  if (s.count == 0) {
-    j["mean"] = nullptr;
-    j["median"] = nullptr;
-    j["p90"] = nullptr;
-    j["p95"] = nullptr;
-    j["max"] = nullptr;
-  } else {
-    j["mean"] = s.mean;
-    j["median"] = s.median;
-    j["p90"] = s.p90;
-    j["p95"] = s.p95;
-    j["max"] = s.max;
-  }
-  return j;
+  // Without values every statistic but the count is null.
+  const auto value = [&](double v) { return s.count == 0 ? Json(nullptr) : Json(v); };
+  return Json{{"count", s.count},         {"mean", value(s.mean)}, {"median", value(s.median)},
+              {"p90", value(s.p90)},      {"p95", value(s.p95)},   {"max", value(s.max)}};
 }
 
 // Accuracy and normal error through the closest mesh point of each contact.
