@@ -95,6 +95,31 @@ Json summarize_document(const Json& json, const std::string& source) {
   return Json{{"format", json["format"]}, {"version", json["version"]}, {"keys", keys}};
 }
 
+// The kind of a file by its content, then its extension: a PLY with faces
+// is a mesh, without a cloud; a JSON document by its own "format".
+InspectKind guess_kind(const std::string& bytes, const std::string& path) {
+  if (has_ply_magic(bytes)) {
+    return parse_ply_layout(bytes, path).count("face") > 0 ? InspectKind::mesh : InspectKind::cloud;
+  }
+  const std::string extension = lower_extension(path);
+  if (bytes.compare(0, 3, "OFF") == 0 || extension == "off" || extension == "stl" || extension == "obj" ||
+      bytes.compare(0, 5, "solid") == 0) {
+    return InspectKind::mesh;
+  }
+  const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || bytes[first] != '{') {
+    throw InputError(path + ": not a file inspect knows: expected PLY, OFF, STL, OBJ or a JSON document");
+  }
+  // A syntax error is reported as such.
+  const JsonDocument document = JsonDocument::parse_plain(bytes, path);
+  const Json& json = document.json();
+  const std::string format =
+      json.is_object() && json.contains("format") && json["format"].is_string() ? json["format"].get<std::string>() : "";
+  if (format == "scene") return InspectKind::scene;
+  if (format == "hand-profile") return InspectKind::hand_profile;
+  return InspectKind::json;
+}
+
 }  // namespace
 
 InspectKind inspect_kind_from_name(const std::string& name) {
@@ -171,28 +196,7 @@ Json summarize_mesh(const TriangleMesh& mesh) {
 Json inspect_file(const std::string& path, InspectKind kind) {
   const std::string bytes = read_file(path);
   const bool is_ply = has_ply_magic(bytes);
-  if (kind == InspectKind::automatic) {
-    const std::size_t first = bytes.find_first_not_of(" \t\r\n");
-    if (is_ply) {
-      kind = parse_ply_layout(bytes, path).count("face") > 0 ? InspectKind::mesh : InspectKind::cloud;
-    } else if (const std::string extension = lower_extension(path);
-               bytes.compare(0, 3, "OFF") == 0 || extension == "off" || extension == "stl" || extension == "obj" ||
-               bytes.compare(0, 5, "solid") == 0) {
-      kind = InspectKind::mesh;
-    } else if (first != std::string::npos && bytes[first] == '{') {
-      // The document's own "format" decides; a syntax error is reported as such.
-      const JsonDocument document = JsonDocument::parse_plain(bytes, path);
-      const Json& json = document.json();
-      const std::string format = json.is_object() && json.contains("format") && json["format"].is_string()
-                                     ? json["format"].get<std::string>()
-                                     : "";
-      kind = format == "scene" ? InspectKind::scene
-             : format == "hand-profile" ? InspectKind::hand_profile
-                                        : InspectKind::json;
-    } else {
-      throw InputError(path + ": not a file inspect knows: expected PLY, OFF, STL, OBJ or a JSON document");
-    }
-  }
+  if (kind == InspectKind::automatic) kind = guess_kind(bytes, path);
 
   Json summary = make_document(kFormat, kVersion);
   summary["file"] = path;
