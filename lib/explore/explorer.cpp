@@ -233,13 +233,30 @@ class Explorer {
   }
 
   void control_step(std::uint32_t step, ExplorationResult& result) {
-    // 1. The observer on the speeds measured over the last speed_window
-    // control steps: net displacement over that time, not the instantaneous
-    // velocity, in which the light finger links chatter at many times their
-    // commanded speed and a hand stuck in a structural minimum jitters.
     std::array<Eigen::Vector3d, kRcpCount> p_W;
     for (int r = 0; r < kRcpCount; ++r) p_W[static_cast<std::size_t>(r)] = sim_.rcp_position_W(static_cast<Rcp>(r));
     const PalmPose palm = sim_.palm_pose();
+    const ControlMode mode = observe(step, p_W, palm);
+    sim_.step_control(command_for(mode, p_W, palm));
+    record_contacts(step);
+    // Attractive sources reached without contact.
+    for (int r = 0; r < kRcpCount; ++r) {
+      const auto rcp = static_cast<Rcp>(r);
+      field_.on_rcp(sim_.rcp_position_W(rcp), touched_[static_cast<std::size_t>(sensor_of(rcp))]);
+    }
+    // Gap sources.
+    if (options_.placement.gap_sources && step % static_cast<std::uint32_t>(options_.placement.gap_interval) == 0) {
+      result.gap_updates.push_back(field_.update_gaps(recorder_.cloud(), step));
+    }
+  }
+
+  // The observer on the speeds measured over the last speed_window control
+  // steps (RCPs at p_W now): net displacement over that time, not the
+  // instantaneous velocity, in which the light finger links chatter at many
+  // times their commanded speed and a hand stuck in a structural minimum
+  // jitters. A repeated stall is a trap: the goals nearest the stalled RCPs
+  // hold it there and are out of reach from here, and are deleted.
+  ControlMode observe(std::uint32_t step, const std::array<Eigen::Vector3d, kRcpCount>& p_W, const PalmPose& palm) {
     ControlMode mode = ControlMode::explore;
     const std::size_t window = static_cast<std::size_t>(options_.speed_window);
     if (history_.size() == window) {
@@ -256,8 +273,6 @@ class Explorer {
       const std::size_t events_before = observer_.events().size();
       mode = observer_.update(step - 1, tcp_speed, mean_fingertip_speed, palm.p_W);
       if (observer_.events().size() > events_before && observer_.events().back().repeated) {
-        // A trap: the goals nearest the stalled RCPs hold it there and are
-        // out of reach from here.
         std::size_t deleted = field_.remove_nearest_attractive(p_W[tcp], options_.trap_deletions_tcp);
         for (int f = 0; f < kFingerCount; ++f) {
           deleted += field_.remove_nearest_attractive(p_W[static_cast<std::size_t>(f)], options_.trap_deletions_fingertip);
@@ -267,37 +282,41 @@ class Explorer {
     }
     history_.push_back(p_W);
     if (history_.size() > window) history_.pop_front();
+    return mode;
+  }
 
-    // 2. The command.
+  // The command of the control step in `mode`.
+  ControlCommand command_for(ControlMode mode, const std::array<Eigen::Vector3d, kRcpCount>& p_W,
+                             const PalmPose& palm) {
     ControlCommand command;
     if (mode == ControlMode::large_reconfiguration) {
       command.joint_targets = sim_.initial_configuration();
-    } else {
-      const bool invert = mode == ControlMode::small_reconfiguration;
-      for (int r = 0; r < kRcpCount; ++r) {
-        const auto rcp = static_cast<Rcp>(r);
-        command.rcp_velocity_W[static_cast<std::size_t>(r)] = rcp_velocity(rcp, p_W, invert);
-      }
-      // While a sensor touches, the palm is left to the contacts and the
-      // RCP motors unless asked otherwise: held facing the centre, the hand
-      // cannot roll over the object and stays on its first contact (held:
-      // mean coverage of seeds 1-3 lower on sphere, receiver and bunny;
-      // docs/exploration.md).
-      const bool touching = std::find(touched_.begin(), touched_.end(), true) != touched_.end();
-      if (options_.palm_faces_estimate && (options_.palm_faces_estimate_in_contact || !touching)) {
-        const Eigen::Vector3d to_centre = estimate_.center_W - palm.p_W;
-        if (to_centre.norm() > 1e-6) {
-          const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(palm.normal_W, to_centre.normalized());
-          command.palm_orientation_W = (turn * palm.orientation_W).normalized();
-        }
+      return command;
+    }
+    const bool invert = mode == ControlMode::small_reconfiguration;
+    for (int r = 0; r < kRcpCount; ++r) {
+      const auto rcp = static_cast<Rcp>(r);
+      command.rcp_velocity_W[static_cast<std::size_t>(r)] = rcp_velocity(rcp, p_W, invert);
+    }
+    // While a sensor touches, the palm is left to the contacts and the
+    // RCP motors unless asked otherwise: held facing the centre, the hand
+    // cannot roll over the object and stays on its first contact (held:
+    // mean coverage of seeds 1-3 lower on sphere, receiver and bunny;
+    // docs/exploration.md).
+    const bool touching = std::find(touched_.begin(), touched_.end(), true) != touched_.end();
+    if (options_.palm_faces_estimate && (options_.palm_faces_estimate_in_contact || !touching)) {
+      const Eigen::Vector3d to_centre = estimate_.center_W - palm.p_W;
+      if (to_centre.norm() > 1e-6) {
+        const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(palm.normal_W, to_centre.normalized());
+        command.palm_orientation_W = (turn * palm.orientation_W).normalized();
       }
     }
+    return command;
+  }
 
-    // 3. Physics.
-    sim_.step_control(command);
-
-    // 4. Contacts: one per sensor, from the last physics step of this
-    // control step in which the sensor touched.
+  // Contacts: one per sensor, from the last physics step of this control
+  // step in which the sensor touched, to the recorder and the field.
+  void record_contacts(std::uint32_t step) {
     const std::array<std::optional<TactileContact>, kSensorCount> last = representative_contacts(sim_.contacts());
     // The sensor reports the normal of its touched part (the taxel's). Ideal
     // sensing (the ablation) keeps the old orientation exactly: the shape's
@@ -323,17 +342,6 @@ class Explorer {
       if (index < 0) continue;
       ++contacts_per_sensor_[static_cast<std::size_t>(s)];
       field_.on_contact(c.p_W, recorder_.points_within(c.p_W, options_.placement.isolation_radius, index));
-    }
-
-    // 5. Attractive sources reached without contact.
-    for (int r = 0; r < kRcpCount; ++r) {
-      const auto rcp = static_cast<Rcp>(r);
-      field_.on_rcp(sim_.rcp_position_W(rcp), touched_[static_cast<std::size_t>(sensor_of(rcp))]);
-    }
-
-    // 6. Gap sources.
-    if (options_.placement.gap_sources && step % static_cast<std::uint32_t>(options_.placement.gap_interval) == 0) {
-      result.gap_updates.push_back(field_.update_gaps(recorder_.cloud(), step));
     }
   }
 
