@@ -73,21 +73,18 @@ class LineReader {
   int line_ = 0;
 };
 
-std::optional<double> parse_double(std::string_view word) {
+// The whole word as a number of type T (a leading '+' allowed), or nullopt.
+template <typename T>
+std::optional<T> parse_number(std::string_view word) {
   if (!word.empty() && word[0] == '+') word.remove_prefix(1);
-  double value = 0.0;
+  T value{};
   const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
   if (error != std::errc() || end != word.data() + word.size()) return std::nullopt;
   return value;
 }
 
-std::optional<long long> parse_integer(std::string_view word) {
-  if (!word.empty() && word[0] == '+') word.remove_prefix(1);
-  long long value = 0;
-  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (error != std::errc() || end != word.data() + word.size()) return std::nullopt;
-  return value;
-}
+std::optional<double> parse_double(std::string_view word) { return parse_number<double>(word); }
+std::optional<long long> parse_integer(std::string_view word) { return parse_number<long long>(word); }
 
 void require_triangles(const TriangleMesh& mesh, const std::string& source) {
   if (mesh.triangles.empty()) throw InputError(source + ": empty mesh (no faces)");
@@ -104,90 +101,126 @@ bool is_off_keyword(std::string_view word) {
   return prefix.find_first_not_of("STCN") == std::string_view::npos;
 }
 
-TriangleMesh parse_off(const std::string& text, const std::string& source) {
-  LineReader lines(text, true);
-  std::vector<std::string_view> words;
-  const auto fail = [&](const std::string& what) {
-    throw InputError(source + ": line " + std::to_string(lines.line()) + ": " + what);
-  };
-  if (!lines.next(words) || !is_off_keyword(words[0])) {
-    throw InputError(source + ": line " + std::to_string(std::max(lines.line(), 1)) +
-                     ": expected the keyword OFF (not an OFF file)");
-  }
-  // Counts on the keyword line ("OFF 8 6 0") or on the next line.
-  std::vector<std::string_view> counts(words.begin() + 1, words.end());
-  if (counts.size() == 1 && counts[0] == "BINARY") fail("binary OFF is not supported (expected ascii OFF)");
-  if (counts.empty()) {
-    if (!lines.next(words)) fail("unexpected end of file (expected the counts line \"vertices faces edges\")");
-    counts = words;
-  }
-  if (counts.size() < 2 || counts.size() > 3) fail("expected the counts \"vertices faces [edges]\"");
-  const auto vertex_count = parse_integer(counts[0]);
-  const auto face_count = parse_integer(counts[1]);
-  if (!vertex_count || *vertex_count < 0 || !face_count || *face_count < 0 ||
-      (counts.size() == 3 && (!parse_integer(counts[2]) || *parse_integer(counts[2]) < 0))) {
-    fail("expected non-negative whole numbers \"vertices faces [edges]\"");
-  }
-  // Every vertex and face takes a line of at least two bytes: refuse counts
-  // the rest of the file cannot hold, and reserve no more than the shortest
-  // valid vertex line ("0 0 0\n", 6 bytes) allows.
-  const std::uint64_t remaining = lines.remaining_bytes() + 1;
-  const auto vertices = static_cast<std::uint64_t>(*vertex_count);
-  const auto faces = static_cast<std::uint64_t>(*face_count);
-  if (vertices > remaining / 2 || faces > remaining / 2 || (vertices + faces) * 2 > remaining) {
-    fail("the counts " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
-         " faces cannot fit in the remaining " + std::to_string(remaining - 1) + " bytes (truncated file or wrong counts)");
-  }
-  if (*vertex_count > INT_MAX) fail("too many vertices");
+// Reads an ascii OFF file line by line; every failure names the line.
+class OffReader {
+ public:
+  OffReader(const std::string& text, const std::string& source) : lines_(text, true), source_(source) {}
 
-  TriangleMesh mesh;
-  mesh.vertices.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(vertices, remaining / 6)));
-  for (long long i = 0; i < *vertex_count; ++i) {
-    if (!lines.next(words)) {
-      fail("unexpected end of file at vertex " + std::to_string(i) + " (the counts announce " +
-           std::to_string(*vertex_count) + " vertices)");
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(source_ + ": line " + std::to_string(lines_.line()) + ": " + what);
+  }
+
+  // The keyword and the counts, checked against what the rest of the file can hold.
+  void read_counts() {
+    if (!lines_.next(words_) || !is_off_keyword(words_[0])) {
+      throw InputError(source_ + ": line " + std::to_string(std::max(lines_.line(), 1)) +
+                       ": expected the keyword OFF (not an OFF file)");
     }
-    if (words.size() < 3) fail("vertex " + std::to_string(i) + ": expected x y z");
+    // Counts on the keyword line ("OFF 8 6 0") or on the next line.
+    std::vector<std::string_view> counts(words_.begin() + 1, words_.end());
+    if (counts.size() == 1 && counts[0] == "BINARY") fail("binary OFF is not supported (expected ascii OFF)");
+    if (counts.empty()) {
+      if (!lines_.next(words_)) fail("unexpected end of file (expected the counts line \"vertices faces edges\")");
+      counts = words_;
+    }
+    if (counts.size() < 2 || counts.size() > 3) fail("expected the counts \"vertices faces [edges]\"");
+    const auto vertex_count = parse_integer(counts[0]);
+    const auto face_count = parse_integer(counts[1]);
+    if (!vertex_count || *vertex_count < 0 || !face_count || *face_count < 0 ||
+        (counts.size() == 3 && (!parse_integer(counts[2]) || *parse_integer(counts[2]) < 0))) {
+      fail("expected non-negative whole numbers \"vertices faces [edges]\"");
+    }
+    vertex_count_ = *vertex_count;
+    face_count_ = *face_count;
+    // Every vertex and face takes a line of at least two bytes: refuse counts
+    // the rest of the file cannot hold.
+    remaining_ = lines_.remaining_bytes() + 1;
+    const auto vertices = static_cast<std::uint64_t>(vertex_count_);
+    const auto faces = static_cast<std::uint64_t>(face_count_);
+    if (vertices > remaining_ / 2 || faces > remaining_ / 2 || (vertices + faces) * 2 > remaining_) {
+      fail("the counts " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+           " faces cannot fit in the remaining " + std::to_string(remaining_ - 1) +
+           " bytes (truncated file or wrong counts)");
+    }
+    if (vertex_count_ > INT_MAX) fail("too many vertices");
+  }
+
+  long long vertex_count() const { return vertex_count_; }
+  long long face_count() const { return face_count_; }
+  // No more than the shortest valid vertex line ("0 0 0\n", 6 bytes) allows.
+  std::size_t vertices_to_reserve() const {
+    return static_cast<std::size_t>(std::min<std::uint64_t>(static_cast<std::uint64_t>(vertex_count_), remaining_ / 6));
+  }
+
+  Eigen::Vector3d read_vertex(long long i) {
+    if (!lines_.next(words_)) {
+      fail("unexpected end of file at vertex " + std::to_string(i) + " (the counts announce " +
+           std::to_string(vertex_count_) + " vertices)");
+    }
+    if (words_.size() < 3) fail("vertex " + std::to_string(i) + ": expected x y z");
     Eigen::Vector3d v;
     for (int k = 0; k < 3; ++k) {
-      const auto value = parse_double(words[k]);
-      if (!value) fail("vertex " + std::to_string(i) + ": \"" + std::string(words[k]) + "\" is not a number");
+      const auto value = parse_double(words_[k]);
+      if (!value) fail("vertex " + std::to_string(i) + ": \"" + std::string(words_[k]) + "\" is not a number");
       v[k] = *value;
     }
     if (!v.allFinite()) fail("vertex " + std::to_string(i) + ": non-finite coordinate");
-    mesh.vertices.push_back(v);
+    return v;
   }
-  for (long long f = 0; f < *face_count; ++f) {
-    if (!lines.next(words)) {
+
+  // Face f's polygon, fanned into triangles of `mesh`.
+  void read_face(long long f, TriangleMesh& mesh) {
+    if (!lines_.next(words_)) {
       fail("unexpected end of file at face " + std::to_string(f) + " (the counts announce " +
-           std::to_string(*face_count) + " faces)");
+           std::to_string(face_count_) + " faces)");
     }
-    const auto corners = parse_integer(words[0]);
+    const auto corners = parse_integer(words_[0]);
     if (!corners || *corners < 3) {
-      fail("face " + std::to_string(f) + ": expected a corner count of at least 3, found \"" + std::string(words[0]) +
-           "\"");
+      fail("face " + std::to_string(f) + ": expected a corner count of at least 3, found \"" +
+           std::string(words_[0]) + "\"");
     }
-    if (static_cast<long long>(words.size()) - 1 < *corners) {
+    if (static_cast<long long>(words_.size()) - 1 < *corners) {
       fail("face " + std::to_string(f) + ": expected " + std::to_string(*corners) + " vertex indices, found " +
-           std::to_string(words.size() - 1));
+           std::to_string(words_.size() - 1));
     }
     // Values after the indices (a face colour) are ignored.
     std::vector<int> indices;
     for (long long k = 0; k < *corners; ++k) {
-      const auto index = parse_integer(words[1 + k]);
-      if (!index) fail("face " + std::to_string(f) + ": \"" + std::string(words[1 + k]) + "\" is not a vertex index");
-      if (*index < 0 || *index >= *vertex_count) {
+      const auto index = parse_integer(words_[1 + k]);
+      if (!index) fail("face " + std::to_string(f) + ": \"" + std::string(words_[1 + k]) + "\" is not a vertex index");
+      if (*index < 0 || *index >= vertex_count_) {
         fail("face " + std::to_string(f) + ": vertex index " + std::to_string(*index) + " out of range (the mesh has " +
-             std::to_string(*vertex_count) + " vertices)");
+             std::to_string(vertex_count_) + " vertices)");
       }
       indices.push_back(static_cast<int>(*index));
     }
     for (std::size_t k = 1; k + 1 < indices.size(); ++k) mesh.triangles.push_back({indices[0], indices[k], indices[k + 1]});
   }
-  if (lines.next(words)) {
-    fail("content after the last face (the counts announce " + std::to_string(*vertex_count) + " vertices and " +
-         std::to_string(*face_count) + " faces)");
+
+  void require_end() {
+    if (lines_.next(words_)) {
+      fail("content after the last face (the counts announce " + std::to_string(vertex_count_) + " vertices and " +
+           std::to_string(face_count_) + " faces)");
+    }
   }
+
+ private:
+  LineReader lines_;
+  const std::string& source_;
+  std::vector<std::string_view> words_;
+  long long vertex_count_ = 0;
+  long long face_count_ = 0;
+  std::uint64_t remaining_ = 0;
+};
+
+TriangleMesh parse_off(const std::string& text, const std::string& source) {
+  OffReader reader(text, source);
+  reader.read_counts();
+  TriangleMesh mesh;
+  mesh.vertices.reserve(reader.vertices_to_reserve());
+  for (long long i = 0; i < reader.vertex_count(); ++i) mesh.vertices.push_back(reader.read_vertex(i));
+  for (long long f = 0; f < reader.face_count(); ++f) reader.read_face(f, mesh);
+  reader.require_end();
   return mesh;
 }
 
@@ -468,7 +501,7 @@ TriangleMesh parse_obj(const std::string& text, const std::string& source, std::
 enum class MeshFormat { ply, off, ascii_stl, binary_stl, obj, unknown };
 
 MeshFormat detect_format(const std::string& bytes, const std::string& source) {
-  if (bytes.compare(0, 4, "ply\n") == 0 || bytes.compare(0, 5, "ply\r\n") == 0) return MeshFormat::ply;
+  if (has_ply_magic(bytes)) return MeshFormat::ply;
   // Binary STL headers may begin with "solid" too: the exact size decides.
   if (is_binary_stl_size(bytes)) return MeshFormat::binary_stl;
   std::size_t first = 0;
@@ -499,29 +532,24 @@ MeshFormat detect_format(const std::string& bytes, const std::string& source) {
   return MeshFormat::unknown;
 }
 
-// Parses any supported format; the material libraries an OBJ file names are
-// collected into `libraries` (other formats have none).
-TriangleMesh parse_any_mesh(const std::string& bytes, const std::string& source, std::vector<MaterialLibrary>& libraries) {
-  TriangleMesh mesh;
+// Parses any supported format, a mesh without triangles included; the
+// material libraries an OBJ file names are collected into `libraries`
+// (other formats have none).
+TriangleMesh parse_by_format(const std::string& bytes, const std::string& source,
+                             std::vector<MaterialLibrary>& libraries) {
   switch (detect_format(bytes, source)) {
-    case MeshFormat::ply:
-      mesh = parse_mesh_ply(bytes, source);
-      break;
-    case MeshFormat::off:
-      mesh = parse_off(bytes, source);
-      break;
-    case MeshFormat::ascii_stl:
-      mesh = parse_ascii_stl(bytes, source);
-      break;
-    case MeshFormat::binary_stl:
-      mesh = parse_binary_stl(bytes, source);
-      break;
-    case MeshFormat::obj:
-      mesh = parse_obj(bytes, source, libraries);
-      break;
-    case MeshFormat::unknown:
-      throw InputError(source + ": unknown mesh format (expected OFF, PLY, STL or OBJ, by content or extension)");
+    case MeshFormat::ply: return parse_mesh_ply(bytes, source);
+    case MeshFormat::off: return parse_off(bytes, source);
+    case MeshFormat::ascii_stl: return parse_ascii_stl(bytes, source);
+    case MeshFormat::binary_stl: return parse_binary_stl(bytes, source);
+    case MeshFormat::obj: return parse_obj(bytes, source, libraries);
+    case MeshFormat::unknown: break;
   }
+  throw InputError(source + ": unknown mesh format (expected OFF, PLY, STL or OBJ, by content or extension)");
+}
+
+TriangleMesh parse_any_mesh(const std::string& bytes, const std::string& source, std::vector<MaterialLibrary>& libraries) {
+  TriangleMesh mesh = parse_by_format(bytes, source, libraries);
   require_triangles(mesh, source);
   return mesh;
 }
@@ -534,7 +562,7 @@ TriangleMesh parse_mesh(const std::string& bytes, const std::string& source) {
 }
 
 TriangleMesh read_mesh(const std::string& path) {
-  if (path == "-") return parse_mesh(read_file(path), "<stdin>");
+  if (path == "-") return parse_mesh(read_file(path), input_name(path));
   std::vector<MaterialLibrary> libraries;
   TriangleMesh mesh = parse_any_mesh(read_file(path), path, libraries);
   // Downloaded OBJ files often name a material file they came without; the
