@@ -1,0 +1,190 @@
+#include "core/option_list.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/tool.h"
+
+namespace tg {
+namespace {
+
+enum class Shape { sphere, box };
+
+struct InnerOptions {
+  double time_limit = 1.0;
+  int rounds = 5;
+};
+
+struct DemoOptions {
+  int max_attempts = 5;
+  double radius = 0.01;
+  bool fallback = false;
+  bool plan = true;
+  bool gaps = true;
+  std::string mode = "fast";
+  Shape shape = Shape::sphere;
+  double hidden = 0.5;
+  InnerOptions inner;
+};
+
+void declare(OptionList& list, DemoOptions& o) {
+  list.add("--max-attempts", "max_attempts", o.max_attempts, "most attempts").at_least(1);
+  list.add("--radius", "radius", o.radius, "search radius (m)").positive();
+  list.add("--fallback", "fallback", o.fallback, "try the next").flag();
+  list.add("--plan", "plan", o.plan, "plan first (true/false)");
+  list.add("--no-gaps", "gaps", o.gaps, "no gap sources").negated_flag();
+  list.add("--mode", "mode", o.mode, "fast or slow").one_of({"fast", "slow"});
+  list.add_choice("--shape", "shape", o.shape, {{"sphere", Shape::sphere}, {"box", Shape::box}}, "the shape");
+  list.add("", "hidden", o.hidden, "not on the command line").range(0.0, 1.0, false, true);
+  OptionList& inner = list.group("inner");
+  inner.add("--time-limit", "time_limit", o.inner.time_limit, "s").range(0.0, 3600.0, true);
+  inner.add("--rounds", "", o.inner.rounds, "not serialised").non_negative();
+}
+
+// Parses `arguments` with a tool holding the demo options' list; returns the status.
+struct Parsed {
+  int status = -1;
+  std::string err;
+};
+
+class OptionListTest : public ::testing::Test {
+ protected:
+  Parsed parse(std::vector<std::string> arguments, const std::function<void()>& work = [] {}) {
+    declare(list, options);
+    list.add_to(tool);
+    arguments.insert(arguments.begin(), "demo");
+    std::vector<char*> argv;
+    for (std::string& argument : arguments) argv.push_back(argument.data());
+    ::testing::internal::CaptureStderr();
+    ::testing::internal::CaptureStdout();
+    Parsed parsed;
+    parsed.status = tool.run(static_cast<int>(argv.size()), argv.data(), [&] {
+      list.check();
+      work();
+      return 0;
+    });
+    static_cast<void>(::testing::internal::GetCapturedStdout());
+    parsed.err = ::testing::internal::GetCapturedStderr();
+    return parsed;
+  }
+
+  Tool tool{"demo", "A tool for tests."};
+  DemoOptions options;
+  OptionList list{"demo options"};
+};
+
+TEST_F(OptionListTest, RegistersEveryCommandLineOptionAndSetsTheFields) {
+  const Parsed parsed = parse({"--max-attempts", "3", "--radius", "0.5", "--fallback", "--plan", "false", "--no-gaps",
+                               "--mode", "slow", "--shape", "box", "--time-limit", "2", "--rounds", "7"});
+  ASSERT_EQ(parsed.status, 0) << parsed.err;
+  EXPECT_EQ(options.max_attempts, 3);
+  EXPECT_DOUBLE_EQ(options.radius, 0.5);
+  EXPECT_TRUE(options.fallback);
+  EXPECT_FALSE(options.plan);
+  EXPECT_FALSE(options.gaps);
+  EXPECT_EQ(options.mode, "slow");
+  EXPECT_EQ(options.shape, Shape::box);
+  EXPECT_DOUBLE_EQ(options.inner.time_limit, 2.0);
+  EXPECT_EQ(options.inner.rounds, 7);
+  EXPECT_EQ(tool.app().get_option_no_throw("--hidden"), nullptr);
+}
+
+TEST_F(OptionListTest, ToolRecordsTheOptionsAsBeforeWithNegatedFlagsAsFlags) {
+  Json recorded;
+  const Parsed parsed = parse({"--radius", "0.25"}, [&] { recorded = tool.resolved_options(); });
+  ASSERT_EQ(parsed.status, 0) << parsed.err;
+  EXPECT_EQ(recorded["radius"], Json(0.25));
+  EXPECT_EQ(recorded["max-attempts"], Json(5));
+  EXPECT_EQ(recorded["fallback"], Json(false));
+  EXPECT_EQ(recorded["plan"], Json(true));
+  EXPECT_EQ(recorded["no-gaps"], Json(false));
+  EXPECT_EQ(recorded["shape"], Json("sphere"));
+  EXPECT_EQ(recorded["mode"], Json("fast"));
+}
+
+TEST_F(OptionListTest, ToJsonHasEveryKeyedFieldWithGroupsNested) {
+  declare(list, options);
+  options.shape = Shape::box;
+  const Json json = list.to_json();
+  const Json expected = {{"max_attempts", 5}, {"radius", 0.01}, {"fallback", false}, {"plan", true},
+                         {"gaps", true},      {"mode", "fast"},  {"shape", "box"},    {"hidden", 0.5},
+                         {"inner", {{"time_limit", 1.0}}}};
+  EXPECT_EQ(json, expected);
+}
+
+TEST_F(OptionListTest, FailingCheckNamesTheOptionAsTyped) {
+  const Parsed parsed = parse({"--max-attempts", "0"});
+  EXPECT_EQ(parsed.status, 2);
+  EXPECT_EQ(parsed.err, "demo: error: option --max-attempts: must be >= 1, got 0\n");
+}
+
+TEST_F(OptionListTest, RangeAndNestedChecksNameTheOption) {
+  EXPECT_EQ(parse({"--time-limit", "0"}).err, "demo: error: option --time-limit: must be in (0, 3600], got 0\n");
+}
+
+TEST_F(OptionListTest, TextAndChoiceOptionsRefuseUnknownNames) {
+  EXPECT_EQ(parse({"--mode", "medium"}).err, "demo: error: option --mode: must be one of fast, slow, got medium\n");
+}
+
+TEST_F(OptionListTest, ChoiceRefusesAnUnknownNameWhileParsing) {
+  const Parsed parsed = parse({"--shape", "cone"});
+  EXPECT_EQ(parsed.status, 2);
+  EXPECT_EQ(parsed.err, "demo: error: option --shape: must be one of sphere, box, got cone\n");
+}
+
+TEST_F(OptionListTest, CheckOfAFieldOffTheCommandLineNamesOwnerAndKey) {
+  declare(list, options);
+  options.hidden = 1.0;
+  try {
+    list.check();
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "demo options: hidden must be in [0, 1), got 1");
+  }
+  options.hidden = 0.5;
+  options.radius = std::nan("");
+  EXPECT_THROW(list.check(), InputError);  // a numeric check requires a finite value
+}
+
+TEST_F(OptionListTest, GivenIsTrueOnlyForOptionsOnTheCommandLineOrInParams) {
+  bool radius_given = true, attempts_given = false, time_given = false;
+  const Parsed parsed = parse({"--max-attempts", "2", "--time-limit", "3"}, [&] {
+    radius_given = list.given("radius");
+    attempts_given = list.given("max_attempts");
+    time_given = list.given("inner.time_limit");
+  });
+  ASSERT_EQ(parsed.status, 0) << parsed.err;
+  EXPECT_FALSE(radius_given);
+  EXPECT_TRUE(attempts_given);
+  EXPECT_TRUE(time_given);
+  EXPECT_FALSE(list.given("hidden"));
+  EXPECT_FALSE(list.given("no_such_key"));
+}
+
+TEST_F(OptionListTest, PresetSetsOnlyTheOptionsNotGivenAndTheRecordShowsThem) {
+  Json recorded;
+  std::vector<std::string> set;
+  const Parsed parsed = parse({"--radius", "0.2"}, [&] {
+    set = list.apply_preset({{"radius", 0.3}, {"plan", false}, {"inner.time_limit", 9.0}});
+    recorded = tool.resolved_options();
+    list.record_values(recorded, set);
+  });
+  ASSERT_EQ(parsed.status, 0) << parsed.err;
+  EXPECT_DOUBLE_EQ(options.radius, 0.2);  // given: kept
+  EXPECT_FALSE(options.plan);
+  EXPECT_DOUBLE_EQ(options.inner.time_limit, 9.0);
+  EXPECT_EQ(set, (std::vector<std::string>{"inner.time_limit", "plan"}));
+  EXPECT_EQ(recorded["plan"], Json(false));
+  EXPECT_EQ(recorded["time-limit"], Json(9.0));
+  EXPECT_EQ(recorded["radius"], Json(0.2));
+}
+
+TEST_F(OptionListTest, PresetRefusesUnknownKeysAndMistypedValues) {
+  declare(list, options);
+  EXPECT_THROW(list.apply_preset({{"no_such_key", 1}}), InputError);
+  EXPECT_THROW(list.apply_preset({{"max_attempts", "three"}}), InputError);
+  EXPECT_THROW(list.apply_preset({{"max_attempts", 2.5}}), InputError);
+}
+
+}  // namespace
+}  // namespace tg
