@@ -192,4 +192,24 @@ class OptionList {
   std::vector<std::pair<std::string, std::unique_ptr<OptionList>>> groups_;
 };
 
+// check() and to_json() of an options struct from its one declaration,
+// `void declare_options(OptionList&, Options&)` beside the struct (found by
+// argument-dependent lookup). The list is made over a copy, since a list
+// needs fields it may write.
+template <class Options>
+void check_declared(const Options& options, const std::string& owner) {
+  Options copy = options;
+  OptionList list(owner);
+  declare_options(list, copy);
+  list.check();
+}
+
+template <class Options>
+Json declared_to_json(const Options& options) {
+  Options copy = options;
+  OptionList list("");
+  declare_options(list, copy);
+  return list.to_json();
+}
+
 }  // namespace tg

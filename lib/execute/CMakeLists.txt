@@ -1,3 +1,3 @@
 touchgrasp_module(execute
-  SOURCES hand_model.cpp grasp_execution.cpp result_io.cpp
+  SOURCES hand_model.cpp grasp_execution.cpp execution_options.cpp result_io.cpp
   DEPENDS touchgrasp_plan touchgrasp_explore touchgrasp_sim touchgrasp_robot touchgrasp_grasp touchgrasp_scene touchgrasp_core)

@@ -266,6 +266,12 @@ struct ExecutionOptions {
 std::vector<std::string> apply_preset(ExecutionOptions& options, const std::string& preset,
                                       const std::function<bool(const std::string&)>& given);
 
+class OptionList;
+// The one declaration of the options above (execution_options.cpp):
+// command-line names, keys, descriptions, checks; execute-grasp registers
+// them from it.
+void declare_options(OptionList& list, ExecutionOptions& options);
+
 // The reachability check of one TCP pose.
 struct ReachCheck {
   bool reached = false;

@@ -145,36 +145,6 @@ std::vector<std::string> planner_names() {
           "lazyprm",    "bitstar", "kpiece", "bkpiece",         "est", "sbl"};
 }
 
-void PlannerOptions::check() const {
-  const std::string where = "planner options";
-  const auto names = planner_names();
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  require_input(std::find(names.begin(), names.end(), planner) != names.end(), where,
-                "unknown planner '" + planner + "' (expected one of " + list + ")");
-  require_input(std::isfinite(time_limit) && time_limit > 0.0 && time_limit <= 3600.0, where,
-                "time_limit must be in (0, 3600] s");
-  require_input(std::isfinite(bounds_padding) && bounds_padding >= 0.0, where, "bounds_padding must be >= 0 m");
-  require_input(std::isfinite(rotation_weight) && rotation_weight > 0.0, where, "rotation_weight must be > 0 m/rad");
-  require_input(std::isfinite(motion_resolution) && motion_resolution > 1e-5, where,
-                "motion_resolution must be > 0.00001");
-  require_input(std::isfinite(range) && range >= 0.0, where, "range must be >= 0");
-  require_input(simplify_rounds >= 0 && simplify_rounds <= 1000, where, "simplify_rounds must be in [0, 1000]");
-}
-
-Json PlannerOptions::to_json() const {
-  Json json;
-  json["planner"] = planner;
-  json["time_limit"] = time_limit;
-  json["optimize"] = optimize;
-  json["bounds_padding"] = bounds_padding;
-  json["rotation_weight"] = rotation_weight;
-  json["motion_resolution"] = motion_resolution;
-  json["range"] = range;
-  json["simplify_rounds"] = simplify_rounds;
-  return json;
-}
-
 const char* plan_status_name(PlanStatus status) {
   switch (status) {
     case PlanStatus::solved: return "solved";

@@ -49,6 +49,11 @@ struct PlannerOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (plan_options.cpp): command-line
+// names, keys, descriptions, checks.
+void declare_options(OptionList& list, PlannerOptions& options);
+
 // How planning ended; an approximate solution is not a solution.
 enum class PlanStatus { solved, start_invalid, goal_invalid, no_path };
 const char* plan_status_name(PlanStatus status);

@@ -46,29 +46,6 @@ const CollisionCheckOptions& checked(const CollisionCheckOptions& options) {
 
 }  // namespace
 
-void CollisionCheckOptions::check() const {
-  const std::string where = "collision options";
-  require_input(std::isfinite(safety_margin) && safety_margin >= 0.0, where,
-                "safety_margin must be a finite distance >= 0 m");
-  require_input(inside_neighbours >= 1 && inside_neighbours <= 64, where, "inside_neighbours must be in [1, 64]");
-  require_input(std::isfinite(inside_range) && inside_range > 0.0, where, "inside_range must be > 0 m");
-  require_input(std::isfinite(ground_height), where, "ground_height must be finite");
-  require_input(std::isfinite(surface_spacing) && surface_spacing >= 1e-4, where,
-                "surface_spacing must be >= 0.0001 m");
-}
-
-Json CollisionCheckOptions::to_json() const {
-  Json json;
-  json["safety_margin"] = safety_margin;
-  json["inside_test"] = inside_test;
-  json["inside_neighbours"] = inside_neighbours;
-  json["inside_range"] = inside_range;
-  json["check_ground"] = check_ground;
-  json["ground_height"] = ground_height;
-  json["surface_spacing"] = surface_spacing;
-  return json;
-}
-
 CloudCollisionChecker::CloudCollisionChecker(const OrientedCloud& cloud, HandCollisionModel hand,
                                              CollisionCheckOptions options, const TriangleMesh* surface)
     : hand_(std::move(hand)),

@@ -51,6 +51,10 @@ struct CollisionCheckOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (plan_options.cpp).
+void declare_options(OptionList& list, CollisionCheckOptions& options);
+
 // Why a pose is (in)valid: the nearest obstacle.
 struct ClearanceReport {
   double clearance = std::numeric_limits<double>::infinity();  // m, negative when in collision / inside

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "core/random.h"
 
 namespace tg {
@@ -124,14 +125,19 @@ Eigen::Isometry3d tcp_pose(const RobotModel& robot, const std::vector<Eigen::Iso
   return X;
 }
 
-void IkOptions::check() const {
-  require_input(position_tolerance > 0.0, "ik options", "position_tolerance must be > 0");
-  require_input(angle_tolerance > 0.0, "ik options", "angle_tolerance must be > 0");
-  require_input(max_iterations >= 1, "ik options", "max_iterations must be >= 1");
-  require_input(restarts >= 0, "ik options", "restarts must be >= 0");
-  require_input(damping > 0.0, "ik options", "damping must be > 0");
-  require_input(orientation_weight > 0.0, "ik options", "orientation_weight must be > 0");
+// The one declaration of the IK options (core/option_list.h); none is on a
+// command line (execute-grasp records them in its options).
+void declare_options(OptionList& list, IkOptions& o) {
+  list.add("", "position_tolerance", o.position_tolerance, "m: reached when the TCP is this close").positive();
+  list.add("", "angle_tolerance", o.angle_tolerance, "rad: and the directions this close").positive();
+  list.add("", "max_iterations", o.max_iterations, "damped least-squares iterations per start").at_least(1);
+  list.add("", "restarts", o.restarts, "extra starts from seeded random arm configurations").non_negative();
+  list.add("", "damping", o.damping, "Levenberg-Marquardt damping (m)").positive();
+  list.add("", "orientation_weight", o.orientation_weight, "m per rad of direction errors").positive();
+  list.add("", "seed", o.seed, "seed of the restarts");
 }
+
+void IkOptions::check() const { check_declared(*this, "ik options"); }
 
 IkResult solve_tcp_ik(const RobotModel& robot, const Eigen::Isometry3d& X_WB, const TcpTarget& target,
                       const Eigen::VectorXd& q_start, const IkOptions& options) {

@@ -50,6 +50,10 @@ struct IkOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (kinematics.cpp).
+void declare_options(OptionList& list, IkOptions& options);
+
 struct IkResult {
   bool reached = false;
   Eigen::VectorXd q;                   // best configuration found (arm DoFs solved, finger DoFs kept)
