@@ -157,6 +157,10 @@ OptionEntry& OptionEntry::type_name(std::string name) {
   type_name_ = std::move(name);
   return *this;
 }
+OptionEntry& OptionEntry::not_serialised() {
+  serialised_ = false;
+  return *this;
+}
 
 OptionList::OptionList(std::string owner) : owner_(std::move(owner)) {}
 OptionList::~OptionList() = default;
@@ -258,7 +262,7 @@ void OptionList::check() const {
 Json OptionList::to_json() const {
   Json json = Json::object();
   for (const auto& entry : entries_) {
-    if (!entry->key_.empty()) json[entry->key_] = entry->field_->to_json();
+    if (entry->serialised_) json[entry->key_] = entry->field_->to_json();
   }
   for (const auto& [key, list] : groups_) json[key] = list->to_json();
   return json;
@@ -298,6 +302,10 @@ void OptionList::record_values(Json& tool_options, const std::vector<std::string
     if (entry == nullptr || entry->registered_ == nullptr) continue;
     tool_options[entry->registered_->get_lnames().front()] = entry->field_->to_json();
   }
+}
+
+OptionList& add_option_list(Tool& tool, const std::string& owner, const std::function<void(OptionList&)>& declare) {
+  return tool.add_options(owner, declare);
 }
 
 }  // namespace tg

@@ -17,11 +17,14 @@
 //     list.add("--plan-time", "time_limit", o.time_limit, "planning time bound (s)").range(0.0, 3600.0, true);
 //     list.add("", "range", o.range, "extension length").non_negative();   // not on the command line
 //   }
-//   Json PlannerOptions::to_json() const { return option_list_of(*this).to_json(); }
+//   void PlannerOptions::check() const { check_declared(*this, "planner options"); }
+//   Json PlannerOptions::to_json() const { return declared_to_json(*this); }
 //
-// and nests the lists of its members under their JSON key (group). An empty
+// and nests the lists of its members under their JSON key (group). A tool
+// registers a struct's options with add_declared(tool, options, owner)
+// (Tool::add_options), and Tool::run checks them before the work. An empty
 // command-line name keeps a field off the command line (it is still checked
-// and serialised); an empty key keeps it out of to_json. CLI11 stays in
+// and serialised); not_serialised() keeps it out of to_json. CLI11 stays in
 // option_list.cpp: this header is included by the library's options headers.
 
 #include <cstdint>
@@ -67,6 +70,8 @@ class OptionEntry {
   OptionEntry& negated_flag();
   // The value's name in --help (e.g. "FILE").
   OptionEntry& type_name(std::string name);
+  // Left out of to_json (still checked, and on the command line if named).
+  OptionEntry& not_serialised();
 
   const std::string& cli_name() const { return cli_name_; }
   // The key path from the root list, e.g. "planner.time_limit".
@@ -89,7 +94,8 @@ class OptionEntry {
   OptionEntry& add_number_check(std::function<bool(double)> ok, std::string what);
 
   std::string cli_name_;     // "--max-attempts"; empty: not on the command line
-  std::string key_;          // JSON key in its list; empty: not serialised
+  std::string key_;          // JSON key in its list
+  bool serialised_ = true;
   std::string key_path_;
   std::string description_;
   std::string type_name_;
@@ -202,6 +208,16 @@ void check_declared(const Options& options, const std::string& owner) {
   OptionList list(owner);
   declare_options(list, copy);
   list.check();
+}
+
+// Tool::add_options (this header does not need tool.h).
+OptionList& add_option_list(Tool& tool, const std::string& owner, const std::function<void(OptionList&)>& declare);
+
+// Declares `options` on the tool (Tool::add_options), which checks them after
+// parsing; returns the list (for given()).
+template <class Options>
+OptionList& add_declared(Tool& tool, Options& options, const std::string& owner) {
+  return add_option_list(tool, owner, [&options](OptionList& list) { declare_options(list, options); });
 }
 
 template <class Options>

@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 #ifndef TOUCHGRASP_VERSION_STRING
 #error "TOUCHGRASP_VERSION_STRING must be defined by the build (lib/core/CMakeLists.txt)"
@@ -220,6 +221,16 @@ Tool::Tool(std::string name, std::string description)
   not_parameters_ = {app_.get_help_ptr(), version, params};
 }
 
+Tool::~Tool() = default;
+
+OptionList& Tool::add_options(const std::string& owner, const std::function<void(OptionList&)>& declare) {
+  option_lists_.push_back(std::make_unique<OptionList>(owner));
+  OptionList& list = *option_lists_.back();
+  declare(list);
+  list.add_to(*this);
+  return list;
+}
+
 CLI::Option* Tool::add_input(std::string& path, const std::string& name, const std::string& help) {
   CLI::Option* option = app_.add_option(name, path, help + " ('-' for stdin)")->required();
   not_parameters_.push_back(option);
@@ -251,6 +262,7 @@ int Tool::run(int argc, char** argv, const std::function<int()>& work) {
       // --help and --version: their text on stdout, exit 0.
       return app_.exit(success, std::cout, std::cerr);
     }
+    for (const auto& list : option_lists_) list->check();
     return work();
   } catch (const CLI::ParseError& e) {
     // A bad value may have come from the parameter file: name it, so the

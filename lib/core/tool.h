@@ -24,6 +24,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,11 +32,14 @@
 
 namespace tg {
 
+class OptionList;
+
 class Tool {
  public:
   Tool(std::string name, std::string description);
   Tool(const Tool&) = delete;
   Tool& operator=(const Tool&) = delete;
+  ~Tool();
 
   CLI::App& app() { return app_; }
   const std::string& name() const { return name_; }
@@ -50,6 +54,14 @@ class Tool {
   // outputs (e.g. the poses for view-run): like the output, it is left out of
   // resolved_options() and is no key of a --params file.
   CLI::Option* not_a_parameter(CLI::Option* option);
+
+  // Declared options (core/option_list.h): `declare` fills a list named
+  // `owner`, whose options are registered here; run() checks the list after
+  // parsing, before work(). The list lives as long as the tool (given()).
+  // With a `declare_options(OptionList&, Options&)` beside the struct:
+  //   tool.add_options("execution options", [&](tg::OptionList& l) { tg::declare_options(l, options); });
+  // or tg::add_declared(tool, options, "execution options") (option_list.h).
+  OptionList& add_options(const std::string& owner, const std::function<void(OptionList&)>& declare);
 
   // Parses argv, then calls work() and returns its result. --help and
   // --version print to stdout and return 0. Failures print one stderr line
@@ -70,6 +82,7 @@ class Tool {
   // Options that are not parameters of the work: left out of
   // resolved_options() and refused as keys of a --params file.
   std::vector<const CLI::Option*> not_parameters_;
+  std::vector<std::unique_ptr<OptionList>> option_lists_;
 };
 
 // True when stderr is a terminal: long work shows progress only then.

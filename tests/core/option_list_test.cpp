@@ -27,7 +27,7 @@ struct DemoOptions {
   InnerOptions inner;
 };
 
-void declare(OptionList& list, DemoOptions& o) {
+void declare_options(OptionList& list, DemoOptions& o) {
   list.add("--max-attempts", "max_attempts", o.max_attempts, "most attempts").at_least(1);
   list.add("--radius", "radius", o.radius, "search radius (m)").positive();
   list.add("--fallback", "fallback", o.fallback, "try the next").flag();
@@ -38,7 +38,7 @@ void declare(OptionList& list, DemoOptions& o) {
   list.add("", "hidden", o.hidden, "not on the command line").range(0.0, 1.0, false, true);
   OptionList& inner = list.group("inner");
   inner.add("--time-limit", "time_limit", o.inner.time_limit, "s").range(0.0, 3600.0, true);
-  inner.add("--rounds", "", o.inner.rounds, "not serialised").non_negative();
+  inner.add("--rounds", "rounds", o.inner.rounds, "not serialised").non_negative().not_serialised();
 }
 
 // Parses `arguments` with a tool holding the demo options' list; returns the status.
@@ -50,7 +50,7 @@ struct Parsed {
 class OptionListTest : public ::testing::Test {
  protected:
   Parsed parse(std::vector<std::string> arguments, const std::function<void()>& work = [] {}) {
-    declare(list, options);
+    declare_options(list, options);
     list.add_to(tool);
     arguments.insert(arguments.begin(), "demo");
     std::vector<char*> argv;
@@ -103,7 +103,7 @@ TEST_F(OptionListTest, ToolRecordsTheOptionsAsBeforeWithNegatedFlagsAsFlags) {
 }
 
 TEST_F(OptionListTest, ToJsonHasEveryKeyedFieldWithGroupsNested) {
-  declare(list, options);
+  declare_options(list, options);
   options.shape = Shape::box;
   const Json json = list.to_json();
   const Json expected = {{"max_attempts", 5}, {"radius", 0.01}, {"fallback", false}, {"plan", true},
@@ -133,7 +133,7 @@ TEST_F(OptionListTest, ChoiceRefusesAnUnknownNameWhileParsing) {
 }
 
 TEST_F(OptionListTest, CheckOfAFieldOffTheCommandLineNamesOwnerAndKey) {
-  declare(list, options);
+  declare_options(list, options);
   options.hidden = 1.0;
   try {
     list.check();
@@ -180,10 +180,29 @@ TEST_F(OptionListTest, PresetSetsOnlyTheOptionsNotGivenAndTheRecordShowsThem) {
 }
 
 TEST_F(OptionListTest, PresetRefusesUnknownKeysAndMistypedValues) {
-  declare(list, options);
+  declare_options(list, options);
   EXPECT_THROW(list.apply_preset({{"no_such_key", 1}}), InputError);
   EXPECT_THROW(list.apply_preset({{"max_attempts", "three"}}), InputError);
   EXPECT_THROW(list.apply_preset({{"max_attempts", 2.5}}), InputError);
+}
+
+TEST(ToolAddOptions, ChecksTheDeclaredOptionsBeforeTheWork) {
+  Tool tool{"demo", "A tool for tests."};
+  DemoOptions options;
+  const OptionList& list = add_declared(tool, options, "demo options");
+  std::string argument0 = "demo", argument1 = "--max-attempts", argument2 = "0";
+  char* argv[] = {argument0.data(), argument1.data(), argument2.data()};
+  bool worked = false;
+  ::testing::internal::CaptureStderr();
+  const int status = tool.run(3, argv, [&] {
+    worked = true;
+    return 0;
+  });
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(status, 2);
+  EXPECT_FALSE(worked);
+  EXPECT_EQ(err, "demo: error: option --max-attempts: must be >= 1, got 0\n");
+  EXPECT_TRUE(list.given("max_attempts"));
 }
 
 }  // namespace
