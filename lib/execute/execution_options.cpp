@@ -135,14 +135,16 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
   list.add("--sensed-min-load", "sensed_min_load", o.sensed_min_load,
            "N: least vertical wrist load after the lift of a sensed hold")
       .non_negative();
-  list.add("--sensed-load-window", "sensed_load_window", o.sensed_load_window, "s over which wrist readings are averaged")
+  list.add("--sensed-load-window", "sensed_load_window", o.sensed_load_window,
+           "s over which wrist readings are averaged")
       .positive();
   list.add("--lift-height", "lift_height", o.lift_height, "m (0: no lift)").non_negative();
   list.add("--lift-speed", "lift_speed", o.lift_speed, "m/s").positive();
   list.add("--hold-time", "hold_time", o.hold_time, "holding after the lift (s)").non_negative();
   list.add("--lift-ratio", "lift_ratio", o.lift_ratio, "success: object rise >= ratio * lift height")
       .range(0.0, 1.0, true);
-  list.add("--record-trajectory", "record_trajectory", o.record_trajectory, "object and TCP pose at every control step");
+  list.add("--record-trajectory", "record_trajectory", o.record_trajectory,
+           "object and TCP pose at every control step");
 }
 
 void ExecutionOptions::check() const {

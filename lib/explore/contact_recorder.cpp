@@ -6,22 +6,11 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 namespace tg {
 
-void ContactRecorderOptions::check() const {
-  if (!(min_spacing >= 0.0) || !std::isfinite(min_spacing)) {
-    throw InputError("contact option min-spacing: must be a finite number >= 0, got " + std::to_string(min_spacing));
-  }
-  if (!(normal_radius > 0.0) || !std::isfinite(normal_radius)) {
-    throw InputError("contact option normal-radius: must be a finite number > 0, got " +
-                     std::to_string(normal_radius));
-  }
-  if (!(normal_outlier_angle > 0.0 && normal_outlier_angle <= 3.14159265358979324)) {
-    throw InputError("contact option normal-outlier-angle: must lie in (0, pi] rad, got " +
-                     std::to_string(normal_outlier_angle));
-  }
-}
+void ContactRecorderOptions::check() const { check_declared(*this, "contact options"); }
 
 namespace {
 // The indices' cells: the query radius, but not so small that a cell holds

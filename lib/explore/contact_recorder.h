@@ -49,6 +49,10 @@ struct ContactRecorderOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (explorer_options.cpp).
+void declare_options(OptionList& list, ContactRecorderOptions& options);
+
 struct SensedContact {
   Sensor sensor = Sensor::thumb;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();           // contact location, world (m)

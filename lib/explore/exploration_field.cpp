@@ -7,52 +7,13 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 namespace tg {
 
-namespace {
-void require(bool condition, const char* name, const std::string& what) {
-  if (!condition) throw InputError(std::string("option --") + name + ": " + what);
-}
-bool positive(double v) { return v > 0.0 && std::isfinite(v); }
-}  // namespace
+void SourcePlacementOptions::check() const { check_declared(*this, "source placement options"); }
 
-void SourcePlacementOptions::check() const {
-  require(estimate_grid >= 2 && estimate_grid <= 20, "estimate-grid", "must be in [2, 20]");
-  require(positive(estimate_grid_scale), "estimate-grid-scale", "must be > 0");
-  require(positive(reach_radius), "reach-radius", "must be > 0 (m)");
-  require(estimate_reach_fraction >= 0.0 && estimate_reach_fraction <= 1.0, "estimate-reach-fraction",
-          "must be in [0, 1]");
-  require(positive(isolation_radius), "isolation-radius", "must be > 0 (m)");
-  require(positive(isolated_charge_offset), "isolated-charge-offset", "must be > 0 (m)");
-  require(gap_interval >= 1, "gap-interval", "must be >= 1");
-  require(gap_count >= 0, "gap-count", "must be >= 0");
-  require(gap_min_area >= 0.0 && std::isfinite(gap_min_area), "gap-min-area", "must be >= 0 (m^2)");
-  require(gap_offset >= 0.0 && std::isfinite(gap_offset), "gap-offset", "must be >= 0 (m)");
-  require(gap_max_normal_angle > 0.0 && gap_max_normal_angle <= 3.141592653589793, "gap-max-normal-angle",
-          "must be in (0, pi] (rad)");
-  require(gap_min_contacts >= 4, "gap-min-contacts", "must be >= 4 (a triangulation needs 4 points)");
-}
-
-Json SourcePlacementOptions::to_json() const {
-  return Json{{"estimate_grid", estimate_grid},
-              {"estimate_grid_scale", estimate_grid_scale},
-              {"reach_radius", reach_radius},
-              {"estimate_reach_fraction", estimate_reach_fraction},
-              {"delete_on_contact", delete_on_contact},
-              {"isolated_charges", isolated_charges},
-              {"isolation_radius", isolation_radius},
-              {"isolated_charge_offset", isolated_charge_offset},
-              {"isolated_charges_until_neighbour", isolated_charges_until_neighbour},
-              {"gap_sources", gap_sources},
-              {"gap_interval", gap_interval},
-              {"gap_count", gap_count},
-              {"gap_min_area", gap_min_area},
-              {"gap_offset", gap_offset},
-              {"gap_replace", gap_replace},
-              {"gap_max_normal_angle", gap_max_normal_angle},
-              {"gap_min_contacts", gap_min_contacts}};
-}
+Json SourcePlacementOptions::to_json() const { return declared_to_json(*this); }
 
 ExplorationField::ExplorationField(const PotentialFieldOptions& field_options,
                                    const SourcePlacementOptions& placement,

@@ -92,6 +92,10 @@ struct SourcePlacementOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (explorer_options.cpp).
+void declare_options(OptionList& list, SourcePlacementOptions& options);
+
 // What one gap update did (for the log).
 struct GapUpdate {
   std::uint32_t step = 0;

@@ -9,17 +9,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "explore/sensor_normal.h"
 
 namespace tg {
 
 namespace {
-
-void require(bool condition, const char* name, const std::string& what) {
-  if (!condition) throw InputError(std::string("option --") + name + ": " + what);
-}
-bool positive(double v) { return v > 0.0 && std::isfinite(v); }
-bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
 
 // The sensor of an RCP: a fingertip's own, the palm for the TCP.
 Sensor sensor_of(Rcp rcp) { return rcp == Rcp::tcp ? Sensor::palm : static_cast<Sensor>(rcp); }
@@ -80,76 +75,9 @@ SimulationOptions ExplorerOptions::exploration_simulation_options() {
   return options;
 }
 
-void ExplorerOptions::check() const {
-  require(steps >= 0 && steps <= 10000000, "steps", "must be in [0, 10000000]");
-  require(positive(fingertip_max_speed), "fingertip-max-speed", "must be > 0 (m/s)");
-  require(positive(tcp_max_speed), "tcp-max-speed", "must be > 0 (m/s)");
-  require(positive(saturation_force), "saturation-force", "must be > 0");
-  require(non_negative(fingertip_repulsive_gain), "fingertip-repulsive-gain", "must be >= 0");
-  require(positive(fingertip_repulsive_range), "fingertip-repulsive-range", "must be > 0 (m)");
-  require(non_negative(tcp_repulsive_gain), "tcp-repulsive-gain", "must be >= 0");
-  require(positive(tcp_repulsive_range), "tcp-repulsive-range", "must be > 0 (m)");
-  require(non_negative(tcp_attractive_weight), "tcp-attractive-weight", "must be >= 0");
-  require(non_negative(tcp_fingertip_weight), "tcp-fingertip-weight", "must be >= 0");
-  require(non_negative(contact_lift_speed), "contact-lift-speed", "must be >= 0 (m/s)");
-  require(speed_window >= 1 && speed_window <= 10000, "speed-window", "must be in [1, 10000]");
-  require(log_interval >= 1, "log-interval", "must be >= 1");
-  require(unreachable_budget >= 1, "unreachable-budget", "must be >= 1");
-  require(trap_deletions_tcp >= 0 && trap_deletions_tcp <= 1000, "trap-deletions-tcp", "must be in [0, 1000]");
-  require(trap_deletions_fingertip >= 0 && trap_deletions_fingertip <= 1000, "trap-deletions-fingertip",
-          "must be in [0, 1000]");
-  field.check();
-  placement.check();
-  contacts.check();
-  reconfiguration.check();
-  triangulation.check();
-  simulation.check();
-}
+void ExplorerOptions::check() const { check_declared(*this, "explorer options"); }
 
-Json ExplorerOptions::to_json() const {
-  Json j;
-  j["steps"] = steps;
-  j["fingertip_max_speed"] = fingertip_max_speed;
-  j["tcp_max_speed"] = tcp_max_speed;
-  j["saturation_force"] = saturation_force;
-  j["fingertip_repulsive_gain"] = fingertip_repulsive_gain;
-  j["fingertip_repulsive_range"] = fingertip_repulsive_range;
-  j["tcp_repulsive_gain"] = tcp_repulsive_gain;
-  j["tcp_repulsive_range"] = tcp_repulsive_range;
-  j["tcp_attractive_weight"] = tcp_attractive_weight;
-  j["tcp_fingertip_weight"] = tcp_fingertip_weight;
-  j["tcp_tangential_to_fingertips"] = tcp_tangential_to_fingertips;
-  j["tcp_slides"] = tcp_slides;
-  j["fingertips_slide"] = fingertips_slide;
-  j["contact_lift_speed"] = contact_lift_speed;
-  j["palm_faces_estimate"] = palm_faces_estimate;
-  j["palm_faces_estimate_in_contact"] = palm_faces_estimate_in_contact;
-  j["normal_source"] = normal_source_name(normal_source);
-  j["speed_window"] = speed_window;
-  j["log_interval"] = log_interval;
-  j["unreachable_budget"] = unreachable_budget;
-  j["trap_deletions_tcp"] = trap_deletions_tcp;
-  j["trap_deletions_fingertip"] = trap_deletions_fingertip;
-  j["field"] = Json{{"attractive_gain", field.attractive_gain},
-                    {"attractive_softening", field.attractive_softening},
-                    {"repulsive_min_distance", field.repulsive_min_distance},
-                    {"repulsive_cell_size", field.repulsive_cell_size},
-                    {"attractive_cell_size", field.attractive_cell_size}};
-  j["placement"] = placement.to_json();
-  j["contacts"] = Json{{"min_spacing", contacts.min_spacing}, {"normal_radius", contacts.normal_radius},
-                            {"normal_outlier_angle", contacts.normal_outlier_angle}};
-  j["reconfiguration"] = Json{{"tcp_speed_min", reconfiguration.tcp_speed_min},
-                              {"rcp_speed_min", reconfiguration.rcp_speed_min},
-                              {"stall_steps", reconfiguration.stall_steps},
-                              {"inversion_steps", reconfiguration.inversion_steps},
-                              {"escape_distance", reconfiguration.escape_distance},
-                              {"small_before_large", reconfiguration.small_before_large},
-                              {"large_steps", reconfiguration.large_steps},
-                              {"settle_steps", reconfiguration.settle_steps}};
-  j["triangulation"] = triangulation.to_json();
-  j["simulation"] = simulation.to_json();
-  return j;
-}
+Json ExplorerOptions::to_json() const { return declared_to_json(*this); }
 
 namespace {
 

@@ -151,6 +151,11 @@ struct ExplorerOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above and of the options it holds
+// (explorer_options.cpp); simulate-explore registers them from it.
+void declare_options(OptionList& list, ExplorerOptions& options);
+
 // Counts at one control step (the log's "intervals").
 struct ExplorationCounts {
   std::uint32_t step = 0;                              // control steps done

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 namespace tg {
 
@@ -21,22 +22,7 @@ SourceKind kind_of(SourceOrigin origin) {
   return origin == SourceOrigin::contact ? SourceKind::repulsive : SourceKind::attractive;
 }
 
-namespace {
-void require_positive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(std::string("potential field option ") + name + ": must be a finite number > 0, got " +
-                     std::to_string(value));
-  }
-}
-}  // namespace
-
-void PotentialFieldOptions::check() const {
-  require_positive(attractive_gain, "attractive-gain");
-  require_positive(attractive_softening, "attractive-softening");
-  require_positive(repulsive_min_distance, "repulsive-min-distance");
-  require_positive(repulsive_cell_size, "repulsive-cell-size");
-  require_positive(attractive_cell_size, "attractive-cell-size");
-}
+void PotentialFieldOptions::check() const { check_declared(*this, "potential field options"); }
 
 PotentialField::PotentialField(const PotentialFieldOptions& options)
     : options_(options),

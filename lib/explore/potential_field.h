@@ -73,6 +73,10 @@ struct PotentialFieldOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (explorer_options.cpp).
+void declare_options(OptionList& list, PotentialFieldOptions& options);
+
 // How one RCP reads the field: the fingertips and the TCP share the sources
 // but not the reach of the repulsive ones (the TCP keeps its distance).
 struct FieldQuery {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 namespace tg {
 
@@ -11,22 +12,7 @@ const char* reconfiguration_name(ReconfigurationKind kind) {
   return kind == ReconfigurationKind::small ? "small" : "large";
 }
 
-namespace {
-void require(bool condition, const char* name, const std::string& what) {
-  if (!condition) throw InputError(std::string("reconfiguration option ") + name + ": " + what);
-}
-}  // namespace
-
-void ReconfigurationOptions::check() const {
-  require(tcp_speed_min >= 0.0 && std::isfinite(tcp_speed_min), "tcp-speed-min", "must be a finite number >= 0");
-  require(rcp_speed_min >= 0.0 && std::isfinite(rcp_speed_min), "rcp-speed-min", "must be a finite number >= 0");
-  require(stall_steps >= 1, "stall-steps", "must be >= 1");
-  require(inversion_steps >= 1, "inversion-steps", "must be >= 1");
-  require(escape_distance >= 0.0 && std::isfinite(escape_distance), "escape-distance", "must be a finite number >= 0");
-  require(small_before_large >= 1, "small-before-large", "must be >= 1");
-  require(large_steps >= 1, "large-steps", "must be >= 1");
-  require(settle_steps >= 0, "settle-steps", "must be >= 0");
-}
+void ReconfigurationOptions::check() const { check_declared(*this, "reconfiguration options"); }
 
 ReconfigurationObserver::ReconfigurationObserver(const ReconfigurationOptions& options)
     : options_(options), settle_(options.settle_steps) {

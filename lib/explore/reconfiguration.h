@@ -44,6 +44,10 @@ struct ReconfigurationOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (explorer_options.cpp).
+void declare_options(OptionList& list, ReconfigurationOptions& options);
+
 enum class ReconfigurationKind : std::uint8_t { small = 0, large = 1 };
 // "small", "large".
 const char* reconfiguration_name(ReconfigurationKind kind);

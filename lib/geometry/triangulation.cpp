@@ -4,31 +4,29 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "geometry/triangulation.h"
 
 namespace tg {
 
-void TriangulationOptions::check() const {
-  if (!(radius_ratio_bound > 0.0) || !std::isfinite(radius_ratio_bound)) {
-    throw InputError("option radius-ratio-bound: must be a positive number");
-  }
-  if (!(beta > 0.0 && beta < 1.5707963267948966)) {
-    throw InputError("option beta: must be an angle in (0, pi/2) radians");
-  }
-  if (!(merge_distance >= 0.0) || !std::isfinite(merge_distance)) {
-    throw InputError("option merge-distance: must be >= 0 (m)");
-  }
-  if (!(planar_tolerance >= 0.0) || !std::isfinite(planar_tolerance)) {
-    throw InputError("option planar-tolerance: must be >= 0 (m)");
-  }
+void declare_options(OptionList& list, TriangulationOptions& o) {
+  list.add("--radius-ratio-bound", "radius_ratio_bound", o.radius_ratio_bound,
+           "advancing front: radius ratio bound of candidates outside the beta-wedge")
+      .positive();
+  list.add("--beta", "beta", o.beta, "advancing front: half angle of the plausibility wedge (rad)")
+      .range(0.0, 1.5707963267948966, true, true);
+  list.add("--merge-distance", "merge_distance", o.merge_distance,
+           "points closer than this (m, grid cell) are merged; 0 merges exact duplicates only")
+      .non_negative();
+  list.add("--planar-tolerance", "planar_tolerance", o.planar_tolerance,
+           "RMS distance (m) to the best plane below which the cloud is treated as coplanar (and spread below "
+           "which it is treated as collinear)")
+      .non_negative();
 }
 
-Json TriangulationOptions::to_json() const {
-  return Json{{"radius_ratio_bound", radius_ratio_bound},
-              {"beta", beta},
-              {"merge_distance", merge_distance},
-              {"planar_tolerance", planar_tolerance}};
-}
+void TriangulationOptions::check() const { check_declared(*this, "triangulation options"); }
+
+Json TriangulationOptions::to_json() const { return declared_to_json(*this); }
 
 std::vector<double> triangle_areas(const TriangleMesh& mesh) {
   std::vector<double> areas(mesh.triangle_count());

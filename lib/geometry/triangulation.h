@@ -46,6 +46,10 @@ struct TriangulationOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (triangulation.cpp).
+void declare_options(OptionList& list, TriangulationOptions& options);
+
 // What triangulate_cloud did.
 struct TriangulationInfo {
   std::string method;           // "advancing_front", "delaunay_2d" or "none"

@@ -1,6 +1,6 @@
 #include "scene/scene_overrides.h"
 
-#include <utility>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/option_list.h"
@@ -30,7 +30,8 @@ void declare_estimate_and_sensor(OptionList& list, SceneOverrides& o) {
            "override the scene's estimate.size_error (relative); negative: keep the scene's")
       .require([](double error) { return error < 1.0; }, "below 1 (negative: the scene's)");
   const TactileSensorModel defaults;
-  const auto sensor = [&](const char* name, const char* key, double& field, const std::string& what, double default_value) {
+  const auto sensor = [&](const char* name, const char* key, double& field, const std::string& what,
+                          double default_value) {
     list.add(name, key, field, "sensor model: " + what + "; negative: the scene's (default " +
                                   number_text(default_value) + ")");
   };
@@ -40,7 +41,8 @@ void declare_estimate_and_sensor(OptionList& list, SceneOverrides& o) {
          "sd of the orientation noise per tangent axis (degrees)", defaults.orientation_noise_deg);
   sensor("--taxel-pitch", "taxel_pitch", o.sensor.taxel_pitch, "taxel pitch the position is quantised to (m, 0: none)",
          defaults.taxel_pitch);
-  sensor("--activation-force", "activation_force", o.sensor.activation_force, "normal force below which a contact is not sensed (N)",
+  sensor("--activation-force", "activation_force", o.sensor.activation_force,
+         "normal force below which a contact is not sensed (N)",
          defaults.activation_force);
   sensor("--dropout", "dropout", o.sensor.dropout, "probability that a contact is not reported", defaults.dropout);
 }
@@ -50,15 +52,19 @@ void apply_overrides(const SceneOverrides& o, const OptionList& list, Scene& sce
   if (o.ideal_sensing) scene.sensor_model.ideal = true;
   if (o.estimate_position_error >= 0.0) scene.estimate.position_error = o.estimate_position_error;
   if (o.estimate_size_error >= 0.0) scene.estimate.size_error = o.estimate_size_error;
+  // Each override checked as it is set, so the message names its option.
   TactileSensorModel& model = scene.sensor_model;
-  for (auto [given, field] : {std::pair{o.sensor.position_noise, &model.position_noise},
-                              std::pair{o.sensor.orientation_noise_deg, &model.orientation_noise_deg},
-                              std::pair{o.sensor.taxel_pitch, &model.taxel_pitch},
-                              std::pair{o.sensor.activation_force, &model.activation_force},
-                              std::pair{o.sensor.dropout, &model.dropout}}) {
-    if (given >= 0.0) *field = given;
+  for (auto [value, field, option] : {std::tuple{o.sensor.position_noise, &model.position_noise, "--position-noise"},
+                                      std::tuple{o.sensor.orientation_noise_deg, &model.orientation_noise_deg,
+                                                 "--orientation-noise"},
+                                      std::tuple{o.sensor.taxel_pitch, &model.taxel_pitch, "--taxel-pitch"},
+                                      std::tuple{o.sensor.activation_force, &model.activation_force,
+                                                 "--activation-force"},
+                                      std::tuple{o.sensor.dropout, &model.dropout, "--dropout"}}) {
+    if (value < 0.0) continue;
+    *field = value;
+    model.check(std::string("option ") + option);
   }
-  model.check("options");
 }
 
 }  // namespace tg

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/mesh_io.h"
+#include "core/option_list.h"
 #include "core/random.h"
 #include "robot/kinematics.h"
 #include "sim/object_mass.h"
@@ -103,78 +104,9 @@ struct GeomInfo {
 
 }  // namespace
 
-void SimulationOptions::check() const {
-  const std::string source = "simulation options";
-  require_input(fingertip_max_force > 0.0, source, "fingertip_max_force must be > 0");
-  require_input(tcp_max_force > 0.0, source, "tcp_max_force must be > 0");
-  require_input(palm_max_torque > 0.0, source, "palm_max_torque must be > 0");
-  require_input(palm_orientation_gain > 0.0, source, "palm_orientation_gain must be > 0");
-  require_input(max_palm_angular_speed > 0.0, source, "max_palm_angular_speed must be > 0");
-  require_input(joint_position_gain > 0.0, source, "joint_position_gain must be > 0");
-  require_input(joint_speed_limit_factor > 0.0, source, "joint_speed_limit_factor must be > 0");
-  require_input(joint_armature >= 0.0, source, "joint_armature must be >= 0");
-  require_input(finger_inertia >= 0.0, source, "finger_inertia must be >= 0");
-  require_input(arm_inertia >= 0.0, source, "arm_inertia must be >= 0");
-  require_input(joint_stop_erp > 0.0 && joint_stop_erp <= 1.0, source, "joint_stop_erp must be in (0, 1]");
-  require_input(joint_stop_cfm >= 0.0 && joint_stop_cfm < 1.0, source, "joint_stop_cfm must be in [0, 1)");
-  require_input(max_contacts_per_geom_pair >= 1 && max_contacts_per_geom_pair <= 64, source,
-                "max_contacts_per_geom_pair must be in [1, 64]");
-  require_input(contact_erp > 0.0 && contact_erp <= 1.0, source, "contact_erp must be in (0, 1]");
-  require_input(contact_cfm >= 0.0 && contact_cfm < 1.0, source, "contact_cfm must be in [0, 1)");
-  require_input(contact_surface_layer >= 0.0, source, "contact_surface_layer must be >= 0");
-  require_input(fingertip_contact_stiffness >= 0.0, source, "fingertip_contact_stiffness must be >= 0 (0: off)");
-  require_input(fingertip_contact_damping >= 0.0, source, "fingertip_contact_damping must be >= 0");
-  require_input(contact_max_correcting_speed > 0.0, source, "contact_max_correcting_speed must be > 0");
-  require_input(solver_iterations >= 1 && solver_iterations <= 10000, source, "solver_iterations must be in [1, 10000]");
-  require_input(solver_over_relaxation > 0.0 && solver_over_relaxation < 2.0, source,
-                "solver_over_relaxation must be in (0, 2)");
-  require_input(hinge_warm_start >= 0.0 && hinge_warm_start <= 1.0, source, "hinge_warm_start must be in [0, 1]");
-  require_input(stop_resolves >= 0 && stop_resolves <= 10, source, "stop_resolves must be in [0, 10]");
-  require_input(stop_resolve_threshold >= 0.0, source, "stop_resolve_threshold must be >= 0");
-  require_input(stop_resolve_iterations >= 1 && stop_resolve_iterations <= 10000, source,
-                "stop_resolve_iterations must be in [1, 10000]");
-  require_input(stop_impact_max_torque > 0.0, source, "stop_impact_max_torque must be > 0");
-  require_input(max_linear_speed > 0.0, source, "max_linear_speed must be > 0");
-  require_input(max_angular_speed > 0.0, source, "max_angular_speed must be > 0");
-  require_input(max_object_triangles == 0 || max_object_triangles >= 4, source,
-                "max_object_triangles must be 0 (keep the original) or >= 4");
-}
+void SimulationOptions::check() const { check_declared(*this, "simulation options"); }
 
-Json SimulationOptions::to_json() const {
-  return Json{
-      {"object_mode", object_mode == ObjectMode::fixed ? "fixed" : "fixture"},
-      {"fingertip_max_force", fingertip_max_force},
-      {"tcp_max_force", tcp_max_force},
-      {"palm_max_torque", palm_max_torque},
-      {"palm_orientation_gain", palm_orientation_gain},
-      {"max_palm_angular_speed", max_palm_angular_speed},
-      {"joint_position_gain", joint_position_gain},
-      {"robot_gravity_compensation", robot_gravity_compensation},
-      {"joint_armature", joint_armature},
-      {"finger_inertia", finger_inertia},
-      {"arm_inertia", arm_inertia},
-      {"joint_speed_limit_factor", joint_speed_limit_factor},
-      {"joint_stop_erp", joint_stop_erp},
-      {"joint_stop_cfm", joint_stop_cfm},
-      {"max_contacts_per_geom_pair", max_contacts_per_geom_pair},
-      {"contact_erp", contact_erp},
-      {"contact_cfm", contact_cfm},
-      {"contact_surface_layer", contact_surface_layer},
-      {"contact_max_correcting_speed", contact_max_correcting_speed},
-      {"hand_self_collision", hand_self_collision},
-      {"ground", ground},
-      {"solver_iterations", solver_iterations},
-      {"solver_over_relaxation", solver_over_relaxation},
-      {"hinge_warm_start", hinge_warm_start},
-      {"stop_resolves", stop_resolves},
-      {"stop_resolve_threshold", stop_resolve_threshold},
-      {"stop_resolve_iterations", stop_resolve_iterations},
-      {"stop_impact_max_torque", stop_impact_max_torque},
-      {"max_linear_speed", max_linear_speed},
-      {"max_angular_speed", max_angular_speed},
-      {"max_object_triangles", max_object_triangles},
-  };
-}
+Json SimulationOptions::to_json() const { return declared_to_json(*this); }
 
 std::vector<double> finger_targets(const RobotModel& robot, Sensor finger, double closure) {
   TG_DEMAND(finger != Sensor::palm);

@@ -172,6 +172,10 @@ struct SimulationOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (simulation_options.cpp).
+void declare_options(OptionList& list, SimulationOptions& options);
+
 // What the controller asks for during one control step. Every part is
 // optional; an absent part applies no virtual actuator.
 struct ControlCommand {

@@ -405,7 +405,7 @@ TEST(ExecutionOptions, CheckNamesTheOption) {
     options.check();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("lift_ratio"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("option --lift-ratio: must be in (0, 1], got 1.5"), std::string::npos);
   }
 }
 
@@ -419,7 +419,7 @@ TEST(ExecutionOptions, FingertipStiffnessIsOffByDefaultAndChecked) {
     options.check();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("fingertip_stiffness"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("option --fingertip-stiffness: must be >= 0, got -1"), std::string::npos);
   }
 }
 

@@ -172,7 +172,7 @@ TEST(CollisionCheckOptions, CheckNamesTheBadField) {
     options.check();
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("safety_margin"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("option --safety-margin: must be >= 0, got -1"), std::string::npos);
   }
 }
 

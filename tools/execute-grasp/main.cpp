@@ -29,12 +29,10 @@ int main(int argc, char** argv) {
   tool.add_input(cloud_path, "CONTACTS", "contact cloud (PLY) the planner avoids");
   tool.add_input(grasps_path, "GRASPS", "grasp affordances (JSON, from filter-grasps)");
   tool.add_output(output);
-  tg::OptionList scene_options("scene overrides");
-  tg::declare_seed_and_sensing(scene_options, overrides, "seed of the IK restarts, the planner and the simulation's solver");
-  scene_options.add_to(tool);
-  tg::OptionList options("execution options");
-  tg::declare_options(options, o);
-  options.add_to(tool);
+  const tg::OptionList& scene_options = tool.add_options("scene overrides", [&](tg::OptionList& list) {
+    tg::declare_seed_and_sensing(list, overrides, "seed of the IK restarts, the planner and the simulation's solver");
+  });
+  tg::OptionList& options = tg::add_declared(tool, o, "execution options");
   tg::add_pose_recording_options(tool, poses);
   tool.app().add_flag("--no-timings", no_timings, "leave wall-clock times out (byte-identical outputs)");
 

@@ -1,19 +1,20 @@
 // triangulate CLOUD.ply -o SURFACE.ply [--largest K --centres CENTRES.json]
 #include <cstdio>
 
+#include "core/option_list.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
 #include "geometry/triangulation.h"
 
 int main(int argc, char** argv) {
   tg::Tool tool("triangulate",
-                "A triangle surface over a sparse, irregular contact cloud, with an `area` property per face.\n"
-                "Algorithm: CGAL Advancing Front Surface Reconstruction on the 3D Delaunay triangulation\n"
-                "of the contacts. It interpolates the contacts (every corner is a contact), needs no\n"
-                "normals, works on a few dozen points and keeps a gap between explored patches as a few\n"
-                "large triangles (which exploration targets, Sec. IV-A) instead of smoothing it away.\n"
-                "A coplanar cloud gets a 2D Delaunay triangulation in its plane. Fewer than 4 distinct\n"
-                "points, or points on one line, give an empty mesh and a note on stderr (exit 0).");
+                R"(A triangle surface over a sparse, irregular contact cloud, with an `area` property per face.
+Algorithm: CGAL Advancing Front Surface Reconstruction on the 3D Delaunay triangulation
+of the contacts. It interpolates the contacts (every corner is a contact), needs no
+normals, works on a few dozen points and keeps a gap between explored patches as a few
+large triangles (which exploration targets, Sec. IV-A) instead of smoothing it away.
+A coplanar cloud gets a 2D Delaunay triangulation in its plane. Fewer than 4 distinct
+points, or points on one line, give an empty mesh and a note on stderr (exit 0).)");
   std::string input, output, centres_path;
   std::size_t largest = 10;
   bool ascii = false;
@@ -25,20 +26,8 @@ int main(int argc, char** argv) {
   app.add_option("--centres", centres_path,
                  "also write the centres and areas of the --largest triangles (JSON, format \"triangle-centres\")");
   app.add_flag("--ascii", ascii, "write ascii PLY instead of binary");
-  app.add_option("--radius-ratio-bound", options.radius_ratio_bound,
-                 "advancing front: radius ratio bound of candidates outside the beta-wedge")
-      ->capture_default_str();
-  app.add_option("--beta", options.beta, "advancing front: half angle of the plausibility wedge (rad)")
-      ->capture_default_str();
-  app.add_option("--merge-distance", options.merge_distance,
-                 "points closer than this (m, grid cell) are merged; 0 merges exact duplicates only")
-      ->capture_default_str();
-  app.add_option("--planar-tolerance", options.planar_tolerance,
-                 "RMS distance (m) to the best plane below which the cloud is treated as coplanar "
-                 "(and spread below which it is treated as collinear)")
-      ->capture_default_str();
+  tg::add_declared(tool, options, "triangulation options");
   return tool.run(argc, argv, [&] {
-    options.check();
     const tg::OrientedCloud cloud = tg::read_cloud_ply(input);
     tg::TriangulationInfo info;
     const tg::TriangleMesh mesh = tg::triangulate_cloud(cloud, options, &info);
