@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/mesh_io.h"
+#include "core/option_list.h"
 #include "core/ply_io.h"
 
 namespace tg {
@@ -246,18 +247,32 @@ const char* compare_kind_name(CompareKind kind) {
   return "file";
 }
 
+void declare_options(OptionList& list, CompareOptions& o) {
+  list.add("--tolerance-position", "tolerance_position", o.tolerance_position,
+           "largest distance (m) between a golden point or vertex and its match")
+      .non_negative();
+  list.add("--tolerance-normal", "tolerance_normal", o.tolerance_normal,
+           "largest distance between matched unit normals (about radians)")
+      .non_negative();
+  list.add("--tolerance-relative", "tolerance_relative", o.tolerance_relative,
+           "JSON numbers with a fraction: relative tolerance")
+      .non_negative();
+  list.add("--tolerance-absolute", "tolerance_absolute", o.tolerance_absolute,
+           "JSON numbers with a fraction: absolute tolerance")
+      .non_negative();
+  list.add("--ordered", "ordered", o.ordered, "clouds: compare point i with point i (default: nearest-neighbour matching)")
+      .flag();
+  // --ignore (several values) is registered by compare-outputs itself.
+  list.add("--max-differences", "max_differences", o.max_differences, "differences listed on stderr");
+}
+
 void CompareOptions::check() const {
-  const auto check_tolerance = [](double value, const char* name) {
-    if (!(std::isfinite(value) && value >= 0.0))
-      throw InputError(std::string(name) + " must be a finite number >= 0, got " + exact_number_text(value));
-  };
-  check_tolerance(tolerance_position, "tolerance-position");
-  check_tolerance(tolerance_normal, "tolerance-normal");
-  check_tolerance(tolerance_relative, "tolerance-relative");
-  check_tolerance(tolerance_absolute, "tolerance-absolute");
-  for (const std::string& pointer : ignore)
-    if (pointer.empty() || pointer[0] != '/')
-      throw InputError("--ignore expects a JSON pointer starting with '/', got '" + pointer + "'");
+  check_declared(*this, "compare options");
+  for (const std::string& pointer : ignore) {
+    if (pointer.empty() || pointer[0] != '/') {
+      throw InputError("option --ignore: must be a JSON pointer starting with '/', got " + pointer);
+    }
+  }
 }
 
 CompareKind detect_kind(const std::string& bytes, const std::string& path) {

@@ -46,6 +46,10 @@ struct CompareOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above but `ignore` (compare.cpp).
+void declare_options(OptionList& list, CompareOptions& options);
+
 enum class CompareKind { cloud, mesh, json, bytes };
 const char* compare_kind_name(CompareKind kind);
 

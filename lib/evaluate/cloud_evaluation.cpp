@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "core/random.h"
 #include "surface/mesh_distance.h"
 #include "surface/sampling.h"
@@ -18,12 +19,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMinCoverageSamples = 1000;
 constexpr std::size_t kMaxCoverageSamples = 2000000;
 constexpr std::uint32_t kNeverCovered = std::numeric_limits<std::uint32_t>::max();
-
-void require_positive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(std::string("option --") + name + ": must be a finite number > 0, got " + std::to_string(value));
-  }
-}
 
 // The contacts in uniform cells of edge R, each cell's points contiguous,
 // for "the earliest contact within R of this sample".
@@ -109,22 +104,24 @@ Json statistics_to_json(const DistanceStatistics& s) {
 
 }  // namespace
 
-void CloudEvaluationOptions::check() const {
-  require_positive(coverage_radius, "radius");
-  require_positive(coverage_sample_spacing, "sample-spacing");
-  require_positive(accuracy_threshold, "accuracy-threshold");
-  if (curve_interval == 0) throw InputError("option --curve-interval: must be >= 1, got 0");
+void declare_options(OptionList& list, CloudEvaluationOptions& o) {
+  list.add("--radius", "coverage_radius", o.coverage_radius,
+           "coverage radius R (m): mesh area within R of a contact is covered")
+      .positive();
+  list.add("--sample-spacing", "coverage_sample_spacing", o.coverage_sample_spacing,
+           "mean spacing (m) of the area-weighted coverage samples (area / spacing^2 samples)")
+      .positive();
+  list.add("--sample-seed", "sample_seed", o.sample_seed, "seed of the coverage samples");
+  list.add("--accuracy-threshold", "accuracy_threshold", o.accuracy_threshold,
+           "contacts within this distance (m) of the mesh count as accurate")
+      .positive();
+  list.add("--curve-interval", "curve_interval", o.curve_interval, "control steps between points of the coverage curve")
+      .at_least(1);
 }
 
-Json CloudEvaluationOptions::to_json() const {
-  Json j;
-  j["coverage_radius"] = coverage_radius;
-  j["coverage_sample_spacing"] = coverage_sample_spacing;
-  j["sample_seed"] = sample_seed;
-  j["accuracy_threshold"] = accuracy_threshold;
-  j["curve_interval"] = curve_interval;
-  return j;
-}
+void CloudEvaluationOptions::check() const { check_declared(*this, "cloud evaluation options"); }
+
+Json CloudEvaluationOptions::to_json() const { return declared_to_json(*this); }
 
 CloudEvaluation evaluate_cloud(const OrientedCloud& cloud, const TriangleMesh& mesh_W,
                                const CloudEvaluationOptions& options) {

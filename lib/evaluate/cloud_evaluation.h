@@ -48,6 +48,10 @@ struct CloudEvaluationOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (cloud_evaluation.cpp); evaluate-cloud registers them from it.
+void declare_options(OptionList& list, CloudEvaluationOptions& options);
+
 struct DistanceStatistics {
   std::size_t count = 0;
   double mean = 0.0;

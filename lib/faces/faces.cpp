@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "faces/faces.h"
 #include "geometry/pca.h"
 #include "geometry/polygon.h"
@@ -146,28 +147,31 @@ FaceFit fit_face(const std::vector<Eigen::Vector3d>& positions, const std::vecto
 
 }  // namespace
 
-void FaceExtractionOptions::check() const {
-  if (neighbours < 2) throw InputError("option neighbours: must be at least 2 (the point itself and one more)");
-  if (!(radius >= 0.0) || !std::isfinite(radius)) throw InputError("option radius: must be >= 0 (m)");
-  if (!(angle_threshold > 0.0 && angle_threshold < 3.14159265358979)) {
-    throw InputError("option angle-threshold: must be an angle in (0, pi) radians");
-  }
-  if (min_points < 1) throw InputError("option min-points: must be at least 1");
-  if (!(max_plane_distance > 0.0) || !std::isfinite(max_plane_distance)) {
-    throw InputError("option max-plane-distance: must be > 0 (m)");
-  }
-  if (normal_neighbours < 3) throw InputError("option normal-neighbours: must be at least 3");
+void declare_options(OptionList& list, FaceExtractionOptions& o) {
+  list.add("--neighbours", "neighbours", o.neighbours,
+           "k nearest neighbours per point, the point itself included (used when --radius is 0)")
+      .require([](double k) { return k >= 2.0; }, ">= 2 (the point itself and one more)");
+  list.add("--radius", "radius", o.radius, "when > 0: neighbours are all points within this distance (m)")
+      .non_negative();
+  list.add("--angle-threshold", "angle_threshold", o.angle_threshold,
+           "largest angle (rad) of a member's normal to its neighbour's and to the face normal")
+      .range(0.0, 3.14159265358979, true, true);
+  list.add("--min-points", "min_points", o.min_points, "smallest number of points of a face").at_least(1);
+  list.add("--max-plane-distance", "max_plane_distance", o.max_plane_distance,
+           "largest distance (m) of a member from the face plane")
+      .positive();
+  list.add("--estimate-normals", "estimate_normals", o.estimate_normals,
+           "estimate normals from the geometry (plane fit of --normal-neighbours points, oriented away from the "
+           "centroid), replacing any in the cloud")
+      .flag();
+  list.add("--normal-neighbours", "normal_neighbours", o.normal_neighbours,
+           "neighbours (the point included) of the normal estimation")
+      .at_least(3);
 }
 
-Json FaceExtractionOptions::to_json() const {
-  return Json{{"neighbours", neighbours},
-              {"radius", radius},
-              {"angle_threshold", angle_threshold},
-              {"min_points", min_points},
-              {"max_plane_distance", max_plane_distance},
-              {"estimate_normals", estimate_normals},
-              {"normal_neighbours", normal_neighbours}};
-}
+void FaceExtractionOptions::check() const { check_declared(*this, "face extraction options"); }
+
+Json FaceExtractionOptions::to_json() const { return declared_to_json(*this); }
 
 std::vector<Eigen::Vector3d> estimate_normals(const std::vector<Eigen::Vector3d>& positions, int k) {
   if (positions.empty()) return {};

@@ -66,6 +66,11 @@ struct FaceExtractionOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (faces.cpp); extract-faces
+// registers them from it.
+void declare_options(OptionList& list, FaceExtractionOptions& options);
+
 struct Face {
   int id = 0;                          // growth order; stable between runs
   std::vector<int> members;            // indices into the cloud, increasing

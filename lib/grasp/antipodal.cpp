@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "geometry/polygon.h"
 
 namespace tg {
@@ -13,10 +14,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // Corners of the polygon that stands for a patch's disc.
 constexpr int kDiscCorners = 16;
-
-void require_option(bool ok, const std::string& source, const std::string& name, const std::string& what) {
-  if (!ok) throw InputError(source + ": option " + name + ": " + what);
-}
 
 std::vector<int> points_within(const OrientedCloud& cloud, const Eigen::Vector3d& centre, double radius) {
   std::vector<int> found;
@@ -73,15 +70,7 @@ bool near(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) {
 
 }  // namespace
 
-void AntipodalOptions::check(const std::string& source) const {
-  require_option(patch_radius > 0.0 && std::isfinite(patch_radius), source, "patch-radius", "must be > 0 (m)");
-  require_option(seed_spacing > 0.0 && std::isfinite(seed_spacing), source, "seed-spacing", "must be > 0 (m)");
-  require_option(normal_angle > 0.0 && normal_angle <= kPi / 2, source, "patch-normal-angle",
-                 "must be an angle in (0, pi/2] radians");
-  require_option(min_points >= 3, source, "patch-min-points", "must be >= 3");
-  require_option(a_min >= 0.0 && std::isfinite(a_min), source, "patch-a-min", "must be >= 0 (m^2)");
-  require_option(max_affordances >= 0, source, "max-antipodal", "must be >= 0");
-}
+void AntipodalOptions::check(const std::string& source) const { check_declared(*this, source); }
 
 std::vector<Face> antipodal_patches(const OrientedCloud& cloud, const AntipodalOptions& options,
                                     std::vector<int>* seeds_out) {

@@ -62,6 +62,10 @@ struct AntipodalOptions {
   void check(const std::string& source) const;
 };
 
+class OptionList;
+// The one declaration of the options above (grasp_options.cpp).
+void declare_options(OptionList& list, AntipodalOptions& options);
+
 // The patches of the header comment (cloud with normals).
 std::vector<Face> antipodal_patches(const OrientedCloud& cloud, const AntipodalOptions& options,
                                     std::vector<int>* seeds = nullptr);

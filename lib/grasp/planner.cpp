@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 namespace tg {
 namespace {
@@ -47,31 +48,13 @@ GraspPlanningOptions GraspPlanningOptions::paper() {
 }
 
 void GraspPlanningOptions::check(const std::string& source) const {
-  if (rank_by != "score" && rank_by != "quality")
-    throw InputError(source + ": option rank-by: must be score or quality, not \"" + rank_by + "\"");
-  if (rank_by == "quality" && !quality)
-    throw InputError(source + ": option rank-by: quality needs the quality filter (--quality on)");
-  if (!(k_epsilon > 0.0 && std::isfinite(k_epsilon))) throw InputError(source + ": option k-epsilon: must be > 0");
-  quality_options.check(source);
-  antipodal_options.check(source);
+  check_declared(*this, source);
+  if (rank_by == "quality" && !quality) {
+    throw InputError("option --rank-by: quality needs the quality filter (--quality on)");
+  }
 }
 
-Json GraspPlanningOptions::to_json() const {
-  return Json{{"antipodal", antipodal},
-              {"quality", quality},
-              {"rank_by", rank_by},
-              {"k_epsilon", k_epsilon},
-              {"friction", quality_options.friction},
-              {"cone_edges", quality_options.cone_edges},
-              {"torsional_friction", quality_options.torsional_friction},
-              {"contact_radius", quality_options.contact_radius},
-              {"patch_radius", antipodal_options.patch_radius},
-              {"seed_spacing", antipodal_options.seed_spacing},
-              {"patch_normal_angle", antipodal_options.normal_angle},
-              {"patch_min_points", antipodal_options.min_points},
-              {"patch_a_min", antipodal_options.a_min},
-              {"max_antipodal", antipodal_options.max_affordances}};
-}
+Json GraspPlanningOptions::to_json() const { return declared_to_json(*this); }
 
 double quality_filter(const GraspQuality& quality, double k_epsilon) {
   if (!quality.force_closure) return 0.0;

@@ -54,6 +54,10 @@ struct GraspPlanningOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (grasp_options.cpp).
+void declare_options(OptionList& list, GraspPlanningOptions& options);
+
 // Fifth filter of the header comment.
 double quality_filter(const GraspQuality& quality, double k_epsilon);
 

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 extern "C" {
 #include <libqhull_r/libqhull_r.h>
@@ -22,10 +23,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRankTolerance = 1e-9;
 // The origin counts as inside only when farther than this from every facet.
 constexpr double kInsideMargin = 1e-12;
-
-void require_parameter(bool ok, const std::string& source, const std::string& name, const std::string& what) {
-  if (!ok) throw InputError(source + ": parameter " + name + ": " + what);
-}
 
 // Rank of the wrenches minus `offset` (zero: the linear span; the first
 // wrench: the dimension of their affine hull).
@@ -75,14 +72,7 @@ double origin_clearance(const std::vector<Wrench>& wrenches) {
 
 }  // namespace
 
-void GraspQualityOptions::check(const std::string& source) const {
-  require_parameter(friction >= 0.0 && std::isfinite(friction), source, "friction", "must be >= 0");
-  require_parameter(cone_edges >= 3, source, "cone-edges", "must be >= 3");
-  require_parameter(torsional_friction >= 0.0 && std::isfinite(torsional_friction), source, "torsional-friction",
-                    "must be >= 0 (m)");
-  require_parameter(contact_radius > 0.0 && std::isfinite(contact_radius), source, "contact-radius",
-                    "must be > 0 (m)");
-}
+void GraspQualityOptions::check(const std::string& source) const { check_declared(*this, source); }
 
 void tangent_frame(const Eigen::Vector3d& d, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
   int least = 0;

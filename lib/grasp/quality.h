@@ -57,6 +57,10 @@ struct GraspQualityOptions {
   void check(const std::string& source) const;
 };
 
+class OptionList;
+// The one declaration of the options above (grasp_options.cpp).
+void declare_options(OptionList& list, GraspQualityOptions& options);
+
 struct GraspQuality {
   bool force_closure = false;
   double epsilon = 0.0;   // Ferrari-Canny L1 epsilon (dimensionless); 0 without force closure

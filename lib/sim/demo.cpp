@@ -1,12 +1,15 @@
 #include "sim/demo.h"
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 namespace tg {
 
-void TouchDemoOptions::check() const {
-  require_input(speed > 0.0 && speed <= 1.0, "touch demo options", "speed must be in (0, 1] m/s");
+void declare_options(OptionList& list, TouchDemoOptions& o) {
+  list.add("--demo-speed", "speed", o.speed, "RCP speed of the touch demo (m/s)").range(0.0, 1.0, true);
 }
+
+void TouchDemoOptions::check() const { check_declared(*this, "touch demo options"); }
 
 ControlCommand touch_demo_command(const Simulation& simulation, const Eigen::Quaterniond& palm_orientation_W,
                                   const TouchDemoOptions& options) {

@@ -15,6 +15,10 @@ struct TouchDemoOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (demo.cpp).
+void declare_options(OptionList& list, TouchDemoOptions& options);
+
 ControlCommand touch_demo_command(const Simulation& simulation, const Eigen::Quaterniond& palm_orientation_W,
                                   const TouchDemoOptions& options = {});
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 namespace tg {
 
@@ -101,10 +102,12 @@ void append_link_shapes(ColoredMesh& out, const RobotModel& robot, int link, con
 
 }  // namespace
 
-void SnapshotOptions::check() const {
-  require_input(capsule_segments >= 4 && capsule_segments <= 256, "snapshot options",
-                "capsule_segments must be in [4, 256]");
+void declare_options(OptionList& list, SnapshotOptions& o) {
+  list.add("--segments", "capsule_segments", o.capsule_segments, "segments around a capsule or sphere").range(4, 256);
+  list.add("--no-object", "include_object", o.include_object, "leave the object out").negated_flag();
 }
+
+void SnapshotOptions::check() const { check_declared(*this, "snapshot options"); }
 
 void append(ColoredMesh& a, const ColoredMesh& b) {
   const int offset = static_cast<int>(a.mesh.vertices.size());

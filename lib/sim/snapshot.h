@@ -23,6 +23,10 @@ struct SnapshotOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (snapshot.cpp).
+void declare_options(OptionList& list, SnapshotOptions& options);
+
 // Robot collision shapes at the given link poses (grey arm, light hand,
 // sensor geometries orange).
 ColoredMesh robot_mesh(const RobotModel& robot, const std::vector<Eigen::Isometry3d>& X_WL,

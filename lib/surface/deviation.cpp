@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "core/random.h"
 #include "surface/mesh_distance.h"
 #include "surface/sampling.h"
@@ -12,7 +13,6 @@
 namespace tg {
 
 namespace {
-constexpr std::size_t kMaxSamples = 100000000;
 
 DirectedDeviation directed(const TriangleMesh& from, const MeshDistance& to, std::size_t samples, Random& random) {
   std::vector<Eigen::Vector3d> points = from.vertices;
@@ -44,11 +44,7 @@ Json directed_json(const DirectedDeviation& d) {
 }
 }  // namespace
 
-void DeviationOptions::check() const {
-  // Zero samples is allowed (vertices only); the cap keeps a typo from asking for gigabytes.
-  if (samples > kMaxSamples)
-    throw InputError("deviation samples must be <= " + std::to_string(kMaxSamples) + ", got " + std::to_string(samples));
-}
+void DeviationOptions::check() const { check_declared(*this, "deviation options"); }
 
 MeshDeviation measure_deviation(const TriangleMesh& a, const TriangleMesh& b, const DeviationOptions& options) {
   options.check();

@@ -23,6 +23,10 @@ struct DeviationOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (surface_options.cpp).
+void declare_options(OptionList& list, DeviationOptions& options);
+
 // Distances from the points of one mesh to the other mesh (m).
 struct DirectedDeviation {
   std::size_t points = 0;

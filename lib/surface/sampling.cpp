@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
+#include "core/option_list.h"
 
 namespace tg {
 
@@ -20,13 +21,7 @@ Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& n) {
 }
 }  // namespace
 
-void SurfaceSamplingOptions::check() const {
-  if (count == 0) throw InputError("sample count must be > 0");
-  if (!(std::isfinite(position_noise) && position_noise >= 0.0))
-    throw InputError("position noise must be a finite number >= 0, got " + std::to_string(position_noise));
-  if (!(std::isfinite(normal_noise_deg) && normal_noise_deg >= 0.0))
-    throw InputError("normal noise must be a finite number >= 0 (degrees), got " + std::to_string(normal_noise_deg));
-}
+void SurfaceSamplingOptions::check() const { check_declared(*this, "surface sampling options"); }
 
 Eigen::Vector3d tilt_normal(const Eigen::Vector3d& normal, const Eigen::Vector3d& axis, double angle) {
   // For axis perpendicular to normal: R n = n cos(a) + (axis x n) sin(a).

@@ -29,6 +29,10 @@ struct SurfaceSamplingOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (surface_options.cpp).
+void declare_options(OptionList& list, SurfaceSamplingOptions& options);
+
 struct SurfaceSamples {
   OrientedCloud cloud;             // positions and unit normals, in the mesh frame
   std::vector<int> triangles;      // triangle each point was drawn on, one per point

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "surface/mesh_topology.h"
 
 namespace tg {
@@ -64,9 +65,7 @@ TriangleMesh to_triangle_mesh(const SurfaceMesh& surface) {
 
 }  // namespace
 
-void SimplifyOptions::check() const {
-  if (target_triangles < 4) throw InputError("target triangle count must be >= 4, got " + std::to_string(target_triangles));
-}
+void SimplifyOptions::check() const { check_declared(*this, "simplification options"); }
 
 TriangleMesh simplify_mesh(const TriangleMesh& mesh, const SimplifyOptions& options, const std::string& source) {
   options.check();

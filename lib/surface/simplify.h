@@ -22,6 +22,10 @@ struct SimplifyOptions {
   void check() const;
 };
 
+class OptionList;
+// The one declaration of the options above (surface_options.cpp).
+void declare_options(OptionList& list, SimplifyOptions& options);
+
 // Throws InputError naming `source` when the triangles do not form an
 // oriented 2-manifold (an edge of three faces, inconsistent orientation),
 // which edge collapse cannot work on. The result's vertices are renumbered

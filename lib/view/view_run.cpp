@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/mesh_io.h"
+#include "core/option_list.h"
 #include "core/ply_io.h"
 #include "faces/faces.h"
 #include "grasp/grasp.h"
@@ -244,11 +245,17 @@ Json poses_json(const std::string& path, const RobotModel& robot, const Json& re
 
 }  // namespace
 
-void ViewOptions::check() const {
-  require_input(max_object_triangles >= 4, "option --max-object-triangles", "must be at least 4");
-  require_input(max_trajectory_points >= 2, "option --max-trajectory-points", "must be at least 2");
-  require_input(capsule_segments >= 4 && capsule_segments <= 256, "option --segments", "must be in [4, 256]");
+void declare_options(OptionList& list, ViewOptions& o) {
+  list.add("--max-object-triangles", "max_object_triangles", o.max_object_triangles,
+           "the object is drawn simplified to this")
+      .at_least(4);
+  list.add("--max-trajectory-points", "max_trajectory_points", o.max_trajectory_points,
+           "most points of an attempt's object trajectory")
+      .at_least(2);
+  list.add("--segments", "capsule_segments", o.capsule_segments, "segments around a robot capsule").range(4, 256);
 }
+
+void ViewOptions::check() const { check_declared(*this, "view options"); }
 
 Json view_data(const ViewInputs& inputs, const ViewOptions& options) {
   options.check();

@@ -35,6 +35,10 @@ struct ViewOptions {
   void check() const;                    // InputError naming the bad option
 };
 
+class OptionList;
+// The one declaration of the options above (view_run.cpp); view-run registers them from it.
+void declare_options(OptionList& list, ViewOptions& options);
+
 // The page's data (format "view-data", docs/viewer.md); InputError naming
 // the file for an unreadable or inconsistent input (a poses file recorded
 // with another robot, a cloud without steps).

@@ -7,34 +7,20 @@
 #include <cstdio>
 
 #include "compare/compare.h"
+#include "core/option_list.h"
 #include "core/tool.h"
 
 int main(int argc, char** argv) {
   tg::Tool tool("compare-outputs",
                 "Compares a tool's output with its golden file: PLY clouds as point sets, meshes vertex by vertex, "
                 "JSON field by field, other files byte for byte.");
-  std::string golden_path;
-  std::string actual_path;
+  std::string golden_path, actual_path;
   tg::CompareOptions options;
   tool.add_input(golden_path, "GOLDEN", "the golden file (its content decides the format)");
   tool.add_input(actual_path, "ACTUAL", "the file to check");
-  CLI::App& app = tool.app();
-  app.add_option("--tolerance-position", options.tolerance_position,
-                 "largest distance (m) between a golden point or vertex and its match")
-      ->capture_default_str();
-  app.add_option("--tolerance-normal", options.tolerance_normal,
-                 "largest distance between matched unit normals (about radians)")
-      ->capture_default_str();
-  app.add_option("--tolerance-relative", options.tolerance_relative,
-                 "JSON numbers with a fraction: relative tolerance")
-      ->capture_default_str();
-  app.add_option("--tolerance-absolute", options.tolerance_absolute,
-                 "JSON numbers with a fraction: absolute tolerance")
-      ->capture_default_str();
-  app.add_flag("--ordered", options.ordered, "clouds: compare point i with point i (default: nearest-neighbour matching)");
-  app.add_option("--ignore", options.ignore,
-                 "JSON pointer of a field not compared (repeatable; '*' matches any key or index), e.g. /timings");
-  app.add_option("--max-differences", options.max_differences, "differences listed on stderr")->capture_default_str();
+  tg::add_declared(tool, options, "compare options");
+  tool.app().add_option("--ignore", options.ignore,
+                        "JSON pointer of a field not compared (repeatable; '*' matches any key or index), e.g. /timings");
 
   return tool.run(argc, argv, [&] {
     const tg::Comparison comparison = tg::compare_files(golden_path, actual_path, options);

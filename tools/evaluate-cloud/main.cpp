@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/mesh_io.h"
+#include "core/option_list.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
 #include "evaluate/cloud_evaluation.h"
@@ -16,10 +17,7 @@ int main(int argc, char** argv) {
   tg::Tool tool("evaluate-cloud",
                 "Scores a contact cloud against the true object mesh: coverage, accuracy, normal error and "
                 "coverage against control step (format cloud-report).");
-  std::string cloud_path;
-  std::string mesh_path;
-  std::string output_path;
-  std::string scene_path;
+  std::string cloud_path, mesh_path, output_path, scene_path;
   tg::CloudEvaluationOptions options;
   tool.add_input(cloud_path, "CONTACTS", "contact cloud (PLY, world frame)");
   tool.add_input(mesh_path, "MESH",
@@ -32,16 +30,9 @@ int main(int argc, char** argv) {
                  "scene whose object pose (position, orientation, scale) places MESH in the world; "
                  "without it MESH must already be in world coordinates")
       ->type_name("SCENE.json");
-  app.add_option("--radius", options.coverage_radius, "coverage radius R (m): mesh area within R of a contact is covered");
-  app.add_option("--sample-spacing", options.coverage_sample_spacing,
-                 "mean spacing (m) of the area-weighted coverage samples (area / spacing^2 samples)");
-  app.add_option("--sample-seed", options.sample_seed, "seed of the coverage samples");
-  app.add_option("--accuracy-threshold", options.accuracy_threshold,
-                 "contacts within this distance (m) of the mesh count as accurate");
-  app.add_option("--curve-interval", options.curve_interval, "control steps between points of the coverage curve");
+  tg::add_declared(tool, options, "cloud evaluation options");
 
   return tool.run(argc, argv, [&] {
-    options.check();
     const tg::OrientedCloud cloud = tg::read_cloud_ply(cloud_path);
     if (mesh_path.empty() && scene_path.empty()) {
       throw tg::InputError("give the true mesh (MESH) or a scene (--scene) whose object is evaluated against");

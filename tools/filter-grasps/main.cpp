@@ -1,5 +1,6 @@
 // filter-grasps FACES.json [--hand HAND.json] [--cloud CLOUD.ply] [--preset default|paper] [--threads N] -o GRASPS.json
 #include "core/error.h"
+#include "core/option_list.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
 #include "faces/faces.h"
@@ -18,15 +19,15 @@ bool switch_value(const std::string& value, bool preset_value) {
 
 int main(int argc, char** argv) {
   tg::Tool tool("filter-grasps",
-                "Grasp affordances: every unordered face pair, scored by the four filters of Sec. IV-B.2\n"
-                "(parallelism of n1 and -n2, minimum face size, mutual visibility in the grasping plane,\n"
-                "face distance); valid when the score is >= 4; sorted by score. Each valid affordance\n"
-                "gets the grasp of IV-B.3 (centre, approach, TCP target mirrored to the top, finger\n"
-                "targets). Parameters come from the hand profile. No valid pair is a valid, empty result.\n"
-                "Beyond the paper (docs/planning.md): antipodal pairs of cloud patches on curved surfaces\n"
-                "(preset default: on), and the grasp quality (force closure, Ferrari-Canny L1 epsilon) at\n"
-                "the planned finger contacts as a fifth filter (--quality on); these read the cloud.\n"
-                "--preset paper is the paper's pipeline and its unchanged document.");
+                R"(Grasp affordances: every unordered face pair, scored by the four filters of Sec. IV-B.2
+(parallelism of n1 and -n2, minimum face size, mutual visibility in the grasping plane,
+face distance); valid when the score is >= 4; sorted by score. Each valid affordance
+gets the grasp of IV-B.3 (centre, approach, TCP target mirrored to the top, finger
+targets). Parameters come from the hand profile. No valid pair is a valid, empty result.
+Beyond the paper (docs/planning.md): antipodal pairs of cloud patches on curved surfaces
+(preset default: on), and the grasp quality (force closure, Ferrari-Canny L1 epsilon) at
+the planned finger contacts as a fifth filter (--quality on); these read the cloud.
+--preset paper is the paper's pipeline and its unchanged document.)");
   std::string input, output, hand_path, cloud_path;
   std::string preset = "default", antipodal = "preset", quality = "preset", rank_by = "preset";
   tg::GraspPlanningOptions options;
@@ -43,25 +44,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"on", "off", "preset"}));
   tool.app().add_option("--rank-by", rank_by, "ranking key: score, quality (epsilon first), or preset (score)")
       ->check(CLI::IsMember({"score", "quality", "preset"}));
-  tool.app().add_option("--friction", options.quality_options.friction, "friction coefficient mu");
-  tool.app().add_option("--cone-edges", options.quality_options.cone_edges, "edges m of each friction cone");
-  tool.app().add_option("--torsional-friction", options.quality_options.torsional_friction,
-                   "soft-finger torsion per unit normal force (m); 0: hard point contacts");
-  tool.app().add_option("--contact-radius", options.quality_options.contact_radius,
-                   "cloud points within this distance (m) of a finger target give its contact");
-  tool.app().add_option("--k-epsilon", options.k_epsilon, "normalisation of the fifth filter");
-  tool.app().add_option("--patch-radius", options.antipodal_options.patch_radius, "radius of an antipodal patch (m)");
-  tool.app().add_option("--seed-spacing", options.antipodal_options.seed_spacing, "distance between patch seeds (m)");
-  tool.app().add_option("--patch-normal-angle", options.antipodal_options.normal_angle,
-                   "largest angle of a member normal from the patch's smoothed normal (rad)");
-  tool.app().add_option("--patch-min-points", options.antipodal_options.min_points, "fewest points of a patch");
-  tool.app().add_option("--patch-a-min", options.antipodal_options.a_min,
-                        "smallest patch and patch intersection area of antipodal pairs (m^2)");
-  tool.app().add_option("--max-antipodal", options.antipodal_options.max_affordances,
-                   "most antipodal affordances kept");
-  tool.app()
-      .add_option("--threads", options.threads, "threads evaluating the pairs; the output is the same for every count")
-      ->check(CLI::Range(1, 64));
+  tg::add_declared(tool, options, "grasp planning options");
   return tool.run(argc, argv, [&] {
     if (hand_path.empty()) hand_path = tg::default_hand_profile_path();
     const tg::HandProfile hand = tg::read_hand_profile(hand_path);

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/mesh_io.h"
+#include "core/option_list.h"
 #include "core/ply_io.h"
 #include "core/random.h"
 #include "core/tool.h"
@@ -19,31 +20,21 @@ int main(int argc, char** argv) {
   tg::Tool tool("sample-surface",
                 "Area-weighted random points on a mesh (OFF/PLY/STL/OBJ) with the true outward face normals, "
                 "written as an oriented PLY cloud.");
-  std::string mesh_path;
-  std::string cloud_path;
+  std::string mesh_path, cloud_path, scene_path;
   std::uint64_t seed = 1;
   bool ascii = false;
-  std::string scene_path;
   tg::SurfaceSamplingOptions options;
   tool.add_input(mesh_path, "MESH", "triangle mesh (OFF, PLY, STL or OBJ)");
   tool.add_output(cloud_path, "oriented cloud (PLY; '-' for stdout)");
   tool.add_seed(seed);
+  tg::add_declared(tool, options, "surface sampling options");
   CLI::App& app = tool.app();
-  app.add_option("-n,--count", options.count, "number of points")->capture_default_str();
-  app.add_option("--position-noise", options.position_noise,
-                 "standard deviation (m) of a Gaussian offset of each point along its true normal")
-      ->capture_default_str();
-  app.add_option("--normal-noise", options.normal_noise_deg,
-                 "standard deviation (degrees) of the normal tilt: rotated by |N(0, sigma^2)| about a random "
-                 "tangent axis")
-      ->capture_default_str();
   app.add_option("--scene", scene_path,
                  "write the points in the world frame at this scene's object pose (scale, orientation, position) "
                  "instead of the mesh frame");
   app.add_flag("--ascii", ascii, "write ascii PLY instead of binary_little_endian");
 
   return tool.run(argc, argv, [&] {
-    options.check();
     std::optional<tg::Scene> scene;
     if (!scene_path.empty()) scene = tg::read_scene(scene_path);
     const tg::TriangleMesh mesh = tg::read_mesh(mesh_path);

@@ -8,6 +8,7 @@
 
 #include "core/json_io.h"
 #include "core/mesh_io.h"
+#include "core/option_list.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
 #include "surface/deviation.h"
@@ -18,9 +19,7 @@ int main(int argc, char** argv) {
   tg::Tool tool("simplify-mesh",
                 "Simplifies a closed triangle mesh by edge collapse (CGAL, Lindstrom-Turk) and measures the "
                 "deviation of the result from the original.");
-  std::string mesh_path;
-  std::string output_path;
-  std::string report_path;
+  std::string mesh_path, output_path, report_path;
   std::uint64_t seed = 1;
   bool ascii = false;
   tg::SimplifyOptions options;
@@ -28,18 +27,15 @@ int main(int argc, char** argv) {
   tool.add_input(mesh_path, "MESH", "triangle mesh (OFF, PLY, STL or OBJ)");
   tool.add_output(output_path, "simplified mesh (PLY; '-' for stdout)");
   tool.add_seed(seed);
+  tool.add_options("simplification options", [&](tg::OptionList& list) {
+    tg::declare_options(list, options);
+    tg::declare_options(list.group("deviation"), deviation_options);
+  });
   CLI::App& app = tool.app();
-  app.add_option("--target-triangles", options.target_triangles, "collapse edges until at most this many triangles")
-      ->capture_default_str();
-  app.add_option("--deviation-samples", deviation_options.samples,
-                 "surface samples per mesh (besides all vertices) for the deviation measurement")
-      ->capture_default_str();
   app.add_option("--report", report_path, "write the deviation as a mesh-deviation JSON document");
   app.add_flag("--ascii", ascii, "write ascii PLY instead of binary_little_endian");
 
   return tool.run(argc, argv, [&] {
-    options.check();
-    deviation_options.check();
     deviation_options.seed = seed;
     const tg::TriangleMesh mesh = tg::read_mesh(mesh_path);
     const tg::TriangleMesh simplified = tg::simplify_mesh(mesh, options, mesh_path);

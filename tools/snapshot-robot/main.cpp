@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "core/option_list.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
 #include "robot/robot_model.h"
@@ -25,7 +26,6 @@ int main(int argc, char** argv) {
   std::vector<std::string> joints;
   double closure = -1.0;
   long steps = 0;
-  bool no_object = false;
   bool ascii = false;
   tg::SnapshotOptions snapshot;
   tg::TouchDemoOptions demo;
@@ -39,33 +39,30 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--steps", steps, "control steps of the touch demo to simulate before the snapshot")
       ->capture_default_str();
-  app.add_option("--demo-speed", demo.speed, "RCP speed of the touch demo (m/s)")->capture_default_str();
-  app.add_option("--segments", snapshot.capsule_segments, "segments around a capsule or sphere")
-      ->capture_default_str();
-  app.add_flag("--no-object", no_object, "leave the object out");
+  tool.add_options("snapshot options", [&](tg::OptionList& list) {
+    tg::declare_options(list, demo);
+    tg::declare_options(list, snapshot);
+  });
   app.add_flag("--ascii", ascii, "write ascii PLY instead of binary_little_endian");
 
   return tool.run(argc, argv, [&] {
-    snapshot.include_object = !no_object;
-    snapshot.check();
-    demo.check();
-    tg::require_input(steps >= 0, "--steps", "must be >= 0");
-    tg::require_input(closure <= 1.0, "--closure", "must be at most 1");
+    tg::require_input(steps >= 0, "option --steps", "must be >= 0, got " + std::to_string(steps));
+    tg::require_input(closure <= 1.0, "option --closure", "must be <= 1, got " + tg::number_text(closure));
     const tg::Scene scene = tg::read_scene(scene_path);
     const tg::RobotModel robot = tg::load_scene_robot(scene);
     Eigen::VectorXd q = robot.initial_configuration();
     for (const std::string& entry : joints) {
       const std::size_t equals = entry.find('=');
-      tg::require_input(equals != std::string::npos, "--joint " + entry, "expected NAME=ANGLE");
+      tg::require_input(equals != std::string::npos, "option --joint " + entry, "expected NAME=ANGLE");
       const std::string name = entry.substr(0, equals);
       const int dof = robot.find_dof(name);
-      tg::require_input(dof >= 0, "--joint " + entry, "no revolute joint \"" + name + "\" in " + robot.urdf_path());
+      tg::require_input(dof >= 0, "option --joint " + entry, "no revolute joint \"" + name + "\" in " + robot.urdf_path());
       char* end = nullptr;
       const std::string value = entry.substr(equals + 1);
       const double angle = std::strtod(value.c_str(), &end);
-      tg::require_input(!value.empty() && end != nullptr && *end == '\0', "--joint " + entry, "angle is not a number");
+      tg::require_input(!value.empty() && end != nullptr && *end == '\0', "option --joint " + entry, "angle is not a number");
       const tg::RobotJoint& joint = robot.dof_joint(dof);
-      tg::require_input(angle >= joint.lower && angle <= joint.upper, "--joint " + entry,
+      tg::require_input(angle >= joint.lower && angle <= joint.upper, "option --joint " + entry,
                         "angle outside the joint's limits [" + std::to_string(joint.lower) + ", " +
                             std::to_string(joint.upper) + "]");
       q[dof] = angle;

@@ -6,6 +6,7 @@
 
 #include "core/file_io.h"
 #include "core/json_io.h"
+#include "core/option_list.h"
 #include "core/tool.h"
 #include "view/view_run.h"
 
@@ -31,15 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--three-dir", three_dir,
                  "folder of three.min.js (r111) and examples/js/controls/OrbitControls.js (default: "
                  "$TOUCHGRASP_THREE_DIR, else Debian's libjs-three)");
-  app.add_option("--max-object-triangles", options.max_object_triangles, "the object is drawn simplified to this")
-      ->capture_default_str();
-  app.add_option("--max-trajectory-points", options.max_trajectory_points,
-                 "most points of an attempt's object trajectory")
-      ->capture_default_str();
-  app.add_option("--segments", options.capsule_segments, "segments around a robot capsule")->capture_default_str();
+  tg::add_declared(tool, options, "view options");
 
   return tool.run(argc, argv, [&] {
-    options.check();
     const tg::ThreeScripts scripts = tg::read_three_scripts(three_dir);
     const tg::Json data = tg::view_data(inputs, options);
     const std::string page = tg::view_page(data, scripts);
