@@ -31,9 +31,13 @@ std::string centimetres(double metres) {
 }  // namespace
 
 void MeshPlacement::check() const {
-  if (!(scale > 0.0) || !std::isfinite(scale)) throw InputError("option --scale: must be a positive number");
-  if (!(longest_side >= 0.0) || !std::isfinite(longest_side)) throw InputError("option --size: must be a positive number");
-  if (!position.allFinite() || !std::isfinite(yaw)) throw InputError("the position and yaw must be finite");
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    throw InputError("option --scale: must be > 0, got " + number_text(scale));
+  }
+  if (!(longest_side >= 0.0) || !std::isfinite(longest_side)) {
+    throw InputError("option --size: must be >= 0, got " + number_text(longest_side));
+  }
+  if (!position.allFinite() || !std::isfinite(yaw)) throw InputError("options --position and --yaw-deg: must be finite");
 }
 
 MeshScene scene_from_mesh(const TriangleMesh& mesh_M, const std::string& mesh_path, const MeshPlacement& placement,

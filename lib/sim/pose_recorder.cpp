@@ -51,7 +51,7 @@ void append_display_pose(Json& flat, const Eigen::Isometry3d& X) {
 }
 
 void PoseRecordingOptions::check() const {
-  require_input(every >= 1, "option --poses-every", "must be at least 1, got " + std::to_string(every));
+  require_input(every >= 1, "option --poses-every", "must be >= 1, got " + std::to_string(every));
 }
 
 void add_pose_recording_options(Tool& tool, PoseRecordingOptions& options) {

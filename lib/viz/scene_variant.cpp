@@ -31,9 +31,9 @@ std::string relative_path(const std::string& path, const std::string& folder) {
 }  // namespace
 
 void SceneVariation::check() const {
-  require_input(!position || position->allFinite(), "make-scene", "--position must be three finite numbers");
-  require_input(translation.allFinite(), "make-scene", "--translate must be three finite numbers");
-  require_input(std::isfinite(yaw_deg), "make-scene", "--yaw-deg must be a finite number");
+  require_input(!position || position->allFinite(), "option --position", "must be three finite numbers");
+  require_input(translation.allFinite(), "option --translate", "must be three finite numbers");
+  require_input(std::isfinite(yaw_deg), "option --yaw-deg", "must be finite, got " + number_text(yaw_deg));
 }
 
 Scene vary_scene(const Scene& base, const SceneVariation& variation) {

@@ -9,13 +9,13 @@
 
 int main(int argc, char** argv) {
   tg::Tool tool("collect-results",
-                "Table of a sweep: one row per run folder of the manifest (tab-separated, header 'dir ...'),\n"
-                "with contacts, faces, pairs, affordances (valid), best_score from faces.json and grasps.json,\n"
-                "coverage, distance_mean_mm, normal_error_mean_deg from report.json; success, reason, best_success,\n"
-                "best_reason (the first attempt), attempts, sensed_success, sensed_reason, sensed_disagrees from\n"
-                "result.json. Writes CSV, optionally Markdown and a per-group summary: mean, s.d. and n of each\n"
-                "measure, count, n, rate and Wilson 95 % interval of each success, counts of each reason\n"
-                "(docs/evaluation.md).");
+                R"(Table of a sweep: one row per run folder of the manifest (tab-separated, header 'dir ...'),
+with contacts, faces, pairs, affordances (valid), best_score from faces.json and grasps.json,
+coverage, distance_mean_mm, normal_error_mean_deg from report.json; success, reason, best_success,
+best_reason (the first attempt), attempts, sensed_success, sensed_reason, sensed_disagrees from
+result.json. Writes CSV, optionally Markdown and a per-group summary: mean, s.d. and n of each
+measure, count, n, rate and Wilson 95 % interval of each success, counts of each reason
+(docs/evaluation.md).)");
   std::string input, output, markdown, summary, group_by, title;
   tg::CollectOptions options;
   tool.add_input(input, "RUNS", "run manifest (tab-separated; first column dir)");
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--summary", summary, "write the per-group summary as CSV (needs --group-by)");
   app.add_option("--title", title, "heading of the Markdown table")->capture_default_str();
   return tool.run(argc, argv, [&] {
-    if (!summary.empty() && group_by.empty()) throw tg::InputError("--summary needs --group-by");
+    if (!summary.empty() && group_by.empty()) throw tg::InputError("option --summary: needs --group-by");
     const tg::Table manifest = tg::read_manifest(input);
     const tg::Table table = tg::collect_results(manifest, options);
     const std::vector<std::string> groups = tg::split_list(group_by);

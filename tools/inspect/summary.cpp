@@ -104,7 +104,7 @@ InspectKind inspect_kind_from_name(const std::string& name) {
   if (name == "scene") return InspectKind::scene;
   if (name == "hand-profile") return InspectKind::hand_profile;
   if (name == "json") return InspectKind::json;
-  throw InputError("--kind: expected auto, cloud, mesh, scene, hand-profile or json, got '" + name + "'");
+  throw InputError("option --kind: must be one of auto, cloud, mesh, scene, hand-profile, json, got " + name);
 }
 
 Json summarize_cloud(const OrientedCloud& cloud) {

@@ -18,13 +18,13 @@
 
 int main(int argc, char** argv) {
   tg::Tool tool("make-scene",
-                "A variant of a scene for sweeps (--base): the object placed at --position, moved by --translate,\n"
-                "turned by --yaw-deg about the vertical axis through it, and/or given another --seed.\n"
-                "Or a new scene around any mesh file (--mesh, OFF/PLY/STL/OBJ): the mesh centred (--centre) at\n"
-                "--position (default 0.40 0 0.20, where the paper's objects are), scaled (--scale, or --size for the\n"
-                "longest side), turned by --yaw-deg; it prints the extent and the rough estimate box and warns when\n"
-                "no extent fits the hand's span or the arm cannot reach the object. Every default is written out\n"
-                "and the file paths are made relative to the output's folder.");
+                R"(A variant of a scene for sweeps (--base): the object placed at --position, moved by --translate,
+turned by --yaw-deg about the vertical axis through it, and/or given another --seed.
+Or a new scene around any mesh file (--mesh, OFF/PLY/STL/OBJ): the mesh centred (--centre) at
+--position (default 0.40 0 0.20, where the paper's objects are), scaled (--scale, or --size for the
+longest side), turned by --yaw-deg; it prints the extent and the rough estimate box and warns when
+no extent fits the hand's span or the arm cannot reach the object. Every default is written out
+and the file paths are made relative to the output's folder.)");
   std::string base, mesh_path, output, centre = "bbox";
   std::vector<double> position, translation;
   std::uint64_t seed = 0;
@@ -72,11 +72,11 @@ int main(int argc, char** argv) {
     } else if (centre == "centroid") {
       placement.centre = tg::MeshCentre::centroid;
     } else {
-      throw tg::InputError("option --centre: expected 'bbox' or 'centroid', got '" + centre + "'");
+      throw tg::InputError("option --centre: must be one of bbox, centroid, got " + centre);
     }
     placement.scale = scale;
     if (size_option->count() > 0) {
-      if (!(longest_side > 0.0)) throw tg::InputError("option --size: must be a positive length (m)");
+      tg::require_input(longest_side > 0.0, "option --size", "must be > 0 (m), got " + tg::number_text(longest_side));
       placement.longest_side = longest_side;
     }
     if (variation.position) placement.position = *variation.position;
@@ -88,11 +88,11 @@ int main(int argc, char** argv) {
     tg::MeshScene made = tg::scene_from_mesh(mesh, absolute_mesh, placement, hand.filters.d_max);
     if (variation.seed) made.scene.seed = *variation.seed;
     if (mass_option->count() > 0) {
-      if (!(mass > 0.0)) throw tg::InputError("option --mass: must be positive (kg)");
+      tg::require_input(mass > 0.0, "option --mass", "must be > 0 (kg), got " + tg::number_text(mass));
       made.scene.object.mass = mass;
     }
     if (density_option->count() > 0) {
-      if (!(density > 0.0)) throw tg::InputError("option --density: must be positive (kg/m^3)");
+      tg::require_input(density > 0.0, "option --density", "must be > 0 (kg/m^3), got " + tg::number_text(density));
       made.scene.object.density = density;
     }
     const tg::ObjectEstimate estimate = tg::rough_estimate(made.scene, mesh, made.scene.seed);

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     options.stack_columns = tg::split_list(stack_columns);
     const std::vector<std::string> interval = tg::split_list(interval_columns);
     if (!interval.empty()) {
-      if (interval.size() != 2) throw tg::InputError("option --interval: expected LOW,HIGH, got '" + interval_columns + "'");
+      if (interval.size() != 2) throw tg::InputError("option --interval: must be LOW,HIGH, got " + interval_columns);
       options.interval_low_column = interval[0];
       options.interval_high_column = interval[1];
     }

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   tg::add_gnuplot_option(tool, gnuplot);
   return tool.run(argc, argv, [&] {
     if (!labels.empty() && labels.size() != inputs.size()) {
-      throw tg::InputError("--label: give one label per report (" + std::to_string(inputs.size()) + "), got " +
+      throw tg::InputError("option --label: give one label per report (" + std::to_string(inputs.size()) + "), got " +
                            std::to_string(labels.size()));
     }
     if (labels.empty()) labels = inputs;
