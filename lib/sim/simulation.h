@@ -174,6 +174,10 @@ struct SimulationOptions {
   Json to_json() const;
 };
 
+class OptionList;
+// The one declaration of the options above (simulation_options.cpp).
+void declare_options(OptionList& list, SimulationOptions& options);
+
 // Pose of the palm: the TCP frame.
 struct PalmPose {
   Eigen::Vector3d p_W;              // TCP position
