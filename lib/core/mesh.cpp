@@ -46,4 +46,8 @@ void bounding_box(const TriangleMesh& mesh, Eigen::Vector3d& min_corner, Eigen::
   }
 }
 
+void append_triangle_fan(TriangleMesh& mesh, const std::vector<int>& corners) {
+  for (std::size_t k = 1; k + 1 < corners.size(); ++k) mesh.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+}
+
 }  // namespace tg

@@ -18,6 +18,10 @@ struct TriangleMesh {
   bool empty() const { return triangles.empty(); }
 };
 
+// Appends the polygon `corners` (vertex indices, at least 3) fanned into
+// triangles (c0, c1, c2), (c0, c2, c3), ..., which keeps its winding.
+void append_triangle_fan(TriangleMesh& mesh, const std::vector<int>& corners);
+
 // Area of triangle t.
 double triangle_area(const TriangleMesh& mesh, std::size_t t);
 // Unit normal of triangle t (right-hand rule); zero for a degenerate triangle.

@@ -194,7 +194,7 @@ class OffReader {
       }
       indices.push_back(static_cast<int>(*index));
     }
-    for (std::size_t k = 1; k + 1 < indices.size(); ++k) mesh.triangles.push_back({indices[0], indices[k], indices[k + 1]});
+    append_triangle_fan(mesh, indices);
   }
 
   void require_end() {
@@ -290,73 +290,100 @@ TriangleMesh parse_binary_stl(const std::string& bytes, const std::string& sourc
   return mesh;
 }
 
+// A word equals a lower-case keyword, case-insensitively.
+bool is_keyword(std::string_view word, const char* keyword) {
+  const std::size_t n = std::strlen(keyword);
+  if (word.size() != n) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::tolower(static_cast<unsigned char>(word[i])) != keyword[i]) return false;
+  }
+  return true;
+}
+
 // solid <name> / facet normal nx ny nz / outer loop / vertex x y z (3 or
 // more) / endloop / endfacet / ... / endsolid <name>; several solids in one
 // file are merged. Keywords are case-insensitive.
-TriangleMesh parse_ascii_stl(const std::string& text, const std::string& source) {
-  LineReader lines(text, false);
-  std::vector<std::string_view> words;
-  const auto fail = [&](const std::string& what) {
-    throw InputError(source + ": line " + std::to_string(lines.line()) + ": " + what);
-  };
-  const auto is = [](std::string_view word, const char* keyword) {
-    const std::size_t n = std::strlen(keyword);
-    if (word.size() != n) return false;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (std::tolower(static_cast<unsigned char>(word[i])) != keyword[i]) return false;
-    }
-    return true;
-  };
-  const auto expect_line = [&](const char* first, const char* second, const char* what) {
-    if (!lines.next(words)) fail(std::string("unexpected end of file (expected \"") + what + "\")");
-    if (!is(words[0], first) || (second && (words.size() < 2 || !is(words[1], second)))) {
-      fail(std::string("expected \"") + what + "\", found \"" + std::string(words[0]) + "\"");
-    }
-  };
+class AsciiStlReader {
+ public:
+  AsciiStlReader(const std::string& text, const std::string& source, TriangleMesh& mesh)
+      : lines_(text, false), source_(source), mesh_(mesh), merger_(mesh) {}
 
-  TriangleMesh mesh;
-  VertexMerger merger(mesh);
-  std::vector<int> corners;
-  bool any_solid = false;
-  while (lines.next(words)) {
-    if (!is(words[0], "solid")) fail("expected \"solid\", found \"" + std::string(words[0]) + "\"");
-    any_solid = true;
-    for (;;) {
-      if (!lines.next(words)) fail("unexpected end of file (expected \"facet normal\" or \"endsolid\")");
-      if (is(words[0], "endsolid")) break;
-      if (!is(words[0], "facet") || words.size() != 5 || !is(words[1], "normal")) {
-        fail("expected \"facet normal nx ny nz\" or \"endsolid\", found \"" + std::string(words[0]) + "\"");
+  void read() {
+    bool any_solid = false;
+    while (lines_.next(words_)) {
+      if (!is_keyword(words_[0], "solid")) fail("expected \"solid\", found \"" + std::string(words_[0]) + "\"");
+      any_solid = true;
+      while (read_facet()) {
       }
-      // The facet normal is not used (the winding defines the orientation),
-      // but it must be numbers; exporters write nan for degenerate facets.
-      for (int k = 2; k < 5; ++k) {
-        if (!parse_double(words[k])) fail("\"" + std::string(words[k]) + "\" is not a number");
-      }
-      const int facet_line = lines.line();
-      expect_line("outer", "loop", "outer loop");
-      corners.clear();
-      for (;;) {
-        if (!lines.next(words)) fail("unexpected end of file (expected \"vertex x y z\" or \"endloop\")");
-        if (is(words[0], "endloop")) break;
-        if (!is(words[0], "vertex") || words.size() != 4) fail("expected \"vertex x y z\" or \"endloop\"");
-        Eigen::Vector3d v;
-        for (int k = 0; k < 3; ++k) {
-          const auto value = parse_double(words[1 + k]);
-          if (!value) fail("\"" + std::string(words[1 + k]) + "\" is not a number");
-          v[k] = *value;
-        }
-        if (!v.allFinite()) fail("non-finite coordinate");
-        corners.push_back(merger.index_of(v));
-      }
-      if (corners.size() < 3) {
-        throw InputError(source + ": line " + std::to_string(facet_line) + ": facet with " +
-                         std::to_string(corners.size()) + " vertices (at least 3 needed)");
-      }
-      expect_line("endfacet", nullptr, "endfacet");
-      for (std::size_t k = 1; k + 1 < corners.size(); ++k) mesh.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+    }
+    if (!any_solid) throw InputError(source_ + ": line 1: expected \"solid\" (empty ascii STL)");
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(source_ + ": line " + std::to_string(lines_.line()) + ": " + what);
+  }
+
+  void expect_line(const char* first, const char* second, const char* what) {
+    if (!lines_.next(words_)) fail(std::string("unexpected end of file (expected \"") + what + "\")");
+    if (!is_keyword(words_[0], first) || (second && (words_.size() < 2 || !is_keyword(words_[1], second)))) {
+      fail(std::string("expected \"") + what + "\", found \"" + std::string(words_[0]) + "\"");
     }
   }
-  if (!any_solid) throw InputError(source + ": line 1: expected \"solid\" (empty ascii STL)");
+
+  // One facet into the mesh; false at "endsolid".
+  bool read_facet() {
+    if (!lines_.next(words_)) fail("unexpected end of file (expected \"facet normal\" or \"endsolid\")");
+    if (is_keyword(words_[0], "endsolid")) return false;
+    if (!is_keyword(words_[0], "facet") || words_.size() != 5 || !is_keyword(words_[1], "normal")) {
+      fail("expected \"facet normal nx ny nz\" or \"endsolid\", found \"" + std::string(words_[0]) + "\"");
+    }
+    // The facet normal is not used (the winding defines the orientation),
+    // but it must be numbers; exporters write nan for degenerate facets.
+    for (int k = 2; k < 5; ++k) {
+      if (!parse_double(words_[k])) fail("\"" + std::string(words_[k]) + "\" is not a number");
+    }
+    const int facet_line = lines_.line();
+    expect_line("outer", "loop", "outer loop");
+    corners_.clear();
+    while (read_loop_vertex()) {
+    }
+    if (corners_.size() < 3) {
+      throw InputError(source_ + ": line " + std::to_string(facet_line) + ": facet with " +
+                       std::to_string(corners_.size()) + " vertices (at least 3 needed)");
+    }
+    expect_line("endfacet", nullptr, "endfacet");
+    append_triangle_fan(mesh_, corners_);
+    return true;
+  }
+
+  // One vertex of the facet's loop into corners_; false at "endloop".
+  bool read_loop_vertex() {
+    if (!lines_.next(words_)) fail("unexpected end of file (expected \"vertex x y z\" or \"endloop\")");
+    if (is_keyword(words_[0], "endloop")) return false;
+    if (!is_keyword(words_[0], "vertex") || words_.size() != 4) fail("expected \"vertex x y z\" or \"endloop\"");
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) {
+      const auto value = parse_double(words_[1 + k]);
+      if (!value) fail("\"" + std::string(words_[1 + k]) + "\" is not a number");
+      v[k] = *value;
+    }
+    if (!v.allFinite()) fail("non-finite coordinate");
+    corners_.push_back(merger_.index_of(v));
+    return true;
+  }
+
+  LineReader lines_;
+  const std::string& source_;
+  TriangleMesh& mesh_;
+  VertexMerger merger_;
+  std::vector<std::string_view> words_;
+  std::vector<int> corners_;
+};
+
+TriangleMesh parse_ascii_stl(const std::string& text, const std::string& source) {
+  TriangleMesh mesh;
+  AsciiStlReader(text, source, mesh).read();
   return mesh;
 }
 

@@ -164,10 +164,10 @@ void read_mesh_vertex(PlyDataReader& reader, const PlyElement& vertex, const std
   mesh.vertices.push_back(position);
 }
 
-// One face record: its polygon fanned into triangles, (c0, c1, c2), (c0, c2,
-// c3), ..., which keeps the polygon's winding. `corners` is scratch space.
+// One face record: its polygon fanned into triangles (append_triangle_fan).
+// `corners` is scratch space.
 void read_mesh_face(PlyDataReader& reader, const PlyElement& face, int index_property, long long vertex_count,
-                    std::vector<long long>& corners, TriangleMesh& mesh) {
+                    std::vector<int>& corners, TriangleMesh& mesh) {
   for (std::size_t p = 0; p < face.properties.size(); ++p) {
     const PlyProperty& property = face.properties[p];
     if (static_cast<int>(p) != index_property) {
@@ -182,15 +182,12 @@ void read_mesh_face(PlyDataReader& reader, const PlyElement& face, int index_pro
         reader.fail("vertex index " + std::to_string(index) + " out of range (the mesh has " +
                     std::to_string(vertex_count) + " vertices)");
       }
-      corners.push_back(index);
+      corners.push_back(static_cast<int>(index));
     }
     if (corners.size() < 3) {
       reader.fail("a face with " + std::to_string(corners.size()) + " corners (at least 3 needed)");
     }
-    for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
-      mesh.triangles.push_back(
-          {static_cast<int>(corners[0]), static_cast<int>(corners[k]), static_cast<int>(corners[k + 1])});
-    }
+    append_triangle_fan(mesh, corners);
   }
   reader.end_record();
 }
@@ -240,7 +237,7 @@ TriangleMesh parse_mesh_ply(const std::string& bytes, const std::string& source)
   const auto vertex_count = static_cast<long long>(vertex.count);
   mesh.vertices.reserve(static_cast<std::size_t>(vertex.count));
   PlyDataReader reader(bytes, header, source);
-  std::vector<long long> corners;
+  std::vector<int> corners;
   for (const PlyElement& element : header.elements) {
     if (&element != &vertex && &element != face) {
       skip_element(reader, element);
