@@ -25,11 +25,11 @@
 #include "execute/hand_model.h"
 #include "faces/faces.h"
 #include "grasp/grasp.h"
-#include "plan/approach_planner.h"
+#include "approach/approach_planner.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
-#include "surface/sampling.h"
+#include "object_mesh/sampling.h"
 
 namespace {
 

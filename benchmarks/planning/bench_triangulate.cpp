@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bench_common.h"
-#include "geometry/triangulation.h"
+#include "cloud_geometry/triangulation.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include "core/mesh_io.h"
 #include "core/random.h"
-#include "surface/mesh_distance.h"
-#include "surface/sampling.h"
+#include "object_mesh/mesh_distance.h"
+#include "object_mesh/sampling.h"
 
 namespace {
 

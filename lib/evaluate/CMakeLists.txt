@@ -1,3 +1,3 @@
 touchgrasp_module(evaluate
   SOURCES cloud_evaluation.cpp
-  DEPENDS touchgrasp_core touchgrasp_scene touchgrasp_surface)
+  DEPENDS touchgrasp_core touchgrasp_scene touchgrasp_object_mesh)

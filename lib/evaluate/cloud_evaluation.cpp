@@ -8,8 +8,8 @@
 #include "core/error.h"
 #include "core/option_list.h"
 #include "core/random.h"
-#include "surface/mesh_distance.h"
-#include "surface/sampling.h"
+#include "object_mesh/mesh_distance.h"
+#include "object_mesh/sampling.h"
 
 namespace tg {
 

@@ -12,7 +12,7 @@
 
 #include "core/cloud.h"
 #include "execute/execution_outcome.h"
-#include "plan/approach_planner.h"
+#include "approach/approach_planner.h"
 
 namespace tg {
 

@@ -8,7 +8,7 @@
 #include "core/stopwatch.h"
 #include "execute/grasp_execution.h"
 #include "execute/hand_model.h"
-#include "plan/collision_checker.h"
+#include "approach/collision_checker.h"
 #include "robot/kinematics.h"
 
 namespace tg {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "grasp/grasp.h"
-#include "plan/hand_shapes.h"
+#include "approach/hand_shapes.h"
 #include "robot/robot_model.h"
 
 namespace tg {

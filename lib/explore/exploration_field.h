@@ -28,7 +28,7 @@
 #include "core/json_io.h"
 #include "explore/estimate.h"
 #include "explore/potential_field.h"
-#include "geometry/triangulation.h"
+#include "cloud_geometry/triangulation.h"
 
 namespace tg {
 

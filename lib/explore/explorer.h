@@ -49,7 +49,7 @@
 #include "explore/exploration_field.h"
 #include "explore/potential_field.h"
 #include "explore/reconfiguration.h"
-#include "geometry/triangulation.h"
+#include "cloud_geometry/triangulation.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
 #include "sim/simulation.h"

@@ -13,8 +13,8 @@
 #include "core/error.h"
 #include "core/option_list.h"
 #include "faces/faces.h"
-#include "geometry/pca.h"
-#include "geometry/polygon.h"
+#include "cloud_geometry/pca.h"
+#include "cloud_geometry/polygon.h"
 
 namespace tg {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "core/option_list.h"
-#include "geometry/polygon.h"
+#include "cloud_geometry/polygon.h"
 
 namespace tg {
 namespace {

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "core/error.h"
-#include "geometry/polygon.h"
+#include "cloud_geometry/polygon.h"
 
 namespace tg {
 namespace {

@@ -14,8 +14,8 @@
 #include "core/error.h"
 #include "sim/object_mass.h"
 #include "sim/sim_world.h"
-#include "surface/mesh_topology.h"
-#include "surface/simulation_copy.h"
+#include "object_mesh/mesh_topology.h"
+#include "object_mesh/simulation_copy.h"
 
 namespace tg {
 

@@ -3,8 +3,8 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
-#include "surface/mesh_topology.h"
-#include "surface/simplify.h"
+#include "object_mesh/mesh_topology.h"
+#include "object_mesh/simplify.h"
 
 namespace tg {
 

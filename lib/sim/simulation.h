@@ -161,7 +161,7 @@ struct SimulationOptions {
 
   // --- object collision geometry ---
   // Object meshes with more triangles than this are collided as a simplified
-  // copy (lib/surface's edge collapse); 0 keeps the original. The
+  // copy (lib/object_mesh's edge collapse); 0 keeps the original. The
   // simplification's distance to the original is reported by
   // object_simplification_error(). Collision with a trimesh costs per
   // triangle near the link: the hand on the 75k-triangle bunny runs at 10-11x

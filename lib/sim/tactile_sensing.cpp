@@ -9,7 +9,7 @@
 
 #include "sim/sensor_surface.h"
 #include "sim/sim_world.h"
-#include "surface/mesh_distance.h"
+#include "object_mesh/mesh_distance.h"
 
 namespace tg {
 

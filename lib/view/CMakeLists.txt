@@ -20,6 +20,6 @@ endif()
 
 touchgrasp_module(view
   SOURCES view_run.cpp
-  DEPENDS touchgrasp_sim touchgrasp_grasp touchgrasp_faces touchgrasp_surface touchgrasp_robot touchgrasp_scene touchgrasp_core)
+  DEPENDS touchgrasp_sim touchgrasp_grasp touchgrasp_faces touchgrasp_object_mesh touchgrasp_robot touchgrasp_scene touchgrasp_core)
 target_include_directories(touchgrasp_view PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(touchgrasp_view PRIVATE TOUCHGRASP_THREE_DIR_DEFAULT="${three_dir}")

@@ -19,7 +19,7 @@
 #include "scene/scene.h"
 #include "sim/pose_recorder.h"
 #include "sim/snapshot.h"
-#include "surface/simplify.h"
+#include "object_mesh/simplify.h"
 #include "view/page_template.h"
 
 namespace tg {

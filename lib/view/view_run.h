@@ -26,7 +26,7 @@ struct ViewInputs {
 
 struct ViewOptions {
   // The object is drawn from a copy with at most this many triangles
-  // (surface/simplify.h); the display needs no more.
+  // (object_mesh/simplify.h); the display needs no more.
   std::size_t max_object_triangles = 5000;
   // Most points of an attempt's object trajectory (the result has one row
   // per control step; evenly thinned, the last row kept).

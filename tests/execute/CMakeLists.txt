@@ -1,3 +1,3 @@
 touchgrasp_unit_test(test_execute
   SOURCES hand_model_test.cpp grasp_execution_test.cpp grasp_hold_test.cpp execution_outcome_test.cpp
-  DEPENDS touchgrasp_execute touchgrasp_faces touchgrasp_surface)
+  DEPENDS touchgrasp_execute touchgrasp_faces touchgrasp_object_mesh)

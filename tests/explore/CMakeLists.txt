@@ -5,4 +5,4 @@ touchgrasp_unit_test(explore_test
 # The explorer on the simulation (a few seconds of physics per test).
 touchgrasp_unit_test(explorer_test
   SOURCES explorer_test.cpp
-  DEPENDS touchgrasp_explore touchgrasp_evaluate touchgrasp_surface)
+  DEPENDS touchgrasp_explore touchgrasp_evaluate touchgrasp_object_mesh)

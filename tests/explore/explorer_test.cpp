@@ -11,7 +11,7 @@
 #include "robot/robot_model.h"
 #include "scene/scene.h"
 #include "support/check_refuses.h"
-#include "surface/mesh_distance.h"
+#include "object_mesh/mesh_distance.h"
 
 namespace tg {
 namespace {

@@ -3,7 +3,7 @@
 // CGAL's objects (issue 5: box and cylinder runs differed with the length of
 // the output file name). Contacts on the flat faces of a box are the
 // degenerate input (coplanar subsets) on which CGAL's advancing front used to
-// break ties by memory address (see geometry/triangulation_cgal.cpp).
+// break ties by memory address (see cloud_geometry/triangulation_cgal.cpp).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -15,7 +15,7 @@
 #include "core/cloud.h"
 #include "core/ply_io.h"
 #include "core/random.h"
-#include "geometry/triangulation.h"
+#include "cloud_geometry/triangulation.h"
 
 namespace tg {
 namespace {

@@ -1,5 +1,5 @@
 touchgrasp_unit_test(extract_faces_objects_test SOURCES objects_test.cpp
-  DEPENDS touchgrasp_faces touchgrasp_surface touchgrasp_core)
+  DEPENDS touchgrasp_faces touchgrasp_object_mesh touchgrasp_core)
 
 # Golden files of the tool on clouds sampled from data/objects (data/README.md
 # says how each input was made).

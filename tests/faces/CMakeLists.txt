@@ -1,1 +1,1 @@
-touchgrasp_unit_test(faces_test SOURCES faces_test.cpp DEPENDS touchgrasp_faces touchgrasp_surface touchgrasp_core)
+touchgrasp_unit_test(faces_test SOURCES faces_test.cpp DEPENDS touchgrasp_faces touchgrasp_object_mesh touchgrasp_core)

@@ -1,5 +1,5 @@
 touchgrasp_unit_test(filter_grasps_objects_test SOURCES objects_test.cpp
-  DEPENDS touchgrasp_grasp touchgrasp_faces touchgrasp_hand touchgrasp_surface touchgrasp_core)
+  DEPENDS touchgrasp_grasp touchgrasp_faces touchgrasp_hand touchgrasp_object_mesh touchgrasp_core)
 
 # Golden files of the tool on the golden faces of tests/extract-faces (clouds
 # sampled from data/objects); without --hand the FRH-4 profile is used.

@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
-#include "geometry/polygon.h"
+#include "cloud_geometry/polygon.h"
 #include "grasp/grasp.h"
 
 namespace tg {

@@ -32,7 +32,7 @@ touchgrasp_exit_test(NAME sample-surface.negative-noise EXIT_CODE 2 STDERR_MATCH
 touchgrasp_exit_test(NAME sample-surface.missing-mesh EXIT_CODE 2 STDERR_MATCHES "no_such_mesh\\.off" NO_FILES_CREATED
   COMMAND sample-surface ${CMAKE_CURRENT_SOURCE_DIR}/no_such_mesh.off -o cloud.ply)
 
-touchgrasp_unit_test(sample-surface_pcl_test SOURCES pcl_read_test.cpp DEPENDS touchgrasp_surface ${PCL_LIBRARIES})
+touchgrasp_unit_test(sample-surface_pcl_test SOURCES pcl_read_test.cpp DEPENDS touchgrasp_object_mesh ${PCL_LIBRARIES})
 target_include_directories(sample-surface_pcl_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(sample-surface_pcl_test PRIVATE ${PCL_DEFINITIONS})
 

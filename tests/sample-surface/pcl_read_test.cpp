@@ -12,7 +12,7 @@
 #include "core/mesh_io.h"
 #include "core/ply_io.h"
 #include "core/random.h"
-#include "surface/sampling.h"
+#include "object_mesh/sampling.h"
 
 namespace tg {
 namespace {

@@ -17,7 +17,7 @@
 #include "sim/object_mass.h"
 #include "sim/simulation.h"
 #include "sim/snapshot.h"
-#include "surface/mesh_distance.h"
+#include "object_mesh/mesh_distance.h"
 
 #include "support/bundled_robot.h"
 #include "support/data_path.h"

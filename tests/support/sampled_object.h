@@ -1,6 +1,6 @@
 #pragma once
 // Clouds sampled from a mesh or from one of the bundled objects
-// (data/objects), with the given sensor noise. Link touchgrasp_surface.
+// (data/objects), with the given sensor noise. Link touchgrasp_object_mesh.
 
 #include <cstddef>
 #include <cstdint>
@@ -10,7 +10,7 @@
 #include "core/mesh_io.h"
 #include "core/random.h"
 #include "support/data_path.h"
-#include "surface/sampling.h"
+#include "object_mesh/sampling.h"
 
 namespace tg::testing {
 

@@ -10,7 +10,7 @@
 #include "core/tool.h"
 #include "execute/grasp_execution.h"
 #include "grasp/grasp.h"
-#include "plan/approach_planner.h"
+#include "approach/approach_planner.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
 #include "scene/scene_overrides.h"

@@ -11,7 +11,7 @@
 #include "core/ply_io.h"
 #include "hand/hand_profile.h"
 #include "scene/scene.h"
-#include "surface/mesh_topology.h"
+#include "object_mesh/mesh_topology.h"
 
 namespace tg {
 

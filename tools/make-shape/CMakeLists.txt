@@ -1,1 +1,1 @@
-touchgrasp_tool(make-shape SOURCES main.cpp DEPENDS touchgrasp_surface)
+touchgrasp_tool(make-shape SOURCES main.cpp DEPENDS touchgrasp_object_mesh)

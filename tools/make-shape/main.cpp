@@ -8,8 +8,8 @@
 #include "core/error.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
-#include "surface/mesh_topology.h"
-#include "surface/shapes.h"
+#include "object_mesh/mesh_topology.h"
+#include "object_mesh/shapes.h"
 
 int main(int argc, char** argv) {
   std::string kinds;

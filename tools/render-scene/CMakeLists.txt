@@ -1,2 +1,2 @@
 touchgrasp_tool(render-scene SOURCES main.cpp
-  DEPENDS touchgrasp_viz touchgrasp_evaluate touchgrasp_surface touchgrasp_sim touchgrasp_robot touchgrasp_scene touchgrasp_core)
+  DEPENDS touchgrasp_viz touchgrasp_evaluate touchgrasp_object_mesh touchgrasp_sim touchgrasp_robot touchgrasp_scene touchgrasp_core)

@@ -12,7 +12,7 @@
 #include "robot/robot_model.h"
 #include "scene/scene.h"
 #include "sim/snapshot.h"
-#include "surface/simplify.h"
+#include "object_mesh/simplify.h"
 #include "viz/figures.h"
 #include "viz/render.h"
 

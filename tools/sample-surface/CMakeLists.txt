@@ -1,1 +1,1 @@
-touchgrasp_tool(sample-surface SOURCES main.cpp DEPENDS touchgrasp_surface touchgrasp_scene)
+touchgrasp_tool(sample-surface SOURCES main.cpp DEPENDS touchgrasp_object_mesh touchgrasp_scene)

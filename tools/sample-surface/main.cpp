@@ -1,7 +1,7 @@
 // sample-surface MESH -o CLOUD.ply -n N [--seed S] [--position-noise SIGMA] [--normal-noise DEG] [--scene SCENE] [--ascii]
 // Area-weighted random points on a mesh with its true outward normals, as an
 // oriented PLY cloud: a stand-in for an exploration's contacts with known
-// ground truth (lib/surface/sampling.h says exactly how noise is applied).
+// ground truth (lib/object_mesh/sampling.h says exactly how noise is applied).
 // With --scene the points are moved to the scene's object pose, the world
 // frame of an exploration, so the planning and execution stages can take the
 // cloud in place of explored contacts.
@@ -14,7 +14,7 @@
 #include "core/random.h"
 #include "core/tool.h"
 #include "scene/scene.h"
-#include "surface/sampling.h"
+#include "object_mesh/sampling.h"
 
 int main(int argc, char** argv) {
   tg::Tool tool("sample-surface",

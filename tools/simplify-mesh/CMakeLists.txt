@@ -1,1 +1,1 @@
-touchgrasp_tool(simplify-mesh SOURCES main.cpp DEPENDS touchgrasp_surface)
+touchgrasp_tool(simplify-mesh SOURCES main.cpp DEPENDS touchgrasp_object_mesh)

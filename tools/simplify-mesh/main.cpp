@@ -11,9 +11,9 @@
 #include "core/option_list.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
-#include "surface/deviation.h"
-#include "surface/mesh_topology.h"
-#include "surface/simplify.h"
+#include "object_mesh/deviation.h"
+#include "object_mesh/mesh_topology.h"
+#include "object_mesh/simplify.h"
 
 int main(int argc, char** argv) {
   tg::Tool tool("simplify-mesh",

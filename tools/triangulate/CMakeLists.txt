@@ -1,1 +1,1 @@
-touchgrasp_tool(triangulate SOURCES main.cpp DEPENDS touchgrasp_geometry touchgrasp_core)
+touchgrasp_tool(triangulate SOURCES main.cpp DEPENDS touchgrasp_cloud_geometry touchgrasp_core)

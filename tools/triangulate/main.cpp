@@ -4,7 +4,7 @@
 #include "core/option_list.h"
 #include "core/ply_io.h"
 #include "core/tool.h"
-#include "geometry/triangulation.h"
+#include "cloud_geometry/triangulation.h"
 
 int main(int argc, char** argv) {
   tg::Tool tool("triangulate",

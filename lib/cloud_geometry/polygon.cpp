@@ -1,0 +1,158 @@
+#include "cloud_geometry/polygon.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/error.h"
+
+namespace tg {
+namespace {
+
+// Twice the signed area of triangle (o, a, b): > 0 when b is left of o->a.
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+}  // namespace
+
+PlaneFrame make_plane_frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& normal) {
+  const double length = normal.norm();
+  TG_DEMAND(length > 0.0 && std::isfinite(length));
+  PlaneFrame frame;
+  frame.origin = origin;
+  frame.normal = normal / length;
+  // The world axis least aligned with the normal gives a well-conditioned u.
+  const Eigen::Vector3d a = frame.normal.cwiseAbs();
+  Eigen::Vector3d helper = Eigen::Vector3d::UnitX();
+  if (a.y() < a.x() && a.y() <= a.z()) {
+    helper = Eigen::Vector3d::UnitY();
+  } else if (a.z() < a.x() && a.z() < a.y()) {
+    helper = Eigen::Vector3d::UnitZ();
+  }
+  frame.u = helper.cross(frame.normal).normalized();
+  frame.v = frame.normal.cross(frame.u);
+  return frame;
+}
+
+Polygon2 convex_hull(std::vector<Eigen::Vector2d> points) {
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  Polygon2 hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {  // lower hull
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper hull
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);  // the last point repeats the first
+  return hull;
+}
+
+double signed_area(const Polygon2& polygon) {
+  if (polygon.size() < 3) return 0.0;
+  double twice = 0.0;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    twice += polygon[j].x() * polygon[i].y() - polygon[i].x() * polygon[j].y();
+  }
+  return 0.5 * twice;
+}
+
+double polygon_area(const Polygon2& polygon) { return std::abs(signed_area(polygon)); }
+
+Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip) {
+  Polygon2 output;
+  ClipBuffers buffers;
+  intersect_convex(subject, clip, output, buffers);
+  return output;
+}
+
+double PolygonBound::reach(const Eigen::Vector2d& direction) const {
+  const double along = direction.dot(axis);
+  const double across = direction.x() * -axis.y() + direction.y() * axis.x();
+  return std::sqrt(major * major * along * along + minor * minor * across * across) + slab * std::abs(across);
+}
+
+void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers,
+                      const PolygonBound* subject_bound) {
+  output.clear();
+  if (subject.size() < 3 || clip.size() < 3) return;
+  output.assign(subject.begin(), subject.end());
+  // The clipped polygon stays inside the subject's bound, so a clip edge
+  // whose line has the whole bound, grown by a margin far beyond the
+  // rounding of a side test (1e-9 of the coordinates' magnitude, against
+  // rounding of about 1e-16 of it), on one side keeps every vertex (inner
+  // side) or none (outer side), exactly as visiting the vertices would
+  // decide. Such edges cost one side test instead of one per vertex.
+  double magnitude = 1.0;
+  for (const Eigen::Vector2d& p : subject) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  for (const Eigen::Vector2d& p : clip) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  const double margin = 1e-9 * magnitude;
+  PolygonBound disc;
+  if (subject_bound == nullptr) {
+    for (const Eigen::Vector2d& p : subject) disc.centre += p;
+    disc.centre /= static_cast<double>(subject.size());
+    double radius_squared = 0.0;
+    for (const Eigen::Vector2d& p : subject) radius_squared = std::max(radius_squared, (p - disc.centre).squaredNorm());
+    disc.major = disc.minor = std::sqrt(radius_squared);
+    subject_bound = &disc;
+  }
+  for (std::size_t i = 0; i < clip.size(); ++i) {
+    const Eigen::Vector2d& a = clip[i];
+    const Eigen::Vector2d& b = clip[i + 1 == clip.size() ? 0 : i + 1];
+    // cross(a, b, centre) is |b - a| times the centre's distance from the
+    // line; (-dy, dx) is the edge's inward normal times |b - a|.
+    const Eigen::Vector2d d = b - a;
+    const double side_centre = cross(a, b, subject_bound->centre);
+    const double reach = subject_bound->reach(Eigen::Vector2d(-d.y(), d.x())) + margin * (std::abs(d.x()) + std::abs(d.y()));
+    if (std::abs(side_centre) > reach) {
+      if (side_centre > 0.0) continue;  // every vertex inside: the output is the input
+      output.clear();                   // every vertex outside: nothing is left
+      return;
+    }
+    std::swap(output, buffers.input);  // the last output is this edge's input
+    const Polygon2& input = buffers.input;
+    const std::size_t n = input.size();
+    output.resize(2 * n);  // each vertex adds at most itself and one crossing
+    std::size_t count = 0;
+    // Each vertex's side is computed once and reused as the next edge's start.
+    const double side_first = cross(a, b, input[0]);
+    double side_p = side_first;
+    for (std::size_t j = 0; j < n; ++j) {
+      const Eigen::Vector2d& p = input[j];
+      const Eigen::Vector2d& q = input[j + 1 == n ? 0 : j + 1];
+      const double side_q = j + 1 == n ? side_first : cross(a, b, q);
+      if (side_p >= 0.0) output[count++] = p;
+      if ((side_p >= 0.0) != (side_q >= 0.0)) {
+        const double t = side_p / (side_p - side_q);
+        output[count++] = p + t * (q - p);
+      }
+      side_p = side_q;
+    }
+    output.resize(count);
+    if (count == 0) return;
+  }
+  if (output.size() < 3) output.clear();
+}
+
+bool convex_contains(const Polygon2& polygon, const Eigen::Vector2d& p, double tolerance) {
+  if (polygon.size() < 3) return false;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    const double length = (b - a).norm();
+    if (length == 0.0) continue;
+    // Signed distance of p from the edge line, positive on the inner side.
+    if (cross(a, b, p) / length < -tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace tg

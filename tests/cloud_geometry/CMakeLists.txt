@@ -1,0 +1,1 @@
+touchgrasp_unit_test(cloud_geometry_test SOURCES cloud_geometry_test.cpp DEPENDS touchgrasp_cloud_geometry touchgrasp_core)

@@ -1,1 +1,0 @@
-touchgrasp_unit_test(geometry_test SOURCES geometry_test.cpp DEPENDS touchgrasp_geometry touchgrasp_core)
