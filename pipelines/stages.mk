@@ -13,12 +13,15 @@
 # (the sweeps of Makefile.experiments).
 
 # $(call tg_params_rule,ROOT,FILE,VARIABLE): <run>/FILE holds $(VARIABLE),
-# rewritten only when its text changes. The recipe is marked `+` so that
-# `make -n` compares too and previews exactly what would run.
+# rewritten only when its text changes. The new text goes to a file of this
+# shell's own (<FILE>.new.<pid>), because the nested makes of two presets
+# that share one exploration check its params at the same time. The recipe
+# is marked `+` so that `make -n` compares too and previews exactly what
+# would run.
 define tg_params_rule
 $(1)/%/$(2): tg-force
-	+@mkdir -p $$(@D) && printf '%s\n' '$$($(3))' > $$@.new && \
-	  if cmp -s $$@.new $$@; then rm -f $$@.new; else mv -f $$@.new $$@; fi
+	+@mkdir -p $$(@D) && new=$$@.new.$$$$$$$$ && printf '%s\n' '$$($(3))' > $$$$new && \
+	  if cmp -s $$$$new $$@; then rm -f $$$$new; else mv -f $$$$new $$@; fi
 endef
 
 define tg_stage_rules

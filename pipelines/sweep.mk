@@ -12,8 +12,8 @@ tab := $(empty)	$(empty)
 define tg_text_rule
 $(1): TG_TEXT = $(2)
 $(1): tg-force
-	+@mkdir -p $$(@D) && printf '%b\n' '$$(TG_TEXT)' > $$@.new && \
-	  if cmp -s $$@.new $$@; then rm -f $$@.new; else mv -f $$@.new $$@; fi
+	+@mkdir -p $$(@D) && new=$$@.new.$$$$$$$$ && printf '%b\n' '$$(TG_TEXT)' > $$$$new && \
+	  if cmp -s $$$$new $$@; then rm -f $$$$new; else mv -f $$$$new $$@; fi
 endef
 
 # The makefile that sweeps re-enter for each run (set by Makefile.experiments).
