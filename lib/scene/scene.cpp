@@ -204,7 +204,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
 Scene read_scene(const std::string& path) {
   const std::string text = read_file(path, std::size_t(16) << 20);
   const std::string base_folder = path == "-" ? std::string() : std::filesystem::path(path).parent_path().string();
-  return parse_scene(text, path == "-" ? std::string("<stdin>") : path, base_folder);
+  return parse_scene(text, input_name(path), base_folder);
 }
 
 Json scene_to_json(const Scene& scene) {

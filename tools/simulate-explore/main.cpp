@@ -4,7 +4,6 @@
 // (paper Sec. IV-A) in the ODE simulation; writes the oriented contact cloud
 // (PLY with sensor and step per point) and, with --log, the explore-log.
 
-#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -12,6 +11,7 @@
 #include "core/mesh_io.h"
 #include "core/option_list.h"
 #include "core/ply_io.h"
+#include "core/stopwatch.h"
 #include "core/tool.h"
 #include "explore/estimate.h"
 #include "explore/explorer.h"
@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
     const tg::ObjectEstimate estimate = tg::rough_estimate(scene, mesh_M, scene.seed);
 
     const bool show_progress = tg::stderr_is_terminal();
-    auto last_print = std::chrono::steady_clock::now();
-    const auto start = last_print;
+    const tg::Stopwatch since_start;
+    tg::Stopwatch since_print;
     // The robot's joint angles after the last control step, for the log:
     // the picture of the run (render-scene --explore-log) shows it there.
     Eigen::VectorXd final_angles;
@@ -61,10 +61,9 @@ int main(int argc, char** argv) {
       final_angles = sim.joint_angles();
       if (!poses.path.empty()) pose_recorder.observe(sim);
       if (!show_progress) return;
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_print < std::chrono::milliseconds(250) && c.step != static_cast<std::uint32_t>(o.steps)) return;
-      last_print = now;
-      const double seconds = std::chrono::duration<double>(now - start).count();
+      if (since_print.seconds() < 0.25 && c.step != static_cast<std::uint32_t>(o.steps)) return;
+      since_print.restart();
+      const double seconds = since_start.seconds();
       std::fprintf(stderr, "\rsimulate-explore: step %u/%d  contacts %zu  %.0f steps/s   ", c.step, o.steps,
                    c.contacts, seconds > 0.0 ? c.step / seconds : 0.0);
       std::fflush(stderr);
