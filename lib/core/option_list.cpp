@@ -79,17 +79,27 @@ std::shared_ptr<OptionEntry::Field> make_field(T& field) {
   return made;
 }
 
+// "--count" of "-n,--count".
+std::string long_name(const std::string& cli_name) {
+  const std::size_t comma = cli_name.rfind(',');
+  return comma == std::string::npos ? cli_name : cli_name.substr(comma + 1);
+}
+
 // "option --steps" or "explorer options: steps".
 std::string subject(const std::string& owner, const OptionEntry& entry) {
-  if (!entry.cli_name().empty()) {
-    const std::string& name = entry.cli_name();
-    const std::size_t comma = name.rfind(',');
-    return "option " + (comma == std::string::npos ? name : name.substr(comma + 1)) + ":";
-  }
+  if (!entry.cli_name().empty()) return "option " + long_name(entry.cli_name()) + ":";
   return owner + ": " + entry.key_path();
 }
 
 }  // namespace
+
+std::string key_of_option(const std::string& cli_name) {
+  std::string key = long_name(cli_name);
+  TG_DEMAND(key.size() > 2 && key.compare(0, 2, "--") == 0);  // a long option names the key
+  key.erase(0, 2);
+  std::replace(key.begin(), key.end(), '-', '_');
+  return key;
+}
 
 OptionEntry::OptionEntry(std::string cli_name, std::string key, std::string key_path, std::string description,
                          std::shared_ptr<Field> field)
@@ -172,34 +182,17 @@ OptionEntry& OptionList::add_field(const std::string& cli_name, const std::strin
   return *entries_.back();
 }
 
-OptionEntry& OptionList::add(const std::string& cli_name, const std::string& key, double& field,
-                             std::string description) {
+template <class T>
+OptionEntry& OptionList::add(const std::string& cli_name, const std::string& key, T& field, std::string description) {
   return add_field(cli_name, key, make_field(field), std::move(description));
 }
-OptionEntry& OptionList::add(const std::string& cli_name, const std::string& key, int& field,
-                             std::string description) {
-  return add_field(cli_name, key, make_field(field), std::move(description));
-}
-OptionEntry& OptionList::add(const std::string& cli_name, const std::string& key, long& field,
-                             std::string description) {
-  return add_field(cli_name, key, make_field(field), std::move(description));
-}
-OptionEntry& OptionList::add(const std::string& cli_name, const std::string& key, unsigned& field,
-                             std::string description) {
-  return add_field(cli_name, key, make_field(field), std::move(description));
-}
-OptionEntry& OptionList::add(const std::string& cli_name, const std::string& key, unsigned long& field,
-                             std::string description) {
-  return add_field(cli_name, key, make_field(field), std::move(description));
-}
-OptionEntry& OptionList::add(const std::string& cli_name, const std::string& key, bool& field,
-                             std::string description) {
-  return add_field(cli_name, key, make_field(field), std::move(description));
-}
-OptionEntry& OptionList::add(const std::string& cli_name, const std::string& key, std::string& field,
-                             std::string description) {
-  return add_field(cli_name, key, make_field(field), std::move(description));
-}
+template OptionEntry& OptionList::add(const std::string&, const std::string&, double&, std::string);
+template OptionEntry& OptionList::add(const std::string&, const std::string&, int&, std::string);
+template OptionEntry& OptionList::add(const std::string&, const std::string&, long&, std::string);
+template OptionEntry& OptionList::add(const std::string&, const std::string&, unsigned&, std::string);
+template OptionEntry& OptionList::add(const std::string&, const std::string&, unsigned long&, std::string);
+template OptionEntry& OptionList::add(const std::string&, const std::string&, bool&, std::string);
+template OptionEntry& OptionList::add(const std::string&, const std::string&, std::string&, std::string);
 
 OptionEntry& OptionList::add_named(const std::string& cli_name, const std::string& key,
                                    std::function<std::string()> get, std::function<bool(const std::string&)> set,
@@ -212,7 +205,7 @@ OptionEntry& OptionList::add_named(const std::string& cli_name, const std::strin
   field->add_to = [get, set, expected](CLI::App& app, const std::string& name, const std::string& description,
                                        OptionEntry::Form form) -> CLI::Option* {
     TG_DEMAND(form == OptionEntry::Form::value);
-    const std::string shown = name.substr(name.rfind(',') == std::string::npos ? 0 : name.rfind(',') + 1);
+    const std::string shown = long_name(name);
     CLI::Option* option = app.add_option_function<std::string>(
         name,
         [set, shown, expected](const std::string& text) {

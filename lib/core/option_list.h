@@ -13,7 +13,7 @@
 // list of its options struct once, beside the struct:
 //
 //   void declare_options(OptionList& list, PlannerOptions& o) {
-//     list.add("--planner", "planner", o.planner, "OMPL planner").one_of(planner_names());
+//     list.add("--planner", o.planner, "OMPL planner").one_of(planner_names());  // key "planner"
 //     list.add("--plan-time", "time_limit", o.time_limit, "planning time bound (s)").range(0.0, 3600.0, true);
 //     list.add("", "range", o.range, "extension length").non_negative();   // not on the command line
 //   }
@@ -43,6 +43,9 @@ class Option;
 namespace tg {
 
 class Tool;
+
+// "--max-attempts" (or "-m,--max-attempts"): "max_attempts".
+std::string key_of_option(const std::string& cli_name);
 
 // One declared option. The check methods add a check (all of them run in
 // OptionList::check, in declaration order); the others say how it is put on
@@ -117,16 +120,17 @@ class OptionList {
   ~OptionList();
 
   // Declares one field. `cli_name` is the long option ("--plan-time", or
-  // "-n,--count"); empty keeps it off the command line.
-  OptionEntry& add(const std::string& cli_name, const std::string& key, double& field, std::string description);
-  OptionEntry& add(const std::string& cli_name, const std::string& key, int& field, std::string description);
-  OptionEntry& add(const std::string& cli_name, const std::string& key, long& field, std::string description);
-  OptionEntry& add(const std::string& cli_name, const std::string& key, unsigned& field, std::string description);
-  OptionEntry& add(const std::string& cli_name, const std::string& key, unsigned long& field,
-                   std::string description);
-  OptionEntry& add(const std::string& cli_name, const std::string& key, bool& field, std::string description);
-  OptionEntry& add(const std::string& cli_name, const std::string& key, std::string& field,
-                   std::string description);
+  // "-n,--count"); empty keeps it off the command line. The field is a
+  // double, int, long, unsigned, unsigned long, bool or std::string (the
+  // types option_list.cpp instantiates this for).
+  template <class T>
+  OptionEntry& add(const std::string& cli_name, const std::string& key, T& field, std::string description);
+  // The same with the JSON key spelled as the long option without its
+  // dashes, '-' as '_' ("--max-attempts": "max_attempts").
+  template <class T>
+  OptionEntry& add(const std::string& cli_name, T& field, std::string description) {
+    return add(cli_name, key_of_option(cli_name), field, std::move(description));
+  }
   // An enum field, given and recorded by its name.
   template <class Enum>
   OptionEntry& add_choice(const std::string& cli_name, const std::string& key, Enum& field,

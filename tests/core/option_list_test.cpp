@@ -28,16 +28,16 @@ struct DemoOptions {
 };
 
 void declare_options(OptionList& list, DemoOptions& o) {
-  list.add("--max-attempts", "max_attempts", o.max_attempts, "most attempts").at_least(1);
+  list.add("--max-attempts", o.max_attempts, "most attempts").at_least(1);  // key "max_attempts"
   list.add("--radius", "radius", o.radius, "search radius (m)").positive();
-  list.add("--fallback", "fallback", o.fallback, "try the next").flag();
-  list.add("--plan", "plan", o.plan, "plan first (true/false)");
+  list.add("--fallback", o.fallback, "try the next").flag();
+  list.add("--plan", o.plan, "plan first (true/false)");
   list.add("--no-gaps", "gaps", o.gaps, "no gap sources").negated_flag();
-  list.add("--mode", "mode", o.mode, "fast or slow").one_of({"fast", "slow"});
+  list.add("--mode", o.mode, "fast or slow").one_of({"fast", "slow"});
   list.add_choice("--shape", "shape", o.shape, {{"sphere", Shape::sphere}, {"box", Shape::box}}, "the shape");
   list.add("", "hidden", o.hidden, "not on the command line").range(0.0, 1.0, false, true);
   OptionList& inner = list.group("inner");
-  inner.add("--time-limit", "time_limit", o.inner.time_limit, "s").range(0.0, 3600.0, true);
+  inner.add("--time-limit", o.inner.time_limit, "s").range(0.0, 3600.0, true);
   inner.add("--rounds", "rounds", o.inner.rounds, "not serialised").non_negative().not_serialised();
 }
 
@@ -110,6 +110,13 @@ TEST_F(OptionListTest, ToJsonHasEveryKeyedFieldWithGroupsNested) {
                          {"gaps", true},      {"mode", "fast"},  {"shape", "box"},    {"hidden", 0.5},
                          {"inner", {{"time_limit", 1.0}}}};
   EXPECT_EQ(json, expected);
+}
+
+TEST(KeyOfOption, IsTheLongNameWithoutDashesAndWithUnderscores) {
+  EXPECT_EQ(key_of_option("--max-attempts"), "max_attempts");
+  EXPECT_EQ(key_of_option("--radius"), "radius");
+  EXPECT_EQ(key_of_option("-n,--count"), "count");
+  EXPECT_EQ(key_of_option("--isolated-charges-until-neighbour"), "isolated_charges_until_neighbour");
 }
 
 TEST_F(OptionListTest, FailingCheckNamesTheOptionAsTyped) {
