@@ -10,15 +10,15 @@
 namespace tg {
 
 void declare_options(OptionList& list, TriangulationOptions& o) {
-  list.add("--radius-ratio-bound", "radius_ratio_bound", o.radius_ratio_bound,
+  list.add("--radius-ratio-bound", o.radius_ratio_bound,
            "advancing front: radius ratio bound of candidates outside the beta-wedge")
       .positive();
-  list.add("--beta", "beta", o.beta, "advancing front: half angle of the plausibility wedge (rad)")
+  list.add("--beta", o.beta, "advancing front: half angle of the plausibility wedge (rad)")
       .range(0.0, 1.5707963267948966, true, true);
-  list.add("--merge-distance", "merge_distance", o.merge_distance,
+  list.add("--merge-distance", o.merge_distance,
            "points closer than this (m, grid cell) are merged; 0 merges exact duplicates only")
       .non_negative();
-  list.add("--planar-tolerance", "planar_tolerance", o.planar_tolerance,
+  list.add("--planar-tolerance", o.planar_tolerance,
            "RMS distance (m) to the best plane below which the cloud is treated as coplanar (and spread below "
            "which it is treated as collinear)")
       .non_negative();

@@ -248,22 +248,18 @@ const char* compare_kind_name(CompareKind kind) {
 }
 
 void declare_options(OptionList& list, CompareOptions& o) {
-  list.add("--tolerance-position", "tolerance_position", o.tolerance_position,
+  list.add("--tolerance-position", o.tolerance_position,
            "largest distance (m) between a golden point or vertex and its match")
       .non_negative();
-  list.add("--tolerance-normal", "tolerance_normal", o.tolerance_normal,
-           "largest distance between matched unit normals (about radians)")
+  list.add("--tolerance-normal", o.tolerance_normal, "largest distance between matched unit normals (about radians)")
       .non_negative();
-  list.add("--tolerance-relative", "tolerance_relative", o.tolerance_relative,
-           "JSON numbers with a fraction: relative tolerance")
+  list.add("--tolerance-relative", o.tolerance_relative, "JSON numbers with a fraction: relative tolerance")
       .non_negative();
-  list.add("--tolerance-absolute", "tolerance_absolute", o.tolerance_absolute,
-           "JSON numbers with a fraction: absolute tolerance")
+  list.add("--tolerance-absolute", o.tolerance_absolute, "JSON numbers with a fraction: absolute tolerance")
       .non_negative();
-  list.add("--ordered", "ordered", o.ordered, "clouds: compare point i with point i (default: nearest-neighbour matching)")
-      .flag();
+  list.add("--ordered", o.ordered, "clouds: compare point i with point i (default: nearest-neighbour matching)").flag();
   // --ignore (several values) is registered by compare-outputs itself.
-  list.add("--max-differences", "max_differences", o.max_differences, "differences listed on stderr");
+  list.add("--max-differences", o.max_differences, "differences listed on stderr");
 }
 
 void CompareOptions::check() const {

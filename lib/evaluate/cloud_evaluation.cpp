@@ -169,12 +169,11 @@ void declare_options(OptionList& list, CloudEvaluationOptions& o) {
   list.add("--sample-spacing", "coverage_sample_spacing", o.coverage_sample_spacing,
            "mean spacing (m) of the area-weighted coverage samples (area / spacing^2 samples)")
       .positive();
-  list.add("--sample-seed", "sample_seed", o.sample_seed, "seed of the coverage samples");
-  list.add("--accuracy-threshold", "accuracy_threshold", o.accuracy_threshold,
+  list.add("--sample-seed", o.sample_seed, "seed of the coverage samples");
+  list.add("--accuracy-threshold", o.accuracy_threshold,
            "contacts within this distance (m) of the mesh count as accurate")
       .positive();
-  list.add("--curve-interval", "curve_interval", o.curve_interval, "control steps between points of the coverage curve")
-      .at_least(1);
+  list.add("--curve-interval", o.curve_interval, "control steps between points of the coverage curve").at_least(1);
 }
 
 void CloudEvaluationOptions::check() const { check_declared(*this, "cloud evaluation options"); }

@@ -18,171 +18,147 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 void declare_options(OptionList& list, PotentialFieldOptions& o) {
-  list.add("--attractive-gain", "attractive_gain", o.attractive_gain, "k_a of each attractive source").positive();
-  list.add("--attractive-softening", "attractive_softening", o.attractive_softening,
+  list.add("--attractive-gain", o.attractive_gain, "k_a of each attractive source").positive();
+  list.add("--attractive-softening", o.attractive_softening,
            "eps of the attractive potential -k_a / sqrt(r^2 + eps^2) (m)")
       .positive();
-  list.add("--repulsive-min-distance", "repulsive_min_distance", o.repulsive_min_distance,
+  list.add("--repulsive-min-distance", o.repulsive_min_distance,
            "distances to repulsive sources are clamped to at least this (m)")
       .positive();
-  list.add("--repulsive-cell-size", "repulsive_cell_size", o.repulsive_cell_size,
-           "cell edge of the repulsive sources' index (m)")
-      .positive();
-  list.add("--attractive-cell-size", "attractive_cell_size", o.attractive_cell_size,
-           "cell edge of the attractive sources' index (m)")
+  list.add("--repulsive-cell-size", o.repulsive_cell_size, "cell edge of the repulsive sources' index (m)").positive();
+  list.add("--attractive-cell-size", o.attractive_cell_size, "cell edge of the attractive sources' index (m)")
       .positive();
 }
 
 void declare_options(OptionList& list, SourcePlacementOptions& o) {
-  list.add("--estimate-grid", "estimate_grid", o.estimate_grid,
+  list.add("--estimate-grid", o.estimate_grid,
            "attractive sources per axis of the grid over the rough bounding box (n^3 sources)")
       .range(2, 20);
-  list.add("--estimate-grid-scale", "estimate_grid_scale", o.estimate_grid_scale,
-           "the grid spans this multiple of the estimate's edge")
+  list.add("--estimate-grid-scale", o.estimate_grid_scale, "the grid spans this multiple of the estimate's edge")
       .positive();
-  list.add("--reach-radius", "reach_radius", o.reach_radius,
-           "an RCP without contact this close to an attractive source deletes it (m)")
+  list.add("--reach-radius", o.reach_radius, "an RCP without contact this close to an attractive source deletes it (m)")
       .positive();
-  list.add("--estimate-reach-fraction", "estimate_reach_fraction", o.estimate_reach_fraction,
+  list.add("--estimate-reach-fraction", o.estimate_reach_fraction,
            "the estimate grid's sources are reached within max(reach-radius, this fraction of the grid spacing) "
            "(0: reach-radius)")
       .range(0.0, 1.0);
-  list.add("--delete-on-contact", "delete_on_contact", o.delete_on_contact,
+  list.add("--delete-on-contact", o.delete_on_contact,
            "a contact this close (reach-radius) to an attractive source deletes it too (true/false)");
   list.add("--no-isolated-charges", "isolated_charges", o.isolated_charges,
            "switch off the eight charges around isolated contacts (2009 improvement)")
       .negated_flag();
-  list.add("--isolation-radius", "isolation_radius", o.isolation_radius,
-           "a contact with no other contact this close is isolated (m)")
+  list.add("--isolation-radius", o.isolation_radius, "a contact with no other contact this close is isolated (m)")
       .positive();
-  list.add("--isolated-charge-offset", "isolated_charge_offset", o.isolated_charge_offset,
+  list.add("--isolated-charge-offset", o.isolated_charge_offset,
            "half-edge of the cube of eight charges around an isolated contact (m)")
       .positive();
-  list.add("--isolated-charges-until-neighbour", "isolated_charges_until_neighbour",
-           o.isolated_charges_until_neighbour,
+  list.add("--isolated-charges-until-neighbour", o.isolated_charges_until_neighbour,
            "an isolated contact's charges go once another contact is recorded within isolation-radius of it "
            "(true/false)");
   list.add("--no-gap-sources", "gap_sources", o.gap_sources,
            "switch off the attractive sources at the centres of the largest triangles (2009 improvement)")
       .negated_flag();
-  list.add("--gap-interval", "gap_interval", o.gap_interval, "K: control steps between triangulations for gap sources")
-      .at_least(1);
-  list.add("--gap-count", "gap_count", o.gap_count, "largest triangles that get a gap source").non_negative();
-  list.add("--gap-min-area", "gap_min_area", o.gap_min_area, "smaller triangles get no gap source (m^2)")
-      .non_negative();
-  list.add("--gap-offset", "gap_offset", o.gap_offset,
+  list.add("--gap-interval", o.gap_interval, "K: control steps between triangulations for gap sources").at_least(1);
+  list.add("--gap-count", o.gap_count, "largest triangles that get a gap source").non_negative();
+  list.add("--gap-min-area", o.gap_min_area, "smaller triangles get no gap source (m^2)").non_negative();
+  list.add("--gap-offset", o.gap_offset,
            "a gap source goes this far outside its triangle's centre, along the normal given by the contacts (m)")
       .non_negative();
-  list.add("--gap-replace", "gap_replace", o.gap_replace,
-           "each triangulation's gap sources replace the previous one's (true/false)");
-  list.add("--gap-max-normal-angle", "gap_max_normal_angle", o.gap_max_normal_angle,
+  list.add("--gap-replace", o.gap_replace, "each triangulation's gap sources replace the previous one's (true/false)");
+  list.add("--gap-max-normal-angle", o.gap_max_normal_angle,
            "a triangle gets a gap source only if its normal is within this angle of each corner's contact normal "
            "(rad; pi: no test)")
       .range(0.0, kPi, true);
-  list.add("--gap-min-contacts", "gap_min_contacts", o.gap_min_contacts,
-           "contacts needed before the first triangulation")
+  list.add("--gap-min-contacts", o.gap_min_contacts, "contacts needed before the first triangulation")
       .require([](double count) { return count >= 4.0; }, ">= 4 (a triangulation needs 4 points)");
 }
 
 void declare_options(OptionList& list, ContactRecorderOptions& o) {
-  list.add("--min-spacing", "min_spacing", o.min_spacing,
-           "a contact closer than this to a contact of the cloud adds no point (m)")
+  list.add("--min-spacing", o.min_spacing, "a contact closer than this to a contact of the cloud adds no point (m)")
       .non_negative();
-  list.add("--normal-radius", "normal_radius", o.normal_radius,
+  list.add("--normal-radius", o.normal_radius,
            "radius of the neighbourhood whose pad orientations give a contact's normal (m)")
       .positive();
-  list.add("--normal-outlier-angle", "normal_outlier_angle", o.normal_outlier_angle,
+  list.add("--normal-outlier-angle", o.normal_outlier_angle,
            "orientations farther than this from the neighbourhood's mean direction do not count for a contact's "
            "normal (rad; pi: the plain mean)")
       .range(0.0, kPi, true);
 }
 
 void declare_options(OptionList& list, ReconfigurationOptions& o) {
-  list.add("--tcp-speed-min", "tcp_speed_min", o.tcp_speed_min, "TCP speed below which the robot may be stuck (m/s)")
+  list.add("--tcp-speed-min", o.tcp_speed_min, "TCP speed below which the robot may be stuck (m/s)").non_negative();
+  list.add("--rcp-speed-min", o.rcp_speed_min, "mean fingertip speed below which the robot may be stuck (m/s)")
       .non_negative();
-  list.add("--rcp-speed-min", "rcp_speed_min", o.rcp_speed_min,
-           "mean fingertip speed below which the robot may be stuck (m/s)")
-      .non_negative();
-  list.add("--stall-steps", "stall_steps", o.stall_steps, "slow control steps in a row that make a stall").at_least(1);
-  list.add("--inversion-steps", "inversion_steps", o.inversion_steps,
+  list.add("--stall-steps", o.stall_steps, "slow control steps in a row that make a stall").at_least(1);
+  list.add("--inversion-steps", o.inversion_steps,
            "control steps of a small reconfiguration (attractive sources inverted)")
       .at_least(1);
-  list.add("--escape-distance", "escape_distance", o.escape_distance,
+  list.add("--escape-distance", o.escape_distance,
            "a stall this close (m) to the previous one makes the small reconfiguration in between ineffective")
       .non_negative();
-  list.add("--small-before-large", "small_before_large", o.small_before_large,
+  list.add("--small-before-large", o.small_before_large,
            "ineffective small reconfigurations in a row before a large one")
       .at_least(1);
-  list.add("--large-steps", "large_steps", o.large_steps,
+  list.add("--large-steps", o.large_steps,
            "control steps of a large reconfiguration (back to the initial configuration)")
       .at_least(1);
-  list.add("--settle-steps", "settle_steps", o.settle_steps,
+  list.add("--settle-steps", o.settle_steps,
            "control steps after the start and each reconfiguration before the observer looks again")
       .non_negative();
 }
 
 void declare_options(OptionList& list, ExplorerOptions& o) {
-  list.add("--steps", "steps", o.steps, "control steps (of steps_per_control_step physics steps each)")
-      .range(0, 10000000);
-  list.add("--fingertip-max-speed", "fingertip_max_speed", o.fingertip_max_speed,
-           "speed bound of a fingertip RCP (m/s)")
-      .positive();
-  list.add("--tcp-max-speed", "tcp_max_speed", o.tcp_max_speed, "speed bound of the TCP (m/s)").positive();
-  list.add("--saturation-force", "saturation_force", o.saturation_force,
+  list.add("--steps", o.steps, "control steps (of steps_per_control_step physics steps each)").range(0, 10000000);
+  list.add("--fingertip-max-speed", o.fingertip_max_speed, "speed bound of a fingertip RCP (m/s)").positive();
+  list.add("--tcp-max-speed", o.tcp_max_speed, "speed bound of the TCP (m/s)").positive();
+  list.add("--saturation-force", o.saturation_force,
            "field magnitude below which an RCP slows down linearly (attractive_gain / m^2)")
       .positive();
-  list.add("--fingertip-repulsive-gain", "fingertip_repulsive_gain", o.fingertip_repulsive_gain,
-           "eta of the repulsive sources felt by fingertips")
+  list.add("--fingertip-repulsive-gain", o.fingertip_repulsive_gain, "eta of the repulsive sources felt by fingertips")
       .non_negative();
-  list.add("--fingertip-repulsive-range", "fingertip_repulsive_range", o.fingertip_repulsive_range,
+  list.add("--fingertip-repulsive-range", o.fingertip_repulsive_range,
            "rho_0 of the repulsive sources felt by fingertips (m)")
       .positive();
-  list.add("--tcp-repulsive-gain", "tcp_repulsive_gain", o.tcp_repulsive_gain,
-           "eta of the repulsive sources felt by the TCP")
-      .non_negative();
-  list.add("--tcp-repulsive-range", "tcp_repulsive_range", o.tcp_repulsive_range,
-           "rho_0 of the repulsive sources felt by the TCP (m)")
+  list.add("--tcp-repulsive-gain", o.tcp_repulsive_gain, "eta of the repulsive sources felt by the TCP").non_negative();
+  list.add("--tcp-repulsive-range", o.tcp_repulsive_range, "rho_0 of the repulsive sources felt by the TCP (m)")
       .positive();
-  list.add("--tcp-attractive-weight", "tcp_attractive_weight", o.tcp_attractive_weight,
+  list.add("--tcp-attractive-weight", o.tcp_attractive_weight,
            "scale of the attractive field felt by the TCP (0: the TCP only avoids contacts)")
       .non_negative();
-  list.add("--tcp-fingertip-weight", "tcp_fingertip_weight", o.tcp_fingertip_weight,
+  list.add("--tcp-fingertip-weight", o.tcp_fingertip_weight,
            "the TCP is also pulled by the mean of the fingertips' field forces, scaled by this")
       .non_negative();
-  list.add("--tcp-tangential-to-fingertips", "tcp_tangential_to_fingertips", o.tcp_tangential_to_fingertips,
+  list.add("--tcp-tangential-to-fingertips", o.tcp_tangential_to_fingertips,
            "make the TCP's motion tangential to the surfaces the touching fingertips feel (true/false)");
-  list.add("--tcp-slides", "tcp_slides", o.tcp_slides,
+  list.add("--tcp-slides", o.tcp_slides,
            "apply the TCP's contact constraints to the field force before the speed bound, so a held TCP slides "
            "along the surface at full speed (true/false)");
-  list.add("--fingertips-slide", "fingertips_slide", o.fingertips_slide,
-           "the same for touching fingertip RCPs (true/false)");
-  list.add("--contact-lift-speed", "contact_lift_speed", o.contact_lift_speed,
+  list.add("--fingertips-slide", o.fingertips_slide, "the same for touching fingertip RCPs (true/false)");
+  list.add("--contact-lift-speed", o.contact_lift_speed,
            "a touching fingertip also moves away from the surface at this speed (m/s)")
       .non_negative();
-  list.add("--palm-faces-estimate", "palm_faces_estimate", o.palm_faces_estimate,
+  list.add("--palm-faces-estimate", o.palm_faces_estimate,
            "turn the palm towards the centre of the rough estimate (true/false)");
-  list.add("--palm-faces-estimate-in-contact", "palm_faces_estimate_in_contact", o.palm_faces_estimate_in_contact,
+  list.add("--palm-faces-estimate-in-contact", o.palm_faces_estimate_in_contact,
            "keep turning the palm towards the estimate's centre while a sensor touches (true/false; false: only "
            "while none touches)");
   list.add_choice("--normal-source", "normal_source", o.normal_source,
                   {{"surface", NormalSource::surface}, {"pad", NormalSource::pad}},
                   "sensor orientation averaged into contact normals: 'surface' (the touched part of the sensor shape) "
                   "or 'pad' (the profile's pad normal)");
-  list.add("--speed-window", "speed_window", o.speed_window,
-           "the observer's speeds are net displacements over this many control steps")
+  list.add("--speed-window", o.speed_window, "the observer's speeds are net displacements over this many control steps")
       .range(1, 10000);
-  list.add("--log-interval", "log_interval", o.log_interval,
-           "control steps between entries of the log's per-interval counts")
+  list.add("--log-interval", o.log_interval, "control steps between entries of the log's per-interval counts")
       .at_least(1);
-  list.add("--unreachable-budget", "unreachable_budget", o.unreachable_budget,
+  list.add("--unreachable-budget", o.unreachable_budget,
            "control steps without contact and without reaching an attractive source after which the object is "
            "declared out of reach")
       .at_least(1);
-  list.add("--trap-deletions-tcp", "trap_deletions_tcp", o.trap_deletions_tcp,
+  list.add("--trap-deletions-tcp", o.trap_deletions_tcp,
            "at a repeated stall (within --escape-distance of the previous one), delete this many live attractive "
            "sources nearest to the TCP (unreachable from the trap); 0: none")
       .range(0, 1000);
-  list.add("--trap-deletions-fingertip", "trap_deletions_fingertip", o.trap_deletions_fingertip,
+  list.add("--trap-deletions-fingertip", o.trap_deletions_fingertip,
            "... and this many nearest to each fingertip RCP; 0: none")
       .range(0, 1000);
   declare_options(list.group("field"), o.field);

@@ -338,24 +338,21 @@ Face make_face(int id, std::vector<int>& members, const FaceFit& fit, const Usab
 }  // namespace
 
 void declare_options(OptionList& list, FaceExtractionOptions& o) {
-  list.add("--neighbours", "neighbours", o.neighbours,
+  list.add("--neighbours", o.neighbours,
            "k nearest neighbours per point, the point itself included (used when --radius is 0)")
       .require([](double k) { return k >= 2.0; }, ">= 2 (the point itself and one more)");
-  list.add("--radius", "radius", o.radius, "when > 0: neighbours are all points within this distance (m)")
-      .non_negative();
-  list.add("--angle-threshold", "angle_threshold", o.angle_threshold,
+  list.add("--radius", o.radius, "when > 0: neighbours are all points within this distance (m)").non_negative();
+  list.add("--angle-threshold", o.angle_threshold,
            "largest angle (rad) of a member's normal to its neighbour's and to the face normal")
       .range(0.0, 3.14159265358979, true, true);
-  list.add("--min-points", "min_points", o.min_points, "smallest number of points of a face").at_least(1);
-  list.add("--max-plane-distance", "max_plane_distance", o.max_plane_distance,
-           "largest distance (m) of a member from the face plane")
+  list.add("--min-points", o.min_points, "smallest number of points of a face").at_least(1);
+  list.add("--max-plane-distance", o.max_plane_distance, "largest distance (m) of a member from the face plane")
       .positive();
-  list.add("--estimate-normals", "estimate_normals", o.estimate_normals,
+  list.add("--estimate-normals", o.estimate_normals,
            "estimate normals from the geometry (plane fit of --normal-neighbours points, oriented away from the "
            "centroid), replacing any in the cloud")
       .flag();
-  list.add("--normal-neighbours", "normal_neighbours", o.normal_neighbours,
-           "neighbours (the point included) of the normal estimation")
+  list.add("--normal-neighbours", o.normal_neighbours, "neighbours (the point included) of the normal estimation")
       .at_least(3);
 }
 

@@ -10,27 +10,26 @@
 namespace tg {
 
 void declare_options(OptionList& list, GraspQualityOptions& o) {
-  list.add("--friction", "friction", o.friction, "friction coefficient mu").non_negative();
-  list.add("--cone-edges", "cone_edges", o.cone_edges, "edges m of each friction cone").at_least(3);
-  list.add("--torsional-friction", "torsional_friction", o.torsional_friction,
+  list.add("--friction", o.friction, "friction coefficient mu").non_negative();
+  list.add("--cone-edges", o.cone_edges, "edges m of each friction cone").at_least(3);
+  list.add("--torsional-friction", o.torsional_friction,
            "soft-finger torsion per unit normal force (m); 0: hard point contacts")
       .non_negative();
-  list.add("--contact-radius", "contact_radius", o.contact_radius,
+  list.add("--contact-radius", o.contact_radius,
            "cloud points within this distance (m) of a finger target give its contact")
       .positive();
 }
 
 void declare_options(OptionList& list, AntipodalOptions& o) {
-  list.add("--patch-radius", "patch_radius", o.patch_radius, "radius of an antipodal patch (m)").positive();
-  list.add("--seed-spacing", "seed_spacing", o.seed_spacing, "distance between patch seeds (m)").positive();
-  list.add("--patch-normal-angle", "patch_normal_angle", o.normal_angle,
+  list.add("--patch-radius", o.patch_radius, "radius of an antipodal patch (m)").positive();
+  list.add("--seed-spacing", o.seed_spacing, "distance between patch seeds (m)").positive();
+  list.add("--patch-normal-angle", o.normal_angle,
            "largest angle of a member normal from the patch's smoothed normal (rad)")
       .range(0.0, 3.14159265358979323846 / 2, true);
-  list.add("--patch-min-points", "patch_min_points", o.min_points, "fewest points of a patch").at_least(3);
-  list.add("--patch-a-min", "patch_a_min", o.a_min,
-           "smallest patch and patch intersection area of antipodal pairs (m^2)")
+  list.add("--patch-min-points", o.min_points, "fewest points of a patch").at_least(3);
+  list.add("--patch-a-min", o.a_min, "smallest patch and patch intersection area of antipodal pairs (m^2)")
       .non_negative();
-  list.add("--max-antipodal", "max_antipodal", o.max_affordances, "most antipodal affordances kept").non_negative();
+  list.add("--max-antipodal", o.max_affordances, "most antipodal affordances kept").non_negative();
 }
 
 void declare_options(OptionList& list, GraspPlanningOptions& o) {
@@ -38,10 +37,10 @@ void declare_options(OptionList& list, GraspPlanningOptions& o) {
   list.add("", "antipodal", o.antipodal, "antipodal patch pairs beside the planar face pairs");
   list.add("", "quality", o.quality, "the fifth filter: force closure and epsilon");
   list.add("", "rank_by", o.rank_by, "ranking key").one_of({"score", "quality"});
-  list.add("--k-epsilon", "k_epsilon", o.k_epsilon, "normalisation of the fifth filter").positive();
+  list.add("--k-epsilon", o.k_epsilon, "normalisation of the fifth filter").positive();
   declare_options(list, o.quality_options);
   declare_options(list, o.antipodal_options);
-  list.add("--threads", "threads", o.threads, "threads evaluating the pairs; the output is the same for every count")
+  list.add("--threads", o.threads, "threads evaluating the pairs; the output is the same for every count")
       .range(1, 64)
       .not_serialised();
 }

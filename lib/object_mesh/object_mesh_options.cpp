@@ -9,8 +9,8 @@
 namespace tg {
 
 void declare_options(OptionList& list, SurfaceSamplingOptions& o) {
-  list.add("-n,--count", "count", o.count, "number of points").at_least(1);
-  list.add("--position-noise", "position_noise", o.position_noise,
+  list.add("-n,--count", o.count, "number of points").at_least(1);
+  list.add("--position-noise", o.position_noise,
            "standard deviation (m) of a Gaussian offset of each point along its true normal")
       .non_negative();
   list.add("--normal-noise", "normal_noise_deg", o.normal_noise_deg,
@@ -19,8 +19,7 @@ void declare_options(OptionList& list, SurfaceSamplingOptions& o) {
 }
 
 void declare_options(OptionList& list, SimplifyOptions& o) {
-  list.add("--target-triangles", "target_triangles", o.target_triangles,
-           "collapse edges until at most this many triangles")
+  list.add("--target-triangles", o.target_triangles, "collapse edges until at most this many triangles")
       .require([](double count) { return count >= 4.0; }, ">= 4 (the smallest closed mesh)");
 }
 

@@ -15,18 +15,18 @@ TactileSensorModel SceneOverrides::unchanged_sensor_model() {
 }
 
 void declare_seed_and_sensing(OptionList& list, SceneOverrides& o, const std::string& seed_use) {
-  list.add("--seed", "seed", o.seed, seed_use + " (overrides the scene's seed when given; default: the scene's seed)");
-  list.add("--ideal-sensing", "ideal_sensing", o.ideal_sensing,
+  list.add("--seed", o.seed, seed_use + " (overrides the scene's seed when given; default: the scene's seed)");
+  list.add("--ideal-sensing", o.ideal_sensing,
            "exact contacts (the nearest point of the touched object triangle, all sensed) instead of the scene's "
            "tactile sensor model (docs/robot.md), for ablation")
       .flag();
 }
 
 void declare_estimate_and_sensor(OptionList& list, SceneOverrides& o) {
-  list.add("--estimate-position-error", "estimate_position_error", o.estimate_position_error,
+  list.add("--estimate-position-error", o.estimate_position_error,
            "override the scene's estimate.position_error (m); negative: keep the scene's")
       .finite();
-  list.add("--estimate-size-error", "estimate_size_error", o.estimate_size_error,
+  list.add("--estimate-size-error", o.estimate_size_error,
            "override the scene's estimate.size_error (relative); negative: keep the scene's")
       .require([](double error) { return error < 1.0; }, "below 1 (negative: the scene's)");
   const TactileSensorModel defaults;

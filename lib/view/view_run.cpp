@@ -246,11 +246,8 @@ Json poses_json(const std::string& path, const RobotModel& robot, const Json& re
 }  // namespace
 
 void declare_options(OptionList& list, ViewOptions& o) {
-  list.add("--max-object-triangles", "max_object_triangles", o.max_object_triangles,
-           "the object is drawn simplified to this")
-      .at_least(4);
-  list.add("--max-trajectory-points", "max_trajectory_points", o.max_trajectory_points,
-           "most points of an attempt's object trajectory")
+  list.add("--max-object-triangles", o.max_object_triangles, "the object is drawn simplified to this").at_least(4);
+  list.add("--max-trajectory-points", o.max_trajectory_points, "most points of an attempt's object trajectory")
       .at_least(2);
   list.add("--segments", "capsule_segments", o.capsule_segments, "segments around a robot capsule").range(4, 256);
 }
