@@ -4,9 +4,12 @@
 
 #include "core/error.h"
 #include "core/tool.h"
+#include "support/run_tool.h"
 
 namespace tg {
 namespace {
+
+using testing::ToolRun;
 
 enum class Shape { sphere, box };
 
@@ -41,31 +44,18 @@ void declare_options(OptionList& list, DemoOptions& o) {
   inner.add("--rounds", "rounds", o.inner.rounds, "not serialised").non_negative().not_serialised();
 }
 
-// Parses `arguments` with a tool holding the demo options' list; returns the status.
-struct Parsed {
-  int status = -1;
-  std::string err;
-};
-
+// Parses `arguments` with a tool holding the demo options' list; returns the
+// status and stderr.
 class OptionListTest : public ::testing::Test {
  protected:
-  Parsed parse(std::vector<std::string> arguments, const std::function<void()>& work = [] {}) {
+  ToolRun parse(std::vector<std::string> arguments, const std::function<void()>& work = [] {}) {
     declare_options(list, options);
     list.add_to(tool);
-    arguments.insert(arguments.begin(), "demo");
-    std::vector<char*> argv;
-    for (std::string& argument : arguments) argv.push_back(argument.data());
-    ::testing::internal::CaptureStderr();
-    ::testing::internal::CaptureStdout();
-    Parsed parsed;
-    parsed.status = tool.run(static_cast<int>(argv.size()), argv.data(), [&] {
+    return testing::run_tool(tool, std::move(arguments), [&] {
       list.check();
       work();
       return 0;
     });
-    static_cast<void>(::testing::internal::GetCapturedStdout());
-    parsed.err = ::testing::internal::GetCapturedStderr();
-    return parsed;
   }
 
   Tool tool{"demo", "A tool for tests."};
@@ -74,8 +64,8 @@ class OptionListTest : public ::testing::Test {
 };
 
 TEST_F(OptionListTest, RegistersEveryCommandLineOptionAndSetsTheFields) {
-  const Parsed parsed = parse({"--max-attempts", "3", "--radius", "0.5", "--fallback", "--plan", "false", "--no-gaps",
-                               "--mode", "slow", "--shape", "box", "--time-limit", "2", "--rounds", "7"});
+  const ToolRun parsed = parse({"--max-attempts", "3", "--radius", "0.5", "--fallback", "--plan", "false", "--no-gaps",
+                                "--mode", "slow", "--shape", "box", "--time-limit", "2", "--rounds", "7"});
   ASSERT_EQ(parsed.status, 0) << parsed.err;
   EXPECT_EQ(options.max_attempts, 3);
   EXPECT_DOUBLE_EQ(options.radius, 0.5);
@@ -91,7 +81,7 @@ TEST_F(OptionListTest, RegistersEveryCommandLineOptionAndSetsTheFields) {
 
 TEST_F(OptionListTest, ToolRecordsTheOptionsAsBeforeWithNegatedFlagsAsFlags) {
   Json recorded;
-  const Parsed parsed = parse({"--radius", "0.25"}, [&] { recorded = tool.resolved_options(); });
+  const ToolRun parsed = parse({"--radius", "0.25"}, [&] { recorded = tool.resolved_options(); });
   ASSERT_EQ(parsed.status, 0) << parsed.err;
   EXPECT_EQ(recorded["radius"], Json(0.25));
   EXPECT_EQ(recorded["max-attempts"], Json(5));
@@ -120,7 +110,7 @@ TEST(KeyOfOption, IsTheLongNameWithoutDashesAndWithUnderscores) {
 }
 
 TEST_F(OptionListTest, FailingCheckNamesTheOptionAsTyped) {
-  const Parsed parsed = parse({"--max-attempts", "0"});
+  const ToolRun parsed = parse({"--max-attempts", "0"});
   EXPECT_EQ(parsed.status, 2);
   EXPECT_EQ(parsed.err, "demo: error: option --max-attempts: must be >= 1, got 0\n");
 }
@@ -134,7 +124,7 @@ TEST_F(OptionListTest, TextAndChoiceOptionsRefuseUnknownNames) {
 }
 
 TEST_F(OptionListTest, ChoiceRefusesAnUnknownNameWhileParsing) {
-  const Parsed parsed = parse({"--shape", "cone"});
+  const ToolRun parsed = parse({"--shape", "cone"});
   EXPECT_EQ(parsed.status, 2);
   EXPECT_EQ(parsed.err, "demo: error: option --shape: must be one of sphere, box, got cone\n");
 }
@@ -155,7 +145,7 @@ TEST_F(OptionListTest, CheckOfAFieldOffTheCommandLineNamesOwnerAndKey) {
 
 TEST_F(OptionListTest, GivenIsTrueOnlyForOptionsOnTheCommandLineOrInParams) {
   bool radius_given = true, attempts_given = false, time_given = false;
-  const Parsed parsed = parse({"--max-attempts", "2", "--time-limit", "3"}, [&] {
+  const ToolRun parsed = parse({"--max-attempts", "2", "--time-limit", "3"}, [&] {
     radius_given = list.given("radius");
     attempts_given = list.given("max_attempts");
     time_given = list.given("inner.time_limit");
@@ -171,7 +161,7 @@ TEST_F(OptionListTest, GivenIsTrueOnlyForOptionsOnTheCommandLineOrInParams) {
 TEST_F(OptionListTest, PresetSetsOnlyTheOptionsNotGivenAndTheRecordShowsThem) {
   Json recorded;
   std::vector<std::string> set;
-  const Parsed parsed = parse({"--radius", "0.2"}, [&] {
+  const ToolRun parsed = parse({"--radius", "0.2"}, [&] {
     set = list.apply_preset({{"radius", 0.3}, {"plan", false}, {"inner.time_limit", 9.0}});
     recorded = tool.resolved_options();
     list.record_values(recorded, set);

@@ -5,16 +5,13 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/tool.h"
+#include "support/run_tool.h"
 #include "support/temp_folder.h"
 
 namespace tg {
 namespace {
 
-// Runs a Tool like a main() would, on the given arguments.
-struct ToolRun {
-  int status = -1;
-  std::string out, err;
-};
+using testing::ToolRun;
 
 struct Options {
   double radius = 0.01;
@@ -27,16 +24,7 @@ struct Options {
 class CoreToolTest : public ::testing::Test {
  protected:
   ToolRun run(std::vector<std::string> arguments, const std::function<int()>& work = [] { return 0; }) {
-    arguments.insert(arguments.begin(), "test-tool");
-    std::vector<char*> argv;
-    for (std::string& argument : arguments) argv.push_back(argument.data());
-    ::testing::internal::CaptureStdout();
-    ::testing::internal::CaptureStderr();
-    ToolRun result;
-    result.status = tool.run(static_cast<int>(argv.size()), argv.data(), work);
-    result.out = ::testing::internal::GetCapturedStdout();
-    result.err = ::testing::internal::GetCapturedStderr();
-    return result;
+    return testing::run_tool(tool, std::move(arguments), work);
   }
 
   void SetUp() override {
