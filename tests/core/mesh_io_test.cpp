@@ -23,6 +23,13 @@ TriangleMesh unit_cube() {
   return mesh;
 }
 
+// The pyramid of the polygon tests (a square base 0-3 as one polygon, the
+// apex 4 in a triangle), each polygon fanned from its first corner.
+void expect_fanned_pyramid(const TriangleMesh& mesh) {
+  ASSERT_EQ(mesh.vertex_count(), 5u);
+  EXPECT_EQ(mesh.triangles, (std::vector<std::array<int, 3>>{{0, 3, 2}, {0, 2, 1}, {0, 1, 4}}));
+}
+
 // Every triangle's normal points away from the centre.
 void expect_outward(const TriangleMesh& mesh) {
   Eigen::Vector3d low, high;
@@ -97,9 +104,7 @@ TEST(CoreMeshPly, FansPolygonsAndAcceptsOtherIndexTypes) {
       "0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n0.5 0.5 1 1\n"
       "0 4 0 3 2 1\n7 3 0 1 4\n"
       "0 1\n";
-  const TriangleMesh mesh = parse_mesh_ply(text, "poly.ply");
-  ASSERT_EQ(mesh.vertex_count(), 5u);
-  EXPECT_EQ(mesh.triangles, (std::vector<std::array<int, 3>>{{0, 3, 2}, {0, 2, 1}, {0, 1, 4}}));
+  expect_fanned_pyramid(parse_mesh_ply(text, "poly.ply"));
 }
 
 TEST(CoreMeshPly, PointsOnlyIsAValidPlyButNotAMesh) {
@@ -119,9 +124,8 @@ TEST(CoreOff, ReadsCommentsCountVariantsPolygonsAndColours) {
       "4 0 3 2 1 255 0 0\n"
       "3 0 1 4 0.5 0.5 0.5 1.0\n";
   const TriangleMesh mesh = parse_mesh(text, "pyramid.off");
-  ASSERT_EQ(mesh.vertex_count(), 5u);
+  ASSERT_NO_FATAL_FAILURE(expect_fanned_pyramid(mesh));
   EXPECT_EQ(mesh.vertices[4], Eigen::Vector3d(0.5, 0.5, 1.0));
-  EXPECT_EQ(mesh.triangles, (std::vector<std::array<int, 3>>{{0, 3, 2}, {0, 2, 1}, {0, 1, 4}}));
 
   const TriangleMesh same_line = parse_mesh("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "one.off");
   EXPECT_EQ(same_line.triangle_count(), 1u);
