@@ -21,6 +21,9 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
            "on a sensed failure (never the ground truth's), try the next valid affordances in rank order")
       .flag();
   list.add("--max-attempts", "max_attempts", o.max_attempts, "most attempts with --fallback").at_least(1);
+  list.add("--skip-infeasible", "skip_infeasible", o.skip_infeasible,
+           "pass over affordances with no reachable, planned goal before anything moves (not with --affordance); "
+           "the result lists them as skipped");
   list.add("--plan-approach", "plan_approach", o.plan_approach,
            "plan the approach with OMPL against the cloud (false: the TCP's source runs straight to the goal, as "
            "in the paper)");
@@ -174,6 +177,7 @@ Json paper_preset() {
       {"squeeze_fingers", false},
       {"balance_squeeze", false},
       {"squeeze_from_touch", false},
+      {"skip_infeasible", false},
       {"unload_before_release", false},
       // The paper ends no approach on a contact (its open thumb, 2.5 cm
       // behind the TCP, brushes the thumb face on the way in); a saturated

@@ -109,6 +109,9 @@ struct Attempt {
   std::vector<GoalTrial> goal_trials;
   std::vector<PhaseSpan> phases;
   std::vector<TrajectorySample> trajectory;
+  // False when the attempt ended before anything moved: no goal variant
+  // was reachable, collision-free and planned (choose_goal).
+  bool simulated = false;
   long control_steps = 0;
   double simulated_time = 0.0;                // s
   // Wall clock (s).
@@ -124,6 +127,15 @@ struct ExecutionResult {
   ExecutionOutcome sensed_reason = ExecutionOutcome::none;
   // Index into attempts of the reported attempt (the sensed success, or else
   // the first), -1 when none.
+  // Affordances passed over before the executed ones because none of their
+  // goal variants was feasible (ExecutionOptions::skip_infeasible): the
+  // robot knows this from its kinematics and its cloud before it moves.
+  struct Skipped {
+    int rank = -1;
+    ExecutionOutcome reason = ExecutionOutcome::none;
+    std::string detail;
+  };
+  std::vector<Skipped> skipped;
   int chosen = -1;
   std::vector<Attempt> attempts;
   std::size_t cloud_points = 0;

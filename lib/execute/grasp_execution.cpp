@@ -28,6 +28,7 @@ Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const Or
   AttemptController controller(scene, robot, cloud, executed, options, attempt);
   controller.run(path, X_WH_goal);
   controller.finish();
+  attempt.simulated = true;
   attempt.simulation_time = clock.seconds();
   return attempt;
 }
@@ -59,10 +60,14 @@ ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const
     result.total_time = clock.seconds();
     return result;
   }
-  const std::size_t attempts = options.fallback ? std::min<std::size_t>(ranks.size(), options.max_attempts) : 1;
-  for (std::size_t a = 0; a < attempts; ++a) {
+  const std::size_t most_attempts = options.fallback ? options.max_attempts : 1;
+  for (std::size_t a = 0; a < ranks.size() && result.attempts.size() < most_attempts; ++a) {
     const Affordance& affordance = grasps.affordances[ranks[a]];
     Attempt attempt = execute_affordance(scene, robot, cloud, *affordance.grasp, options);
+    if (!attempt.simulated && options.skip_infeasible && options.affordance < 0 && a + 1 < ranks.size()) {
+      result.skipped.push_back({ranks[a], attempt.reason, attempt.detail});
+      continue;
+    }
     attempt.rank = ranks[a];
     attempt.face_1 = affordance.face_1;
     attempt.face_2 = affordance.face_2;

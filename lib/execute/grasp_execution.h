@@ -48,6 +48,14 @@ struct ExecutionOptions {
   bool fallback = false;
   // Most attempts with fallback (the first included).
   int max_attempts = 5;
+  // Pass over an affordance none of whose goal variants is feasible (IK at
+  // the goal, a collision-free planned approach, IK along it), before
+  // anything moves, instead of counting it as a failed attempt: the best
+  // candidate is then the best-ranked one the arm can execute. What the
+  // robot needs for it is its kinematics and its own cloud. Not with an
+  // explicit --affordance. false (the paper): the best-ranked one is tried
+  // whatever its goal.
+  bool skip_infeasible = true;
 
   // --- reachability (numerical IK, robot/kinematics.h) ---
   IkOptions ik;
@@ -172,8 +180,13 @@ struct ExecutionOptions {
   // along -approach (deeper, towards the grasp centre) and by palm_shift
   // along the TCP y axis, so that the contacts meet the faces near the
   // object's centre of mass; the planner's goal (checked against the cloud
-  // with the safety margin) is the unshifted one.
-  double grasp_depth = 0.015;            // m
+  // with the safety margin) is the unshifted one. 3.5 cm (1.5 cm before):
+  // on the development split the best candidate lifts 46 of 108 runs
+  // instead of 16 (docs/execution.md §16); the hand then holds the object
+  // nearer its middle, with the thumb closed onto its joint stops in half
+  // of the holds (a rigid jaw against the fingers' bounded push), the palm
+  // rarely touching (2 of 68 holds).
+  double grasp_depth = 0.035;            // m
   double palm_shift = -0.015;            // m, along the TCP frame's y axis
   double hold_before_release = 0.5;      // s of holding, fingers closed, before the fixture goes
   // During that hold the TCP gives way to the hand's net push on the object

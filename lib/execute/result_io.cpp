@@ -133,6 +133,10 @@ Json result_to_json(const ExecutionResult& result, const ExecutionOptions& optio
   Json attempts = Json::array();
   for (const Attempt& a : result.attempts) attempts.push_back(attempt_json(a, with_timings));
   json["attempts"] = attempts;
+  Json skipped = Json::array();
+  for (const ExecutionResult::Skipped& k : result.skipped)
+    skipped.push_back({{"rank", k.rank}, {"reason", execution_outcome_name(k.reason)}, {"detail", k.detail}});
+  json["skipped"] = skipped;
   json["chosen_attempt"] = result.chosen;
   if (result.chosen >= 0) {
     const Attempt& a = result.attempts[result.chosen];

@@ -34,15 +34,32 @@ touchgrasp_golden_test(NAME execute-grasp.box-friction-0-slips
 # best affordance lifts it: the index first touches the receiver's top, not
 # its side face, and is opened (--off-face-angle 1). With that check off the
 # index presses down on the top, the grasp turns the receiver out of the hand
-# at the release and it falls (docs/execution.md §12).
+# at the release and it falls (docs/execution.md §12). Both at the grasp
+# depth of that finding, 1.5 cm (the default is 3.5 cm since §16).
 touchgrasp_golden_test(NAME execute-grasp.receiver-explored-lifts
   COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
-          ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings
+          ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --grasp-depth 0.015
   OUTPUT result.json GOLDEN golden/receiver-explored-lifts.result.json COMPARE_ARGS ${execute_compare} ${lifts})
 touchgrasp_golden_test(NAME execute-grasp.receiver-explored-index-on-top-slips
   COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
-          ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --off-face-angle 3.14159265
+          ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --grasp-depth 0.015
+          --off-face-angle 3.14159265
   OUTPUT result.json GOLDEN golden/receiver-explored-index-on-top-slips.result.json COMPARE_ARGS ${execute_compare} ${slips})
+
+# An explored bunny (development seed 1, turned 12 degrees: make-scene --base
+# data/scenes/bunny.json --yaw-deg 12 --seed 1; simulate-explore, the paper's
+# 2000 control steps; extract-faces, filter-grasps defaults). Its best
+# affordance, an antipodal pair across its body, lifts the bunny at the
+# default grasp depth of 3.5 cm; 2 cm shallower the same grasp squeezes it
+# out of the hand at the release (docs/execution.md §16).
+touchgrasp_golden_test(NAME execute-grasp.bunny-explored-lifts
+  COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
+          ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings
+  OUTPUT result.json GOLDEN golden/bunny-explored-lifts.result.json COMPARE_ARGS ${execute_compare} ${lifts})
+touchgrasp_golden_test(NAME execute-grasp.bunny-explored-shallow-slips
+  COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
+          ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings --grasp-depth 0.015
+  OUTPUT result.json GOLDEN golden/bunny-explored-shallow-slips.result.json COMPARE_ARGS ${execute_compare} ${slips})
 
 # The paper's executor (--preset paper: no planner, the TCP at its target,
 # thumb and fingers at the face centres, closed by their joints) on the same
@@ -56,7 +73,7 @@ touchgrasp_golden_test(NAME execute-grasp.box-paper-preset-slips
 # Each golden that names an outcome (-lifts, -slips) shows it: checked on the
 # golden file from its recorded trajectory, independently of its verdicts.
 foreach(case box-lifts box-friction-0-slips receiver-explored-lifts receiver-explored-index-on-top-slips
-             box-paper-preset-slips)
+             bunny-explored-lifts bunny-explored-shallow-slips box-paper-preset-slips)
   string(REGEX MATCH "(lifts|slips)$" outcome ${case})
   add_test(NAME execute-grasp.${case}.outcome
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_outcome.py ${CMAKE_CURRENT_SOURCE_DIR}/golden/${case}.result.json

@@ -369,6 +369,62 @@ TEST(ExecuteGrasp, AGoalOutOfTheArmsReachIsUnreachable) {
   EXPECT_FALSE(a.planned);
 }
 
+// The box's grasps with an out-of-reach copy of its best affordance ranked
+// first: the arm cannot reach it, which the robot knows before it moves.
+GraspSet with_an_unreachable_best(const GraspSet& grasps) {
+  GraspSet set = grasps;
+  Affordance far = grasps.affordances.front();
+  for (Eigen::Vector3d* p : {&far.grasp->centre, &far.grasp->tcp_target, &far.grasp->thumb, &far.grasp->index,
+                             &far.grasp->middle})
+    *p += Eigen::Vector3d(2.0, 0.0, 0.0);
+  far.grasp->ring.reset();
+  far.grasp->pinkie.reset();
+  set.affordances.insert(set.affordances.begin(), far);
+  return set;
+}
+
+// skip_infeasible (default): the unreachable best is passed over before
+// anything moves and listed as skipped; the executed best candidate is the
+// next one, which lifts the box.
+TEST(ExecuteGrasp, AnInfeasibleAffordanceIsPassedOverBeforeAnythingMoves) {
+  seed_planner(1);
+  const BoxCase box;
+  const GraspSet grasps = with_an_unreachable_best(box.grasps);
+  ASSERT_TRUE(grasps.affordances.front().grasp);
+  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, ExecutionOptions{});
+  ASSERT_EQ(result.skipped.size(), 1u);
+  EXPECT_EQ(result.skipped.front().rank, 0);
+  EXPECT_EQ(result.skipped.front().reason, ExecutionOutcome::unreachable);
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_EQ(result.attempts.front().rank, 1);
+  EXPECT_TRUE(result.attempts.front().simulated);
+  EXPECT_TRUE(result.success) << result.reason << ": " << result.detail;
+  const Json json = result_to_json(result, ExecutionOptions{}, Json::object(), Json::object(), false);
+  ASSERT_EQ(json["skipped"].size(), 1u);
+  EXPECT_EQ(json["skipped"][0]["reason"], "unreachable");
+}
+
+// Without it (the paper's protocol) the unreachable best is the attempt, and
+// the run fails; an explicitly named affordance is never passed over.
+TEST(ExecuteGrasp, WithoutSkippingTheUnreachableBestIsTheAttempt) {
+  const BoxCase box;
+  const GraspSet grasps = with_an_unreachable_best(box.grasps);
+  ExecutionOptions options;
+  options.skip_infeasible = false;
+  ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, options);
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_TRUE(result.skipped.empty());
+  EXPECT_EQ(result.attempts.front().rank, 0);
+  EXPECT_FALSE(result.attempts.front().simulated);
+  EXPECT_EQ(result.reason, ExecutionOutcome::unreachable);
+  ExecutionOptions named;
+  named.affordance = 0;
+  result = execute_grasp(box.scene, box.robot, box.cloud, grasps, named);
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_TRUE(result.skipped.empty());
+  EXPECT_EQ(result.reason, ExecutionOutcome::unreachable);
+}
+
 TEST(ExecutionOptions, CheckNamesTheOption) {
   ExecutionOptions options;
   options.lift_ratio = 1.5;
