@@ -11,143 +11,117 @@
 namespace tg {
 
 void declare_options(OptionList& list, ExecutionOptions& o) {
-  list.add("--preset", "preset", o.preset,
+  list.add("--preset", o.preset,
            "default: the executor with its improvements; paper: Sec. IV-B.3 as written (docs/execution.md); "
            "options given explicitly override the preset's")
       .one_of({"default", "paper"});
-  list.add("--affordance", "affordance", o.affordance, "rank of the affordance to execute (0 = best); -1: best valid")
+  list.add("--affordance", o.affordance, "rank of the affordance to execute (0 = best); -1: best valid")
       .require([](double rank) { return rank >= -1.0; }, "a rank >= 0 (or -1: the best valid one)");
-  list.add("--fallback", "fallback", o.fallback,
+  list.add("--fallback", o.fallback,
            "on a sensed failure (never the ground truth's), try the next valid affordances in rank order")
       .flag();
-  list.add("--max-attempts", "max_attempts", o.max_attempts, "most attempts with --fallback").at_least(1);
-  list.add("--skip-infeasible", "skip_infeasible", o.skip_infeasible,
+  list.add("--max-attempts", o.max_attempts, "most attempts with --fallback").at_least(1);
+  list.add("--skip-infeasible", o.skip_infeasible,
            "pass over affordances with no reachable, planned goal before anything moves (not with --affordance); "
            "the result lists them as skipped");
-  list.add("--plan-approach", "plan_approach", o.plan_approach,
+  list.add("--plan-approach", o.plan_approach,
            "plan the approach with OMPL against the cloud (false: the TCP's source runs straight to the goal, as "
            "in the paper)");
   declare_options(list.group("planner"), o.planner);
   declare_options(list.group("collision"), o.collision);
   declare_options(list.group("ik"), o.ik);
-  list.add("--align-pinch", "align_pinch", o.align_pinch,
+  list.add("--align-pinch", o.align_pinch,
            "shift the TCP goal so the hand's pinch point, not the TCP, is on the approach line");
-  list.add("--pinch-closure", "pinch_closure", o.pinch_closure,
+  list.add("--pinch-closure", o.pinch_closure,
            "finger closure at which the pinch point and direction are taken (-1: where the hand spans the grasp's "
            "width)")
       .require([](double closure) { return closure == -1.0 || (closure >= 0.0 && closure <= 1.0); },
                "in [0, 1] (or -1: from the grasp's width)");
-  list.add("--pinch-width-margin", "pinch_width_margin", o.pinch_width_margin,
-           "m added to the grasp's width for --pinch-closure -1")
+  list.add("--pinch-width-margin", o.pinch_width_margin, "m added to the grasp's width for --pinch-closure -1")
       .non_negative();
-  list.add("--opposed-targets", "opposed_targets", o.opposed_targets,
+  list.add("--opposed-targets", o.opposed_targets,
            "put thumb and fingers opposite each other across the grasp centre (false: at the two face centres, as "
            "the paper does)");
-  list.add("--swap-thumb", "swap_thumb", o.swap_thumb,
+  list.add("--swap-thumb", o.swap_thumb,
            "when the grasp's goal fails before the simulation, try the hand turned 180 degrees about the approach "
            "(thumb on the other face)");
-  list.add("--swap-before-unturned", "swap_before_unturned", o.swap_before_unturned,
+  list.add("--swap-before-unturned", o.swap_before_unturned,
            "try the swapped turned pinch before the unswapped paper orientation");
-  list.add("--max-roll", "max_roll", o.max_roll,
+  list.add("--max-roll", o.max_roll,
            "rad: when no goal is usable, also roll the hand about the palm normal up to this (0: never)")
       .range(0.0, EIGEN_PI);
-  list.add("--roll-step", "roll_step", o.roll_step, "rad between the tried rolls").positive();
-  list.add("--check-path-reachability", "check_path_reachability", o.check_path_reachability,
-           "IK along the planned path too");
-  list.add("--path-reachability-step", "path_reachability_step", o.path_reachability_step,
-           "TCP travel between IK checks (m)")
-      .positive();
-  list.add("--path-speed", "path_speed", o.path_speed, "speed of the attractive source along the path (m/s)")
-      .positive();
-  list.add("--path-lead", "path_lead", o.path_lead, "largest lead of that source over the TCP (m)").positive();
-  list.add("--tcp-max-speed", "tcp_max_speed", o.tcp_max_speed, "m/s").positive();
-  list.add("--fingertip-max-speed", "fingertip_max_speed", o.fingertip_max_speed, "m/s").positive();
-  list.add("--control-gain", "control_gain", o.control_gain, "gain of the attractive sources").positive();
-  list.add("--control-softening", "control_softening", o.control_softening,
-           "softening of the attractive potential (m)")
-      .positive();
-  list.add("--saturation-force", "saturation_force", o.saturation_force, "field force below which the speed falls")
-      .positive();
-  list.add("--repulsive-gain", "repulsive_gain", o.repulsive_gain, "gain of the repulsive sources at the contacts")
-      .non_negative();
-  list.add("--tcp-repulsive-range", "tcp_repulsive_range", o.tcp_repulsive_range, "m").non_negative();
-  list.add("--fingertip-repulsive-range", "fingertip_repulsive_range", o.fingertip_repulsive_range, "m")
-      .non_negative();
-  list.add("--target-plane-tolerance", "target_plane_tolerance", o.target_plane_tolerance,
+  list.add("--roll-step", o.roll_step, "rad between the tried rolls").positive();
+  list.add("--check-path-reachability", o.check_path_reachability, "IK along the planned path too");
+  list.add("--path-reachability-step", o.path_reachability_step, "TCP travel between IK checks (m)").positive();
+  list.add("--path-speed", o.path_speed, "speed of the attractive source along the path (m/s)").positive();
+  list.add("--path-lead", o.path_lead, "largest lead of that source over the TCP (m)").positive();
+  list.add("--tcp-max-speed", o.tcp_max_speed, "m/s").positive();
+  list.add("--fingertip-max-speed", o.fingertip_max_speed, "m/s").positive();
+  list.add("--control-gain", o.control_gain, "gain of the attractive sources").positive();
+  list.add("--control-softening", o.control_softening, "softening of the attractive potential (m)").positive();
+  list.add("--saturation-force", o.saturation_force, "field force below which the speed falls").positive();
+  list.add("--repulsive-gain", o.repulsive_gain, "gain of the repulsive sources at the contacts").non_negative();
+  list.add("--tcp-repulsive-range", o.tcp_repulsive_range, "m").non_negative();
+  list.add("--fingertip-repulsive-range", o.fingertip_repulsive_range, "m").non_negative();
+  list.add("--target-plane-tolerance", o.target_plane_tolerance,
            "repulsive sources this close to a target face plane are deleted (m)")
       .non_negative();
-  list.add("--near-distance", "near_distance", o.near_distance, "TCP this close to its goal starts the fingers (m)")
+  list.add("--near-distance", o.near_distance, "TCP this close to its goal starts the fingers (m)").positive();
+  list.add("--finger-reach-distance", o.finger_reach_distance, "fingertip this close to its target is there (m)")
       .positive();
-  list.add("--finger-reach-distance", "finger_reach_distance", o.finger_reach_distance,
-           "fingertip this close to its target is there (m)")
-      .positive();
-  list.add("--preshape-time", "preshape_time", o.preshape_time,
-           "most time for the fingertips to reach their targets (s)")
+  list.add("--preshape-time", o.preshape_time, "most time for the fingertips to reach their targets (s)")
       .non_negative();
-  list.add("--close-speed", "close_speed", o.close_speed, "finger closure per second while closing").positive();
-  list.add("--squeeze-thumb", "squeeze_thumb", o.squeeze_thumb,
+  list.add("--close-speed", o.close_speed, "finger closure per second while closing").positive();
+  list.add("--squeeze-thumb", o.squeeze_thumb,
            "squeeze the thumb by its RCP actuator (false: close its joints until it touches, then fully)");
-  list.add("--squeeze-force", "squeeze_force", o.squeeze_force,
-           "N, force bound of the squeeze (fingertip RCP actuators)")
-      .positive();
-  list.add("--squeeze-speed", "squeeze_speed", o.squeeze_speed, "m/s, commanded fingertip RCP speed while squeezing")
-      .positive();
-  list.add("--squeeze-overshoot", "squeeze_overshoot", o.squeeze_overshoot,
+  list.add("--squeeze-force", o.squeeze_force, "N, force bound of the squeeze (fingertip RCP actuators)").positive();
+  list.add("--squeeze-speed", o.squeeze_speed, "m/s, commanded fingertip RCP speed while squeezing").positive();
+  list.add("--squeeze-overshoot", o.squeeze_overshoot,
            "m, squeeze aim past a finger's target along the pinch direction")
       .non_negative();
-  list.add("--squeeze-fingers", "squeeze_fingers", o.squeeze_fingers,
+  list.add("--squeeze-fingers", o.squeeze_fingers,
            "squeeze the touching opposing fingers by their RCP actuators too (false: by their joints)");
-  list.add("--balance-squeeze", "balance_squeeze", o.balance_squeeze,
+  list.add("--balance-squeeze", o.balance_squeeze,
            "opposing fingers share the thumb's squeeze force (false: each presses with --squeeze-force)");
-  list.add("--fingertip-stiffness", "fingertip_stiffness", o.fingertip_stiffness,
+  list.add("--fingertip-stiffness", o.fingertip_stiffness,
            "N/m per contact point: compliant fingertip contacts with the object (0: off, rigid)")
       .non_negative();
-  list.add("--fingertip-damping", "fingertip_damping", o.fingertip_damping, "N s/m of the compliant fingertip contacts")
-      .non_negative();
-  list.add("--off-face-angle", "off_face_angle", o.off_face_angle,
+  list.add("--fingertip-damping", o.fingertip_damping, "N s/m of the compliant fingertip contacts").non_negative();
+  list.add("--off-face-angle", o.off_face_angle,
            "rad: an opposing finger that first touches where the object's normal is farther than this from its "
            "face's is opened and left out (pi: never)")
       .range(0.0, EIGEN_PI, true);
-  list.add("--squeeze-from-touch", "squeeze_from_touch", o.squeeze_from_touch,
+  list.add("--squeeze-from-touch", o.squeeze_from_touch,
            "a squeezed finger aims past where it touched along the pinch direction (false: past its target)");
-  list.add("--grasp-depth", "grasp_depth", o.grasp_depth, "m, TCP moved from the planned goal towards the grasp centre")
+  list.add("--grasp-depth", o.grasp_depth, "m, TCP moved from the planned goal towards the grasp centre")
       .non_negative();
-  list.add("--palm-shift", "palm_shift", o.palm_shift, "m, TCP moved from the planned goal along the TCP y axis")
-      .finite();
-  list.add("--hold-before-release", "hold_before_release", o.hold_before_release, "s").non_negative();
-  list.add("--unload-before-release", "unload_before_release", o.unload_before_release,
+  list.add("--palm-shift", o.palm_shift, "m, TCP moved from the planned goal along the TCP y axis").finite();
+  list.add("--hold-before-release", o.hold_before_release, "s").non_negative();
+  list.add("--unload-before-release", o.unload_before_release,
            "during that hold, the TCP gives way to the hand's net push on the object (wrist force sensor)");
-  list.add("--unload-gain", "unload_gain", o.unload_gain, "m/s of giving way per N of push").non_negative();
-  list.add("--unload-max-speed", "unload_max_speed", o.unload_max_speed, "m/s").non_negative();
-  list.add("--approach-timeout", "approach_timeout", o.approach_timeout, "s").positive();
-  list.add("--abort-on-approach-collision", "abort_on_approach_collision", o.abort_on_approach_collision,
+  list.add("--unload-gain", o.unload_gain, "m/s of giving way per N of push").non_negative();
+  list.add("--unload-max-speed", o.unload_max_speed, "m/s").non_negative();
+  list.add("--approach-timeout", o.approach_timeout, "s").positive();
+  list.add("--abort-on-approach-collision", o.abort_on_approach_collision,
            "stop with collision_on_approach when a tactile sensor feels the object on the path");
-  list.add("--approach-stall-time", "approach_stall_time", o.approach_stall_time,
+  list.add("--approach-stall-time", o.approach_stall_time,
            "s: stop with approach_blocked when the TCP moves slower than --approach-stall-ratio of its command this "
            "long (0: never)")
       .non_negative();
-  list.add("--approach-stall-ratio", "approach_stall_ratio", o.approach_stall_ratio,
-           "fraction of the commanded TCP speed")
+  list.add("--approach-stall-ratio", o.approach_stall_ratio, "fraction of the commanded TCP speed")
       .range(0.0, 1.0, true, true);
-  list.add("--approach-stall-min-speed", "approach_stall_min_speed", o.approach_stall_min_speed,
-           "m/s: slower commands are not judged")
-      .positive();
-  list.add("--wrist-force-noise", "wrist_force_noise", o.wrist_force_noise,
+  list.add("--approach-stall-min-speed", o.approach_stall_min_speed, "m/s: slower commands are not judged").positive();
+  list.add("--wrist-force-noise", o.wrist_force_noise,
            "N, standard deviation per axis and control step of the modelled wrist force sensor")
       .non_negative();
-  list.add("--sensed-min-load", "sensed_min_load", o.sensed_min_load,
-           "N: least vertical wrist load after the lift of a sensed hold")
+  list.add("--sensed-min-load", o.sensed_min_load, "N: least vertical wrist load after the lift of a sensed hold")
       .non_negative();
-  list.add("--sensed-load-window", "sensed_load_window", o.sensed_load_window,
-           "s over which wrist readings are averaged")
-      .positive();
-  list.add("--lift-height", "lift_height", o.lift_height, "m (0: no lift)").non_negative();
-  list.add("--lift-speed", "lift_speed", o.lift_speed, "m/s").positive();
-  list.add("--hold-time", "hold_time", o.hold_time, "holding after the lift (s)").non_negative();
-  list.add("--lift-ratio", "lift_ratio", o.lift_ratio, "success: object rise >= ratio * lift height")
-      .range(0.0, 1.0, true);
-  list.add("--record-trajectory", "record_trajectory", o.record_trajectory,
-           "object and TCP pose at every control step");
+  list.add("--sensed-load-window", o.sensed_load_window, "s over which wrist readings are averaged").positive();
+  list.add("--lift-height", o.lift_height, "m (0: no lift)").non_negative();
+  list.add("--lift-speed", o.lift_speed, "m/s").positive();
+  list.add("--hold-time", o.hold_time, "holding after the lift (s)").non_negative();
+  list.add("--lift-ratio", o.lift_ratio, "success: object rise >= ratio * lift height").range(0.0, 1.0, true);
+  list.add("--record-trajectory", o.record_trajectory, "object and TCP pose at every control step");
 }
 
 void ExecutionOptions::check() const {

@@ -9,12 +9,9 @@ namespace tg {
 void declare_options(OptionList& list, SimulationOptions& o) {
   list.add_choice("", "object_mode", o.object_mode, {{"fixed", ObjectMode::fixed}, {"fixture", ObjectMode::fixture}},
                   "a static object, or a dynamic one held by a fixture");
-  list.add("--fingertip-max-force", "fingertip_max_force", o.fingertip_max_force,
-           "force bound of a fingertip's linear motor (N)")
-      .positive();
-  list.add("--tcp-max-force", "tcp_max_force", o.tcp_max_force, "force bound of the TCP's linear motor (N)").positive();
-  list.add("--palm-max-torque", "palm_max_torque", o.palm_max_torque, "torque bound of the palm's angular motor (Nm)")
-      .positive();
+  list.add("--fingertip-max-force", o.fingertip_max_force, "force bound of a fingertip's linear motor (N)").positive();
+  list.add("--tcp-max-force", o.tcp_max_force, "force bound of the TCP's linear motor (N)").positive();
+  list.add("--palm-max-torque", o.palm_max_torque, "torque bound of the palm's angular motor (Nm)").positive();
   list.add("", "palm_orientation_gain", o.palm_orientation_gain, "1/s").positive();
   list.add("", "max_palm_angular_speed", o.max_palm_angular_speed, "rad/s").positive();
   list.add("", "joint_position_gain", o.joint_position_gain, "1/s").positive();
@@ -39,8 +36,7 @@ void declare_options(OptionList& list, SimulationOptions& o) {
   list.add("", "fingertip_contact_damping", o.fingertip_contact_damping, "N s/m").non_negative().not_serialised();
   list.add("", "hand_self_collision", o.hand_self_collision, "hand links collide with each other");
   list.add("", "ground", o.ground, "a ground plane at z = 0");
-  list.add("--solver-iterations", "solver_iterations", o.solver_iterations, "ODE quick-step iterations")
-      .range(1, 10000);
+  list.add("--solver-iterations", o.solver_iterations, "ODE quick-step iterations").range(1, 10000);
   list.add("", "solver_over_relaxation", o.solver_over_relaxation, "SOR factor").range(0.0, 2.0, true, true);
   list.add("", "hinge_warm_start", o.hinge_warm_start, "fraction of the last hinge forces").range(0.0, 1.0);
   list.add("", "stop_resolves", o.stop_resolves, "re-solves per step").range(0, 10);
@@ -50,7 +46,7 @@ void declare_options(OptionList& list, SimulationOptions& o) {
   list.add("", "stop_impact_max_torque", o.stop_impact_max_torque, "Nm").positive();
   list.add("", "max_linear_speed", o.max_linear_speed, "m/s: any body faster means the run diverged").positive();
   list.add("", "max_angular_speed", o.max_angular_speed, "rad/s").positive();
-  list.add("--max-object-triangles", "max_object_triangles", o.max_object_triangles,
+  list.add("--max-object-triangles", o.max_object_triangles,
            "collide objects with more triangles as a simplified copy (0: never)")
       .require([](double count) { return count == 0.0 || count >= 4.0; }, "0 (keep the original) or >= 4");
 }
