@@ -1,5 +1,6 @@
 #include "object_mesh/simulation_copy.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,9 +17,10 @@ namespace tg {
 namespace {
 
 // Bump when the simplification or the cache layout changes: old entries are then never read.
-constexpr std::uint64_t kCacheVersion = 1;
+constexpr std::uint64_t kCacheVersion = 2;
 constexpr std::size_t kDeviationSamples = 20000;
-constexpr char kMagic[8] = {'t', 'g', 's', 'i', 'm', 'c', 'p', '1'};
+constexpr char kMeshMagic[8] = {'t', 'g', 's', 'i', 'm', 'm', 's', '2'};
+constexpr char kDeviationMagic[8] = {'t', 'g', 's', 'i', 'm', 'd', 'v', '2'};
 
 // FNV-1a, 64 bit: deterministic across runs and machines of one byte order.
 class Hash {
@@ -43,46 +45,85 @@ std::string hex(std::uint64_t value) {
   return buffer;
 }
 
-// The cache entry: magic, hausdorff, vertex and triangle counts, then the
-// raw doubles and ints (exact, unlike a float PLY).
-std::string encode(const SimulationCopy& copy) {
-  std::string bytes(kMagic, sizeof kMagic);
+// The mesh entry: magic, vertex and triangle counts, then the raw doubles
+// and ints (exact, unlike a float PLY). It does not depend on the
+// deviation's seed, so every seed of a scene shares it.
+std::string encode_mesh(const TriangleMesh& mesh) {
+  std::string bytes(kMeshMagic, sizeof kMeshMagic);
   const auto append = [&](const void* data, std::size_t size) { bytes.append(static_cast<const char*>(data), size); };
-  const std::uint64_t vertices = copy.mesh.vertex_count(), triangles = copy.mesh.triangle_count();
-  append(&copy.hausdorff, sizeof copy.hausdorff);
+  const std::uint64_t vertices = mesh.vertex_count(), triangles = mesh.triangle_count();
   append(&vertices, sizeof vertices);
   append(&triangles, sizeof triangles);
-  for (const Eigen::Vector3d& v : copy.mesh.vertices) append(v.data(), 3 * sizeof(double));
-  for (const auto& t : copy.mesh.triangles) append(t.data(), 3 * sizeof(int));
+  for (const Eigen::Vector3d& v : mesh.vertices) append(v.data(), 3 * sizeof(double));
+  for (const auto& t : mesh.triangles) append(t.data(), 3 * sizeof(int));
   return bytes;
 }
 
-bool decode(const std::string& bytes, SimulationCopy& copy) {
-  constexpr std::size_t header = sizeof kMagic + sizeof(double) + 2 * sizeof(std::uint64_t);
-  if (bytes.size() < header || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) return false;
+bool decode_mesh(const std::string& bytes, TriangleMesh& mesh) {
+  constexpr std::size_t header = sizeof kMeshMagic + 2 * sizeof(std::uint64_t);
+  if (bytes.size() < header || std::memcmp(bytes.data(), kMeshMagic, sizeof kMeshMagic) != 0) return false;
   std::uint64_t vertices = 0, triangles = 0;
-  std::memcpy(&copy.hausdorff, bytes.data() + sizeof kMagic, sizeof(double));
-  std::memcpy(&vertices, bytes.data() + sizeof kMagic + sizeof(double), sizeof vertices);
-  std::memcpy(&triangles, bytes.data() + sizeof kMagic + sizeof(double) + sizeof vertices, sizeof triangles);
+  std::memcpy(&vertices, bytes.data() + sizeof kMeshMagic, sizeof vertices);
+  std::memcpy(&triangles, bytes.data() + sizeof kMeshMagic + sizeof vertices, sizeof triangles);
   if (vertices > bytes.size() || triangles > bytes.size() ||
       bytes.size() != header + vertices * 3 * sizeof(double) + triangles * 3 * sizeof(int)) {
     return false;
   }
   const char* cursor = bytes.data() + header;
-  copy.mesh.vertices.resize(vertices);
-  for (Eigen::Vector3d& v : copy.mesh.vertices) {
+  mesh.vertices.resize(vertices);
+  for (Eigen::Vector3d& v : mesh.vertices) {
     std::memcpy(v.data(), cursor, 3 * sizeof(double));
     cursor += 3 * sizeof(double);
   }
-  copy.mesh.triangles.resize(triangles);
-  for (auto& t : copy.mesh.triangles) {
+  mesh.triangles.resize(triangles);
+  for (auto& t : mesh.triangles) {
     std::memcpy(t.data(), cursor, 3 * sizeof(int));
     cursor += 3 * sizeof(int);
     for (int index : t) {
       if (index < 0 || static_cast<std::uint64_t>(index) >= vertices) return false;
     }
   }
-  return std::isfinite(copy.hausdorff);
+  return true;
+}
+
+// The deviation entry: magic and the Hausdorff distance, exact.
+std::string encode_deviation(double hausdorff) {
+  std::string bytes(kDeviationMagic, sizeof kDeviationMagic);
+  bytes.append(reinterpret_cast<const char*>(&hausdorff), sizeof hausdorff);
+  return bytes;
+}
+
+bool decode_deviation(const std::string& bytes, double& hausdorff) {
+  if (bytes.size() != sizeof kDeviationMagic + sizeof(double) ||
+      std::memcmp(bytes.data(), kDeviationMagic, sizeof kDeviationMagic) != 0) {
+    return false;
+  }
+  std::memcpy(&hausdorff, bytes.data() + sizeof kDeviationMagic, sizeof(double));
+  return std::isfinite(hausdorff) && hausdorff >= 0.0;
+}
+
+// The entry's bytes when it exists and `decode` accepts them; an unreadable
+// or damaged entry counts as missing (it is made afresh).
+template <typename Decode>
+bool read_entry(const std::string& entry, Decode decode) {
+  if (entry.empty()) return false;
+  try {
+    return std::filesystem::exists(entry) && decode(read_file(entry));
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// Writes an entry; false when the folder is not writable (the run then only
+// loses the time next time, never its result). Concurrent runs write the same bytes.
+bool write_entry(const std::string& folder, const std::string& entry, const std::string& bytes) {
+  try {
+    std::filesystem::create_directories(folder);
+    write_file_atomically(entry, bytes);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 std::string describe(const SimulationCopy& copy, std::size_t original_triangles) {
@@ -99,6 +140,7 @@ std::string simulation_cache_directory() {
     const char* value = std::getenv(name);
     return value != nullptr && *value != '\0' ? std::string(value) : std::string();
   };
+  if (!environment("TOUCHGRASP_NO_CACHE").empty()) return "";
   if (const std::string dir = environment("TOUCHGRASP_CACHE_DIR"); !dir.empty()) return dir;
   if (const std::string xdg = environment("XDG_CACHE_HOME"); !xdg.empty()) return xdg + "/touchgrasp";
   if (const std::string home = environment("HOME"); !home.empty()) return home + "/.cache/touchgrasp";
@@ -119,45 +161,55 @@ SimulationCopy simulation_copy(const TriangleMesh& mesh, std::size_t target_tria
                 std::to_string(mesh.triangle_count()) + " triangles";
     return copy;
   }
-  Hash hash;
-  hash.add(kCacheVersion);
-  hash.add(static_cast<std::uint64_t>(target_triangles));
-  hash.add(static_cast<std::uint64_t>(kDeviationSamples));
-  hash.add(deviation_seed);
-  for (const Eigen::Vector3d& v : mesh.vertices) hash.add(v.data(), 3 * sizeof(double));
-  for (const auto& t : mesh.triangles) hash.add(t.data(), 3 * sizeof(int));
+  // Two entries: the simplified mesh, keyed by the mesh and the target only
+  // (the edge collapse, seconds for a scan, is then shared by every seed),
+  // and its deviation, which also depends on the sampling's count and seed.
+  Hash mesh_key;
+  mesh_key.add(kCacheVersion);
+  mesh_key.add(static_cast<std::uint64_t>(target_triangles));
+  for (const Eigen::Vector3d& v : mesh.vertices) mesh_key.add(v.data(), 3 * sizeof(double));
+  for (const auto& t : mesh.triangles) mesh_key.add(t.data(), 3 * sizeof(int));
+  Hash deviation_key = mesh_key;
+  deviation_key.add(static_cast<std::uint64_t>(kDeviationSamples));
+  deviation_key.add(deviation_seed);
   const std::string folder = simulation_cache_directory();
-  const std::string entry = folder.empty() ? std::string() : folder + "/simulation-copy-" + hex(hash.value()) + ".bin";
+  const auto entry_path = [&](const char* kind, const Hash& key) {
+    return folder.empty() ? std::string() : folder + "/simulation-" + kind + "-" + hex(key.value()) + ".bin";
+  };
+  const std::string mesh_entry = entry_path("copy", mesh_key);
+  const std::string deviation_entry = entry_path("deviation", deviation_key);
 
-  if (!entry.empty()) {
-    try {
-      if (std::filesystem::exists(entry) && decode(read_file(entry), copy)) {
-        copy.simplified = copy.from_cache = true;
-        copy.note = source + ": " + describe(copy, mesh.triangle_count()) + " (read from the cache " + entry + ")";
-        return copy;
-      }
-    } catch (const std::exception&) {
-      // An unreadable entry is made afresh below.
-    }
-    copy = SimulationCopy();
-  }
-  SimplifyOptions simplify;
-  simplify.target_triangles = target_triangles;
-  copy.mesh = simplify_mesh(mesh, simplify, source);
-  DeviationOptions deviation;
-  deviation.samples = kDeviationSamples;
-  deviation.seed = deviation_seed;
-  copy.hausdorff = measure_deviation(copy.mesh, mesh, deviation).hausdorff();
   copy.simplified = true;
+  copy.mesh_from_cache =
+      read_entry(mesh_entry, [&](const std::string& bytes) { return decode_mesh(bytes, copy.mesh); });
+  if (!copy.mesh_from_cache) {
+    SimplifyOptions simplify;
+    simplify.target_triangles = target_triangles;
+    copy.mesh = simplify_mesh(mesh, simplify, source);
+  }
+  copy.from_cache = copy.mesh_from_cache && read_entry(deviation_entry, [&](const std::string& bytes) {
+                      return decode_deviation(bytes, copy.hausdorff);
+                    });
+  if (!copy.from_cache) {
+    DeviationOptions deviation;
+    deviation.samples = kDeviationSamples;
+    deviation.seed = deviation_seed;
+    copy.hausdorff = measure_deviation(copy.mesh, mesh, deviation).hausdorff();
+  }
   copy.note = source + ": " + describe(copy, mesh.triangle_count());
-  if (!entry.empty()) {
-    try {
-      std::filesystem::create_directories(folder);
-      write_file_atomically(entry, encode(copy));  // concurrent runs write the same bytes
-      copy.note += " (cached in " + entry + ")";
-    } catch (const std::exception&) {
-      copy.note += " (not cached: " + folder + " is not writable)";
-    }
+  if (folder.empty()) return copy;
+  if (copy.from_cache) {
+    copy.note += " (read from the cache " + mesh_entry + ")";
+    return copy;
+  }
+  const bool written = (copy.mesh_from_cache || write_entry(folder, mesh_entry, encode_mesh(copy.mesh))) &&
+                       write_entry(folder, deviation_entry, encode_deviation(copy.hausdorff));
+  if (!written) {
+    copy.note += " (not cached: " + folder + " is not writable)";
+  } else if (copy.mesh_from_cache) {
+    copy.note += " (simplification read from the cache " + mesh_entry + ", deviation cached)";
+  } else {
+    copy.note += " (cached in " + mesh_entry + ")";
   }
   return copy;
 }

@@ -2,10 +2,11 @@
 // The simulation copy of a large mesh (a scan of 10^4 to 10^6 triangles):
 // simplified once (object_mesh/simplify.h), its deviation from the original
 // measured, and both cached by content so the next run, of any tool, reads
-// them back instead of simplifying again. The cache is keyed by a hash of
-// the mesh (vertices and triangles, as scaled) and the simplification
-// parameters; it stores doubles exactly, so a cached copy is the copy a
-// fresh run makes, byte for byte.
+// them back instead of simplifying again. The simplified mesh is keyed by a
+// hash of the mesh (vertices and triangles, as scaled) and the target, so
+// every seed shares it; its deviation also by the sampling's count and seed.
+// Entries store doubles exactly, so a cached copy is the copy a fresh run
+// makes, byte for byte.
 
 #include <cstddef>
 #include <cstdint>
@@ -19,12 +20,14 @@ struct SimulationCopy {
   TriangleMesh mesh;            // the simplified copy; the original when it could not be simplified
   double hausdorff = 0.0;       // m, sampled symmetric Hausdorff distance to the original
   bool simplified = false;
-  bool from_cache = false;
+  bool from_cache = false;       // the mesh and its deviation both read from the cache
+  bool mesh_from_cache = false;  // the simplified mesh read from the cache (the deviation perhaps measured)
   std::string note;             // one line for the user: what was done, the deviation, where it is cached
 };
 
-// The folder of the cache: $TOUCHGRASP_CACHE_DIR, else $XDG_CACHE_HOME/touchgrasp,
-// else $HOME/.cache/touchgrasp; empty (no cache) when none is set.
+// The folder of the cache: none when $TOUCHGRASP_NO_CACHE is set (not empty),
+// else $TOUCHGRASP_CACHE_DIR, else $XDG_CACHE_HOME/touchgrasp, else
+// $HOME/.cache/touchgrasp; empty (no cache) when none is set.
 std::string simulation_cache_directory();
 
 // A copy of `mesh` with at most target_triangles triangles, the deviation

@@ -115,13 +115,27 @@ TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
   EXPECT_EQ(cached.hausdorff, fresh.hausdorff);
   // Other parameters, another entry.
   EXPECT_FALSE(simulation_copy(sphere, 400, "sphere", 3).from_cache);
-  EXPECT_FALSE(simulation_copy(sphere, 500, "sphere", 4).from_cache);
+  // Another seed measures its own deviation, on the simplification of the first.
+  const SimulationCopy other_seed = simulation_copy(sphere, 500, "sphere", 4);
+  EXPECT_FALSE(other_seed.from_cache);
+  EXPECT_TRUE(other_seed.mesh_from_cache);
+  EXPECT_EQ(other_seed.mesh.vertices, fresh.mesh.vertices);
+  EXPECT_EQ(other_seed.hausdorff, simulation_copy(sphere, 500, "sphere", 4).hausdorff);
+  EXPECT_TRUE(simulation_copy(sphere, 500, "sphere", 4).from_cache);
+  // TOUCHGRASP_NO_CACHE turns the cache off: the same copy, made afresh.
+  ::setenv("TOUCHGRASP_NO_CACHE", "1", 1);
+  const SimulationCopy uncached = simulation_copy(sphere, 500, "sphere", 3);
+  ::unsetenv("TOUCHGRASP_NO_CACHE");
+  EXPECT_FALSE(uncached.mesh_from_cache);
+  EXPECT_EQ(uncached.mesh.vertices, fresh.mesh.vertices);
+  EXPECT_EQ(uncached.hausdorff, fresh.hausdorff);
   // A damaged entry is made afresh, not an error.
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     std::filesystem::resize_file(entry.path(), 20);
   }
   const SimulationCopy remade = simulation_copy(sphere, 500, "sphere", 3);
   EXPECT_FALSE(remade.from_cache);
+  EXPECT_FALSE(remade.mesh_from_cache);
   EXPECT_EQ(remade.mesh.vertices, fresh.mesh.vertices);
   // Small meshes are not copied.
   EXPECT_FALSE(simulation_copy(sphere, 5000, "sphere", 3).simplified);
