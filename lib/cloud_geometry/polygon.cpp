@@ -74,10 +74,12 @@ Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip) {
   return output;
 }
 
-double PolygonBound::reach(const Eigen::Vector2d& direction) const {
+bool PolygonBound::beyond(double distance, const Eigen::Vector2d& direction, double extra) const {
   const double along = direction.dot(axis);
   const double across = direction.x() * -axis.y() + direction.y() * axis.x();
-  return std::sqrt(major * major * along * along + minor * minor * across * across) + slab * std::abs(across);
+  // distance > sqrt(ellipse) + linear, without the square root.
+  const double excess = distance - slab * std::abs(across) - extra;
+  return excess > 0.0 && excess * excess > major * major * along * along + minor * minor * across * across;
 }
 
 void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers,
@@ -111,28 +113,34 @@ void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& o
     // line; (-dy, dx) is the edge's inward normal times |b - a|.
     const Eigen::Vector2d d = b - a;
     const double side_centre = cross(a, b, subject_bound->centre);
-    const double reach = subject_bound->reach(Eigen::Vector2d(-d.y(), d.x())) + margin * (std::abs(d.x()) + std::abs(d.y()));
-    if (std::abs(side_centre) > reach) {
+    if (subject_bound->beyond(std::abs(side_centre), Eigen::Vector2d(-d.y(), d.x()),
+                              margin * (std::abs(d.x()) + std::abs(d.y())))) {
       if (side_centre > 0.0) continue;  // every vertex inside: the output is the input
       output.clear();                   // every vertex outside: nothing is left
       return;
     }
+    // cross(a, b, q) with the edge's terms held in locals: the same
+    // operations in the same order, so the same bits.
+    const double ax = a.x(), ay = a.y(), dx = b.x() - ax, dy = b.y() - ay;
     std::swap(output, buffers.input);  // the last output is this edge's input
     const Polygon2& input = buffers.input;
     const std::size_t n = input.size();
     output.resize(2 * n);  // each vertex adds at most itself and one crossing
+    const Eigen::Vector2d* in = input.data();
+    Eigen::Vector2d* out = output.data();
     std::size_t count = 0;
     // Each vertex's side is computed once and reused as the next edge's start.
-    const double side_first = cross(a, b, input[0]);
+    const double side_first = dx * (in[0].y() - ay) - dy * (in[0].x() - ax);
     double side_p = side_first;
     for (std::size_t j = 0; j < n; ++j) {
-      const Eigen::Vector2d& p = input[j];
-      const Eigen::Vector2d& q = input[j + 1 == n ? 0 : j + 1];
-      const double side_q = j + 1 == n ? side_first : cross(a, b, q);
-      if (side_p >= 0.0) output[count++] = p;
+      const double px = in[j].x(), py = in[j].y();
+      const bool last = j + 1 == n;
+      const double qx = last ? in[0].x() : in[j + 1].x(), qy = last ? in[0].y() : in[j + 1].y();
+      const double side_q = last ? side_first : dx * (qy - ay) - dy * (qx - ax);
+      if (side_p >= 0.0) out[count++] = Eigen::Vector2d(px, py);
       if ((side_p >= 0.0) != (side_q >= 0.0)) {
         const double t = side_p / (side_p - side_q);
-        output[count++] = p + t * (q - p);
+        out[count++] = Eigen::Vector2d(px + t * (qx - px), py + t * (qy - py));
       }
       side_p = side_q;
     }

@@ -56,8 +56,9 @@ struct PolygonBound {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
   double major = 0.0, minor = 0.0, slab = 0.0;
-  // The region's extent along `direction` from the centre, times |direction|.
-  double reach(const Eigen::Vector2d& direction) const;
+  // Whether `distance` is beyond the region's extent along `direction` from
+  // the centre, times |direction|, plus `extra` (no square root taken).
+  bool beyond(double distance, const Eigen::Vector2d& direction, double extra) const;
 };
 // The same intersection, bit for bit, written into `output` with `buffers` as
 // working space: no allocation once they have grown, for callers that clip

@@ -24,8 +24,9 @@ void require_parameter(bool ok, const std::string& source, const std::string& na
 // `polygon`. The boundary is convex (faces.h), and so is its projection; only
 // its orientation flips when the face looks away from the frame's normal.
 void project_boundary(const Face& face, const PlaneFrame& frame, Polygon2& polygon) {
-  polygon.clear();
-  for (const Eigen::Vector3d& p : face.boundary) polygon.push_back(frame.to_plane(p));
+  polygon.resize(face.boundary.size());
+  Eigen::Vector2d* projected = polygon.data();
+  for (const Eigen::Vector3d& p : face.boundary) *projected++ = frame.to_plane(p);
   if (signed_area(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());
 }
 
