@@ -1,7 +1,10 @@
 // extract_faces against PCL's own NormalEstimation + RegionGrowing with the
 // same parameters (k neighbours, normal neighbours, angle threshold, minimum
 // points), on clouds sampled without noise and without normals (both
-// estimate them), 10k to 1M points.
+// estimate them), 10k to 1M points; extract_faces with 1 and 2 threads
+// (the faces are the same for every thread count).
+//   bench_faces --benchmark_filter='(points:|/)100000(/|$)'
+// CPU time of a threaded run counts the main thread only: compare wall time.
 #include <benchmark/benchmark.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/search/kdtree.h>
@@ -18,9 +21,10 @@ tg::OrientedCloud positions_only(std::size_t count) {
   return cloud;
 }
 
-tg::FaceExtractionOptions options() {
+tg::FaceExtractionOptions options(int threads = 1) {
   tg::FaceExtractionOptions o;
   o.estimate_normals = true;
+  o.threads = threads;
   return o;
 }
 
@@ -28,7 +32,7 @@ void BM_ExtractFaces(benchmark::State& state) {
   const tg::OrientedCloud cloud = positions_only(static_cast<std::size_t>(state.range(0)));
   std::size_t faces = 0;
   for (auto _ : state) {
-    const tg::FaceSet set = tg::extract_faces(cloud, options());
+    const tg::FaceSet set = tg::extract_faces(cloud, options(static_cast<int>(state.range(1))));
     faces = set.faces.size();
     benchmark::DoNotOptimize(faces);
   }
@@ -69,7 +73,11 @@ void BM_PclNormalEstimationRegionGrowing(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-BENCHMARK(BM_ExtractFaces)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ExtractFaces)
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+    ->ArgNames({"points", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_PclNormalEstimationRegionGrowing)
     ->Arg(10000)
     ->Arg(100000)

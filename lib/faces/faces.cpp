@@ -1,6 +1,36 @@
 // Region growing of planar faces (faces/faces.h). PCL provides the kd-tree;
 // the growing is ours because PCL's RegionGrowing compares a candidate only
 // with its neighbour, which lets a region wrap around a cylinder.
+// FLANN's templates instantiated here stay hidden: exported, they would
+// replace the copies PCL's own libraries call (the dynamic linker lets an
+// executable's symbols interpose a library's) and change PCL's behaviour.
+// What FLANN includes besides itself comes first, with default visibility.
+#include <boost/dynamic_bitset.hpp>
+#include <lz4.h>
+#include <lz4hc.h>
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <typeinfo>
+#include <unordered_map>
+#include <vector>
+#pragma GCC visibility push(hidden)
+#include <flann/algorithms/dist.h>
+#include <flann/algorithms/kdtree_single_index.h>
+#include <flann/util/result_set.h>
+#pragma GCC visibility pop
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -8,7 +38,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
+#include <thread>
 
 #include "core/error.h"
 #include "core/option_list.h"
@@ -27,37 +59,135 @@ struct Neighbourhoods {
   const int* of(std::size_t i) const { return indices.data() + begin[i]; }
 };
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<Eigen::Vector3d>& positions) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->resize(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    (*cloud)[i] = pcl::PointXYZ(static_cast<float>(positions[i].x()), static_cast<float>(positions[i].y()),
-                                static_cast<float>(positions[i].z()));
-  }
-  return cloud;
+// How many ranges over_ranges cuts n items into: `threads`, at most n, at least 1.
+std::size_t range_count(std::size_t n, int threads) {
+  return std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n));
 }
 
-// For every point: its k nearest points, itself included, by increasing
-// distance (PCL's KdTreeFLANN sorts them), or all points within radius when
-// radius > 0.
-Neighbourhoods search_neighbours(const pcl::KdTreeFLANN<pcl::PointXYZ>& tree,
-                                 const pcl::PointCloud<pcl::PointXYZ>& cloud, int k, double radius) {
-  Neighbourhoods result;
-  result.begin.reserve(cloud.size() + 1);
-  result.begin.push_back(0);
-  result.indices.reserve(cloud.size() * static_cast<std::size_t>(k));
-  pcl::Indices found;
-  std::vector<float> distances;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (radius > 0.0) {
-      tree.radiusSearch(cloud[i], radius, found, distances);
-    } else {
-      tree.nearestKSearch(cloud[i], k, found, distances);
+// Runs work(range, first, last) over [0, n) cut into range_count(n, threads)
+// contiguous ranges, one thread each (the calling thread takes range 0).
+// Each range writes only its own results, so the outcome does not depend on
+// the thread count.
+template <typename Work>
+void over_ranges(std::size_t n, int threads, const Work& work) {
+  const std::size_t count = range_count(n, threads);
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < count; ++t) workers.emplace_back(work, t, t * n / count, (t + 1) * n / count);
+  work(std::size_t{0}, std::size_t{0}, n / count);
+  for (std::thread& worker : workers) worker.join();
+}
+
+// The neighbour searches of one point set, each point's independent of the
+// others', so ranges of points are searched on `threads` threads and their
+// lists joined in point order: the same lists for every thread count.
+//
+// The k nearest: FLANN's single kd-tree with 15 points a leaf over the
+// points as floats, the very index pcl::KdTreeFLANN builds, queried
+// through the same search (FLANN's findNeighbors into a KNNSimpleResultSet,
+// unlimited checks, no approximation) but without KdTreeFLANN's per-query
+// vectors and the OpenMP region FLANN opens for each one-query call (a
+// sixth of the search's time): the same neighbours in the same order, ties
+// included (tests/faces: NearestListsAreKdTreeFlanns).
+// Within a radius: pcl::KdTreeFLANN's radiusSearch (sorted by distance).
+class NeighbourSearch {
+ public:
+  explicit NeighbourSearch(const std::vector<Eigen::Vector3d>& positions) : size_(positions.size()) {
+    points_.reserve(3 * size_);
+    for (const Eigen::Vector3d& p : positions) {
+      points_.push_back(static_cast<float>(p.x()));
+      points_.push_back(static_cast<float>(p.y()));
+      points_.push_back(static_cast<float>(p.z()));
     }
-    for (const auto j : found) result.indices.push_back(static_cast<int>(j));
-    result.begin.push_back(result.indices.size());
   }
-  return result;
+
+  // Every point's k nearest points, itself included, by increasing distance.
+  Neighbourhoods nearest(int k, int threads) {
+    if (!nearest_index_ && size_ > 0) {
+      nearest_index_ = std::make_unique<NearestIndex>(flann::Matrix<float>(points_.data(), size_, 3),
+                                                      flann::KDTreeSingleIndexParams(15));
+      nearest_index_->buildIndex();
+    }
+    const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(k), size_);  // as KdTreeFLANN clamps
+    return search(threads, count, [&](std::size_t first, std::size_t last, Neighbourhoods& part) {
+      flann::KNNSimpleResultSet<float> result(count);
+      const flann::SearchParams parameters(-1, 0.0f);  // KdTreeFLANN's: unlimited checks, exact, sorted
+      std::vector<std::size_t> indices(count);
+      std::vector<float> distances(count);
+      for (std::size_t i = first; i < last; ++i) {
+        result.clear();
+        nearest_index_->findNeighbors(result, &points_[3 * i], parameters);
+        const std::size_t found = std::min(result.size(), count);
+        result.copy(indices.data(), distances.data(), found, parameters.sorted);
+        for (std::size_t j = 0; j < found; ++j) part.indices.push_back(static_cast<int>(indices[j]));
+        part.begin.push_back(part.indices.size());
+      }
+    });
+  }
+
+  // Every point's points within `radius` (itself included), by increasing distance.
+  Neighbourhoods within(double radius, int threads) {
+    if (!radius_tree_) {
+      pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+      cloud->resize(size_);
+      for (std::size_t i = 0; i < size_; ++i) {
+        (*cloud)[i] = pcl::PointXYZ(points_[3 * i], points_[3 * i + 1], points_[3 * i + 2]);
+      }
+      radius_tree_ = std::make_unique<pcl::KdTreeFLANN<pcl::PointXYZ>>();
+      radius_tree_->setInputCloud(cloud);
+      radius_cloud_ = cloud;
+    }
+    return search(threads, 0, [&](std::size_t first, std::size_t last, Neighbourhoods& part) {
+      pcl::Indices found;
+      std::vector<float> distances;
+      for (std::size_t i = first; i < last; ++i) {
+        radius_tree_->radiusSearch((*radius_cloud_)[i], radius, found, distances);
+        for (const auto j : found) part.indices.push_back(static_cast<int>(j));
+        part.begin.push_back(part.indices.size());
+      }
+    });
+  }
+
+ private:
+  using NearestIndex = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
+
+  // search_range(first, last, part) appends the lists of points first..last-1
+  // to part (begin relative to part); the parts joined in point order.
+  template <typename SearchRange>
+  Neighbourhoods search(int threads, std::size_t expected_per_point, const SearchRange& search_range) const {
+    std::vector<Neighbourhoods> parts(range_count(size_, threads));
+    over_ranges(size_, threads, [&](std::size_t range, std::size_t first, std::size_t last) {
+      Neighbourhoods& part = parts[range];
+      part.begin.reserve(last - first + 1);
+      part.begin.push_back(0);
+      part.indices.reserve((last - first) * expected_per_point);
+      search_range(first, last, part);
+    });
+    if (parts.size() == 1) return std::move(parts.front());
+    Neighbourhoods result;
+    std::size_t total = 0;
+    for (const Neighbourhoods& part : parts) total += part.indices.size();
+    result.begin.reserve(size_ + 1);
+    result.begin.push_back(0);
+    result.indices.reserve(total);
+    for (const Neighbourhoods& part : parts) {
+      const std::size_t offset = result.indices.size();
+      for (std::size_t i = 1; i < part.begin.size(); ++i) result.begin.push_back(offset + part.begin[i]);
+      result.indices.insert(result.indices.end(), part.indices.begin(), part.indices.end());
+    }
+    TG_DEMAND(result.begin.size() == size_ + 1);
+    return result;
+  }
+
+  std::size_t size_;
+  std::vector<float> points_;  // x, y, z of every point, as the kd-trees hold them
+  std::unique_ptr<NearestIndex> nearest_index_;
+  std::unique_ptr<pcl::KdTreeFLANN<pcl::PointXYZ>> radius_tree_;
+  pcl::PointCloud<pcl::PointXYZ>::ConstPtr radius_cloud_;
+};
+
+// The k nearest lists (radius 0) or the lists within radius.
+Neighbourhoods search_neighbours(NeighbourSearch& search, int k, double radius, int threads) {
+  return radius > 0.0 ? search.within(radius, threads) : search.nearest(k, threads);
 }
 
 // The first `limit` entries of every list (all when limit is 0), without the
@@ -79,14 +209,12 @@ Neighbourhoods without_self(const Neighbourhoods& lists, std::size_t limit) {
   return result;
 }
 
-// Plane fit of the first k entries of each list (the point included),
-// oriented away from the centroid of all points.
-std::vector<Eigen::Vector3d> normals_from_lists(const std::vector<Eigen::Vector3d>& positions,
-                                                const Neighbourhoods& lists, std::size_t k) {
-  const PrincipalAxes axes = principal_axes(positions);
-  std::vector<Eigen::Vector3d> normals(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    Eigen::Vector3d outward = positions[i] - axes.centroid;
+// The normals of points first..last-1 (normals_from_lists).
+void fit_normals(const std::vector<Eigen::Vector3d>& positions, const Neighbourhoods& lists, std::size_t k,
+                 const Eigen::Vector3d& centroid, std::size_t first, std::size_t last,
+                 std::vector<Eigen::Vector3d>& normals) {
+  for (std::size_t i = first; i < last; ++i) {
+    Eigen::Vector3d outward = positions[i] - centroid;
     if (!(outward.norm() > 0.0)) outward = Eigen::Vector3d::UnitZ();
     const std::size_t count = std::min(k, lists.count(i));
     const int* list = lists.of(i);
@@ -110,6 +238,19 @@ std::vector<Eigen::Vector3d> normals_from_lists(const std::vector<Eigen::Vector3
     if (n.dot(outward) < 0.0) n = -n;
     normals[i] = n;
   }
+}
+
+// Plane fit of the first k entries of each list (the point included),
+// oriented away from the centroid of all points.
+// Each point's fit is its own, so ranges of points are fitted on `threads`
+// threads with the same result.
+std::vector<Eigen::Vector3d> normals_from_lists(const std::vector<Eigen::Vector3d>& positions,
+                                                const Neighbourhoods& lists, std::size_t k, int threads) {
+  const PrincipalAxes axes = principal_axes(positions);
+  std::vector<Eigen::Vector3d> normals(positions.size());
+  over_ranges(positions.size(), threads, [&](std::size_t, std::size_t first, std::size_t last) {
+    fit_normals(positions, lists, k, axes.centroid, first, last, normals);
+  });
   return normals;
 }
 
@@ -171,24 +312,23 @@ UsablePoints usable_points(const OrientedCloud& cloud, bool estimate_normals) {
 // The neighbours each point's region grows into (without the point
 // itself); estimates the points' normals first when the options ask for it.
 Neighbourhoods growth_neighbourhoods(UsablePoints& points, const FaceExtractionOptions& options) {
-  const auto pcl_cloud = to_pcl(points.positions);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(pcl_cloud);
+  NeighbourSearch search(points.positions);
   // One k-nearest search serves both the normal estimation and the growing
   // (the shorter lists are prefixes of the longer).
   const bool shared_search = options.estimate_normals && options.radius == 0.0;
   const auto normal_k = static_cast<std::size_t>(options.normal_neighbours);
   const auto growth_k = static_cast<std::size_t>(options.neighbours);
   const Neighbourhoods found =
-      search_neighbours(tree, *pcl_cloud, shared_search ? std::max(options.neighbours, options.normal_neighbours)
+      search_neighbours(search, shared_search ? std::max(options.neighbours, options.normal_neighbours)
                                                         : options.neighbours,
-                        options.radius);
+                        options.radius, options.threads);
   if (options.estimate_normals) {
-    points.normals = shared_search
-                         ? normals_from_lists(points.positions, found, normal_k)
-                         : normals_from_lists(points.positions,
-                                              search_neighbours(tree, *pcl_cloud, options.normal_neighbours, 0.0),
-                                              normal_k);
+    points.normals =
+        shared_search
+            ? normals_from_lists(points.positions, found, normal_k, options.threads)
+            : normals_from_lists(points.positions,
+                                 search.nearest(options.normal_neighbours, options.threads),
+                                 normal_k, options.threads);
   }
   return without_self(found, options.radius > 0.0 ? 0 : growth_k);
 }
@@ -357,6 +497,10 @@ void declare_options(OptionList& list, FaceExtractionOptions& o) {
   list.add("--normal-neighbours", "normal_neighbours", o.normal_neighbours,
            "neighbours (the point included) of the normal estimation")
       .at_least(3);
+  list.add("--threads", "threads", o.threads,
+           "threads of the neighbour search and the normal estimation; the output is the same for every count")
+      .at_least(1)
+      .not_serialised();
 }
 
 void FaceExtractionOptions::check() const { check_declared(*this, "face extraction options"); }
@@ -365,10 +509,17 @@ Json FaceExtractionOptions::to_json() const { return declared_to_json(*this); }
 
 std::vector<Eigen::Vector3d> estimate_normals(const std::vector<Eigen::Vector3d>& positions, int k) {
   if (positions.empty()) return {};
-  const auto cloud = to_pcl(positions);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(cloud);
-  return normals_from_lists(positions, search_neighbours(tree, *cloud, k, 0.0), static_cast<std::size_t>(k));
+  NeighbourSearch search(positions);
+  return normals_from_lists(positions, search.nearest(k, 1), static_cast<std::size_t>(k), 1);
+}
+
+std::vector<std::vector<int>> nearest_neighbours(const std::vector<Eigen::Vector3d>& positions, int k, int threads) {
+  TG_DEMAND(k >= 1);
+  NeighbourSearch search(positions);
+  const Neighbourhoods found = search.nearest(k, threads);
+  std::vector<std::vector<int>> lists(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) lists[i].assign(found.of(i), found.of(i) + found.count(i));
+  return lists;
 }
 
 FaceSet extract_faces(const OrientedCloud& cloud, const FaceExtractionOptions& options) {

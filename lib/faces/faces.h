@@ -60,6 +60,10 @@ struct FaceExtractionOptions {
   bool estimate_normals = false;
   // Neighbours (the point included) of the normal estimation.
   int normal_neighbours = 16;
+  // Threads of the neighbour search and the normal estimation (each point's
+  // search and fit are independent): the faces are the same for every
+  // count. Not part of the faces document's options.
+  int threads = 1;
 
   // Throws InputError naming the option.
   void check() const;
@@ -94,6 +98,13 @@ struct FaceSet {
   Json options;                        // how the faces were made (written as "options")
   std::vector<Face> faces;             // by decreasing area, equal areas by id
 };
+
+// Every point's k nearest points (itself included; all when k exceeds
+// their number) by increasing distance, ties broken as pcl::KdTreeFLANN's
+// nearestKSearch breaks them: the lists of the normal estimation and the
+// region growing. Searched on `threads` threads, the same for every count.
+std::vector<std::vector<int>> nearest_neighbours(const std::vector<Eigen::Vector3d>& positions, int k,
+                                                 int threads = 1);
 
 // Region growing of the header comment. Throws InputError when the cloud has
 // no normals and options.estimate_normals is false, or is inconsistent.

@@ -1,11 +1,15 @@
 // Region growing of planar faces on clouds sampled from meshes built here.
 #include <gtest/gtest.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "core/random.h"
 #include "faces/faces.h"
 #include "support/check_refuses.h"
 #include "support/sampled_object.h"
@@ -198,8 +202,69 @@ TEST(ExtractFaces, RadiusNeighbourhoodGivesTheSameBoxFaces) {
   expect_box_faces(extract_faces(cloud, options));
 }
 
+// The neighbour search and the normal estimation share the points between
+// threads: every thread count gives the same document, byte for byte, on the
+// k-nearest path with estimated normals (one shared search), with given
+// normals, and on the radius path.
+TEST(ExtractFaces, TheThreadCountDoesNotChangeTheFaces) {
+  OrientedCloud estimated = testing::sample_cloud(testing::box_mesh(0.05, 0.07, 0.15, kCentre), 3001, 17, 0.001, 5.0);
+  estimated.normals.clear();
+  const OrientedCloud given = testing::sample_cloud(testing::box_mesh(0.05, 0.07, 0.15, kCentre), 3001, 18, 0.001, 5.0);
+  FaceExtractionOptions estimate;
+  estimate.estimate_normals = true;
+  FaceExtractionOptions radius;
+  radius.radius = 0.008;
+  const std::vector<std::pair<const OrientedCloud*, FaceExtractionOptions>> cases = {
+      {&estimated, estimate}, {&given, FaceExtractionOptions{}}, {&given, radius}};
+  for (const auto& [cloud, options] : cases) {
+    const std::string one_thread = faces_to_json(extract_faces(*cloud, options)).dump();
+    EXPECT_GT(one_thread.size(), 1000u);
+    for (const int threads : {2, 3, 7}) {
+      FaceExtractionOptions threaded = options;
+      threaded.threads = threads;
+      EXPECT_EQ(faces_to_json(extract_faces(*cloud, threaded)).dump(), one_thread) << threads << " threads";
+    }
+  }
+}
+
+// The k-nearest lists are pcl::KdTreeFLANN's, order and ties included: on a
+// grid (every point has several neighbours at exactly the same distance), on
+// a random cloud, and with k above the point count; with 1 and 3 threads.
+TEST(NearestNeighbours, NearestListsAreKdTreeFlanns) {
+  std::vector<std::vector<Eigen::Vector3d>> clouds(3);
+  for (int x = 0; x < 14; ++x)
+    for (int y = 0; y < 13; ++y)
+      for (int z = 0; z < 11; ++z) clouds[0].emplace_back(0.3 + 0.01 * x, -0.1 + 0.01 * y, 0.2 + 0.01 * z);
+  Random random(5);
+  for (int i = 0; i < 4000; ++i) clouds[1].push_back(Eigen::Vector3d(random.uniform(0, 0.1), random.uniform(0, 0.1), random.uniform(0, 0.02)));
+  clouds[2] = {{0, 0, 0}, {0.01, 0, 0}, {0, 0.01, 0}, {0.01, 0.01, 0}, {0.02, 0, 0}};
+  int ties = 0;
+  for (const std::vector<Eigen::Vector3d>& positions : clouds) {
+    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+    for (const Eigen::Vector3d& p : positions) {
+      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+    }
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    tree.setInputCloud(cloud);
+    for (const int k : {12, 16}) {
+      std::vector<std::vector<int>> expected(positions.size());
+      pcl::Indices found;
+      std::vector<float> distances;
+      for (std::size_t i = 0; i < positions.size(); ++i) {
+        tree.nearestKSearch((*cloud)[i], k, found, distances);
+        expected[i].assign(found.begin(), found.end());
+        for (std::size_t j = 1; j < distances.size(); ++j) ties += distances[j] == distances[j - 1] ? 1 : 0;
+      }
+      EXPECT_EQ(nearest_neighbours(positions, k), expected) << positions.size() << " points, k " << k;
+      EXPECT_EQ(nearest_neighbours(positions, k, 3), expected) << positions.size() << " points, k " << k;
+    }
+  }
+  EXPECT_GT(ties, 10000);  // the grid's equal distances are exercised
+}
+
 TEST(ExtractFaces, OptionsAreChecked) {
   using testing::check_refuses;
+  EXPECT_TRUE(check_refuses<FaceExtractionOptions>([](auto& o) { o.threads = 0; }));
   EXPECT_TRUE(check_refuses<FaceExtractionOptions>([](auto& o) { o.angle_threshold = 0.0; }));
   EXPECT_TRUE(check_refuses<FaceExtractionOptions>([](auto& o) { o.neighbours = 1; }));
   EXPECT_TRUE(check_refuses<FaceExtractionOptions>([](auto& o) { o.max_plane_distance = -1.0; }));
