@@ -1,6 +1,7 @@
 // Region growing of planar faces (faces/faces.h). PCL provides the kd-tree;
 // the growing is ours because PCL's RegionGrowing compares a candidate only
 // with its neighbour, which lets a region wrap around a cylinder.
+
 // FLANN's templates instantiated here stay hidden: exported, they would
 // replace the copies PCL's own libraries call (the dynamic linker lets an
 // executable's symbols interpose a library's) and change PCL's behaviour.
@@ -86,7 +87,7 @@ void over_ranges(std::size_t n, int threads, const Work& work) {
 // through the same search (FLANN's findNeighbors into a KNNSimpleResultSet,
 // unlimited checks, no approximation) but without KdTreeFLANN's per-query
 // vectors and the OpenMP region FLANN opens for each one-query call (a
-// sixth of the search's time): the same neighbours in the same order, ties
+// sixth of a single-threaded run's time): the same neighbours in the same order, ties
 // included (tests/faces: NearestListsAreKdTreeFlanns).
 // Within a radius: pcl::KdTreeFLANN's radiusSearch (sorted by distance).
 class NeighbourSearch {

@@ -47,6 +47,10 @@ struct FaceExtractionOptions {
   int neighbours = 12;
   // When > 0, neighbours are all points within this distance (m) instead.
   double radius = 0.0;
+  // Threads of the neighbour search and the normal estimation (each point's
+  // search and fit are independent): the faces are the same for every
+  // count. Not part of the faces document's options.
+  int threads = 1;
   // Largest angle (rad) between a candidate's normal and its neighbour's,
   // and between it and the face normal (15 degrees).
   double angle_threshold = 0.2617993877991494;
@@ -60,10 +64,6 @@ struct FaceExtractionOptions {
   bool estimate_normals = false;
   // Neighbours (the point included) of the normal estimation.
   int normal_neighbours = 16;
-  // Threads of the neighbour search and the normal estimation (each point's
-  // search and fit are independent): the faces are the same for every
-  // count. Not part of the faces document's options.
-  int threads = 1;
 
   // Throws InputError naming the option.
   void check() const;

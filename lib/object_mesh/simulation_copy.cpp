@@ -133,6 +133,20 @@ std::string describe(const SimulationCopy& copy, std::size_t original_triangles)
   return buffer;
 }
 
+// The key of a simplified mesh: the mesh and the target (not the seed).
+Hash simplification_key(const TriangleMesh& mesh, std::size_t target_triangles) {
+  Hash key;
+  key.add(kCacheVersion);
+  key.add(static_cast<std::uint64_t>(target_triangles));
+  for (const Eigen::Vector3d& v : mesh.vertices) key.add(v.data(), 3 * sizeof(double));
+  for (const auto& t : mesh.triangles) key.add(t.data(), 3 * sizeof(int));
+  return key;
+}
+
+std::string entry_path(const std::string& folder, const char* kind, const Hash& key) {
+  return folder.empty() ? std::string() : folder + "/simulation-" + kind + "-" + hex(key.value()) + ".bin";
+}
+
 }  // namespace
 
 std::string simulation_cache_directory() {
@@ -164,20 +178,13 @@ SimulationCopy simulation_copy(const TriangleMesh& mesh, std::size_t target_tria
   // Two entries: the simplified mesh, keyed by the mesh and the target only
   // (the edge collapse, seconds for a scan, is then shared by every seed),
   // and its deviation, which also depends on the sampling's count and seed.
-  Hash mesh_key;
-  mesh_key.add(kCacheVersion);
-  mesh_key.add(static_cast<std::uint64_t>(target_triangles));
-  for (const Eigen::Vector3d& v : mesh.vertices) mesh_key.add(v.data(), 3 * sizeof(double));
-  for (const auto& t : mesh.triangles) mesh_key.add(t.data(), 3 * sizeof(int));
+  const Hash mesh_key = simplification_key(mesh, target_triangles);
   Hash deviation_key = mesh_key;
   deviation_key.add(static_cast<std::uint64_t>(kDeviationSamples));
   deviation_key.add(deviation_seed);
   const std::string folder = simulation_cache_directory();
-  const auto entry_path = [&](const char* kind, const Hash& key) {
-    return folder.empty() ? std::string() : folder + "/simulation-" + kind + "-" + hex(key.value()) + ".bin";
-  };
-  const std::string mesh_entry = entry_path("copy", mesh_key);
-  const std::string deviation_entry = entry_path("deviation", deviation_key);
+  const std::string mesh_entry = entry_path(folder, "copy", mesh_key);
+  const std::string deviation_entry = entry_path(folder, "deviation", deviation_key);
 
   copy.simplified = true;
   copy.mesh_from_cache =
@@ -212,6 +219,20 @@ SimulationCopy simulation_copy(const TriangleMesh& mesh, std::size_t target_tria
     copy.note += " (cached in " + mesh_entry + ")";
   }
   return copy;
+}
+
+TriangleMesh cached_simplification(const TriangleMesh& mesh, std::size_t target_triangles, const std::string& source) {
+  SimplifyOptions simplify;
+  simplify.target_triangles = target_triangles;
+  simplify.check();  // as simplify_mesh, also for a mesh that needs no simplification
+  if (mesh.triangle_count() <= target_triangles) return mesh;
+  const std::string folder = simulation_cache_directory();
+  const std::string entry = entry_path(folder, "copy", simplification_key(mesh, target_triangles));
+  TriangleMesh result;
+  if (read_entry(entry, [&](const std::string& bytes) { return decode_mesh(bytes, result); })) return result;
+  result = simplify_mesh(mesh, simplify, source);
+  if (!folder.empty()) write_entry(folder, entry, encode_mesh(result));
+  return result;
 }
 
 }  // namespace tg

@@ -38,4 +38,11 @@ std::string simulation_cache_directory();
 SimulationCopy simulation_copy(const TriangleMesh& mesh, std::size_t target_triangles, const std::string& source,
                                std::uint64_t deviation_seed);
 
+// simplify_mesh(mesh, {target_triangles}, source), the same bits, read from
+// the cache entry simulation_copy keeps for the same mesh and target when
+// there is one, cached otherwise: for the tools that draw a large scan
+// (view-run, render-scene) and would simplify it again in every call.
+// InputError as simplify_mesh.
+TriangleMesh cached_simplification(const TriangleMesh& mesh, std::size_t target_triangles, const std::string& source);
+
 }  // namespace tg

@@ -19,7 +19,7 @@
 #include "scene/scene.h"
 #include "sim/pose_recorder.h"
 #include "sim/snapshot.h"
-#include "object_mesh/simplify.h"
+#include "object_mesh/simulation_copy.h"
 #include "view/page_template.h"
 
 namespace tg {
@@ -47,9 +47,7 @@ Json mesh_json(const TriangleMesh& mesh) {
 
 Json object_json(const Scene& scene, const ViewOptions& options) {
   const TriangleMesh mesh_M = read_mesh(scene.object.mesh);
-  SimplifyOptions simplify;
-  simplify.target_triangles = options.max_object_triangles;
-  const TriangleMesh shown_M = simplify_mesh(mesh_M, simplify, scene.object.mesh);
+  const TriangleMesh shown_M = cached_simplification(mesh_M, options.max_object_triangles, scene.object.mesh);
   const TriangleMesh shown_W = posed_object_mesh(shown_M, scene.object);
   Eigen::Vector3d lo = shown_W.vertices.front(), hi = lo;
   for (const Eigen::Vector3d& v : shown_W.vertices) {

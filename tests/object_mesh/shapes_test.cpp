@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 
 #include "core/error.h"
 #include "support/test_meshes.h"
@@ -93,6 +94,30 @@ TEST(ConvexHull, OfAnOpenBoxIsTheClosedBox) {
   flat.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
   flat.triangles = {{0, 1, 2}, {1, 3, 2}};
   EXPECT_TRUE(convex_hull(flat).empty());
+}
+
+// The drawing tools' simplification is simplify_mesh's, bit for bit,
+// whether made or read from the cache; a mesh below the target is kept.
+TEST(SimulationCopy, CachedSimplificationIsSimplifyMeshExactly) {
+  const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tg-cached-simplification";
+  std::filesystem::remove_all(folder);
+  ::setenv("TOUCHGRASP_CACHE_DIR", folder.c_str(), 1);
+  const TriangleMesh sphere = testing::sphere_mesh(0.04, 4);  // 2048 triangles
+  SimplifyOptions options;
+  options.target_triangles = 700;
+  const TriangleMesh expected = simplify_mesh(sphere, options, "sphere");
+  const TriangleMesh made = cached_simplification(sphere, 700, "sphere");
+  ASSERT_TRUE(std::filesystem::exists(folder));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1);
+  const TriangleMesh read = cached_simplification(sphere, 700, "sphere");
+  ::unsetenv("TOUCHGRASP_CACHE_DIR");
+  std::filesystem::remove_all(folder);
+  EXPECT_LE(expected.triangle_count(), 700u);
+  EXPECT_EQ(made.vertices, expected.vertices);
+  EXPECT_EQ(made.triangles, expected.triangles);
+  EXPECT_EQ(read.vertices, expected.vertices);
+  EXPECT_EQ(read.triangles, expected.triangles);
+  EXPECT_EQ(cached_simplification(sphere, 5000, "sphere").triangles, sphere.triangles);
 }
 
 // The cache gives back exactly the copy a fresh run makes, and is used.

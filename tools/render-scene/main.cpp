@@ -12,7 +12,7 @@
 #include "robot/robot_model.h"
 #include "scene/scene.h"
 #include "sim/snapshot.h"
-#include "object_mesh/simplify.h"
+#include "object_mesh/simulation_copy.h"
 #include "viz/figures.h"
 #include "viz/render.h"
 
@@ -74,9 +74,7 @@ int main(int argc, char** argv) {
     const tg::Scene scene = tg::read_scene(scene_path);
     tg::TriangleMesh object_M = tg::read_mesh(scene.object.mesh);
     if (object_M.triangle_count() > max_triangles) {
-      tg::SimplifyOptions simplify;
-      simplify.target_triangles = max_triangles;
-      object_M = tg::simplify_mesh(object_M, simplify, scene.object.mesh);
+      object_M = tg::cached_simplification(object_M, max_triangles, scene.object.mesh);
     }
     const tg::TriangleMesh object_W = tg::posed_object_mesh(object_M, scene.object);
     const tg::TriangleMesh robot_W = !log_path.empty()    ? robot_at_end_of_run(scene, log_path)
