@@ -101,6 +101,7 @@ TEST(ConvexHull, OfAnOpenBoxIsTheClosedBox) {
 TEST(SimulationCopy, CachedSimplificationIsSimplifyMeshExactly) {
   const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tg-cached-simplification";
   std::filesystem::remove_all(folder);
+  ::unsetenv("TOUCHGRASP_NO_CACHE");  // the cache on, whatever the caller's environment says
   ::setenv("TOUCHGRASP_CACHE_DIR", folder.c_str(), 1);
   const TriangleMesh sphere = testing::sphere_mesh(0.04, 4);  // 2048 triangles
   SimplifyOptions options;
@@ -124,6 +125,7 @@ TEST(SimulationCopy, CachedSimplificationIsSimplifyMeshExactly) {
 TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
   const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tg-simulation-copy-cache";
   std::filesystem::remove_all(folder);
+  ::unsetenv("TOUCHGRASP_NO_CACHE");  // the cache on, whatever the caller's environment says
   ::setenv("TOUCHGRASP_CACHE_DIR", folder.c_str(), 1);
   const TriangleMesh sphere = testing::sphere_mesh(0.04, 4);  // 2048 triangles
   const SimulationCopy fresh = simulation_copy(sphere, 500, "sphere", 3);
