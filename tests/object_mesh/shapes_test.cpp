@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iterator>
+#include <string>
 
 #include "core/error.h"
 #include "support/test_meshes.h"
@@ -96,23 +97,34 @@ TEST(ConvexHull, OfAnOpenBoxIsTheClosedBox) {
   EXPECT_TRUE(convex_hull(flat).empty());
 }
 
+// A cache folder of its own for one test, emptied, and the cache turned on
+// whatever the caller's environment says; removed again at the end.
+class TestCacheFolder {
+ public:
+  explicit TestCacheFolder(const std::string& name) : path(std::filesystem::path(::testing::TempDir()) / name) {
+    std::filesystem::remove_all(path);
+    ::unsetenv("TOUCHGRASP_NO_CACHE");
+    ::setenv("TOUCHGRASP_CACHE_DIR", path.c_str(), 1);
+  }
+  ~TestCacheFolder() {
+    ::unsetenv("TOUCHGRASP_CACHE_DIR");
+    std::filesystem::remove_all(path);
+  }
+  const std::filesystem::path path;
+};
+
 // The drawing tools' simplification is simplify_mesh's, bit for bit,
 // whether made or read from the cache; a mesh below the target is kept.
 TEST(SimulationCopy, CachedSimplificationIsSimplifyMeshExactly) {
-  const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tg-cached-simplification";
-  std::filesystem::remove_all(folder);
-  ::unsetenv("TOUCHGRASP_NO_CACHE");  // the cache on, whatever the caller's environment says
-  ::setenv("TOUCHGRASP_CACHE_DIR", folder.c_str(), 1);
+  const TestCacheFolder cache("tg-cached-simplification");
   const TriangleMesh sphere = testing::sphere_mesh(0.04, 4);  // 2048 triangles
   SimplifyOptions options;
   options.target_triangles = 700;
   const TriangleMesh expected = simplify_mesh(sphere, options, "sphere");
   const TriangleMesh made = cached_simplification(sphere, 700, "sphere");
-  ASSERT_TRUE(std::filesystem::exists(folder));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1);
+  ASSERT_TRUE(std::filesystem::exists(cache.path));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(cache.path), std::filesystem::directory_iterator()), 1);
   const TriangleMesh read = cached_simplification(sphere, 700, "sphere");
-  ::unsetenv("TOUCHGRASP_CACHE_DIR");
-  std::filesystem::remove_all(folder);
   EXPECT_LE(expected.triangle_count(), 700u);
   EXPECT_EQ(made.vertices, expected.vertices);
   EXPECT_EQ(made.triangles, expected.triangles);
@@ -123,10 +135,7 @@ TEST(SimulationCopy, CachedSimplificationIsSimplifyMeshExactly) {
 
 // The cache gives back exactly the copy a fresh run makes, and is used.
 TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
-  const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tg-simulation-copy-cache";
-  std::filesystem::remove_all(folder);
-  ::unsetenv("TOUCHGRASP_NO_CACHE");  // the cache on, whatever the caller's environment says
-  ::setenv("TOUCHGRASP_CACHE_DIR", folder.c_str(), 1);
+  const TestCacheFolder cache("tg-simulation-copy-cache");
   const TriangleMesh sphere = testing::sphere_mesh(0.04, 4);  // 2048 triangles
   const SimulationCopy fresh = simulation_copy(sphere, 500, "sphere", 3);
   EXPECT_TRUE(fresh.simplified);
@@ -157,7 +166,7 @@ TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
   EXPECT_EQ(uncached.mesh.vertices, fresh.mesh.vertices);
   EXPECT_EQ(uncached.hausdorff, fresh.hausdorff);
   // A damaged entry is made afresh, not an error.
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+  for (const auto& entry : std::filesystem::directory_iterator(cache.path)) {
     std::filesystem::resize_file(entry.path(), 20);
   }
   const SimulationCopy remade = simulation_copy(sphere, 500, "sphere", 3);
@@ -166,8 +175,6 @@ TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
   EXPECT_EQ(remade.mesh.vertices, fresh.mesh.vertices);
   // Small meshes are not copied.
   EXPECT_FALSE(simulation_copy(sphere, 5000, "sphere", 3).simplified);
-  ::unsetenv("TOUCHGRASP_CACHE_DIR");
-  std::filesystem::remove_all(folder);
 }
 
 TEST(SimulationCopy, NonManifoldMeshIsKeptAndSaysWhy) {
