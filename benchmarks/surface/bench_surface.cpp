@@ -1,9 +1,16 @@
 // Speed of the ground-truth queries evaluate-cloud and the tests lean on:
 // closest-point queries against the bunny (75k triangles) and its simulation
-// copy, building the tree, and area-weighted sampling.
+// copy, building the tree, and area-weighted sampling; and the simulation
+// copy of the bunny as simulate-explore makes it at start-up: without the
+// cache, for a seed not used before (the simplified mesh read from the
+// cache, its deviation measured), and fully cached.
 //   build/benchmarks/bench_surface
+//   build/benchmarks/bench_surface --benchmark_filter=SimulationCopy
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,6 +19,7 @@
 #include "core/random.h"
 #include "object_mesh/mesh_distance.h"
 #include "object_mesh/sampling.h"
+#include "object_mesh/simulation_copy.h"
 
 namespace {
 
@@ -66,3 +74,30 @@ void BM_SampleSurface(benchmark::State& state) {
 BENCHMARK(BM_SampleSurface)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+
+// Argument: 0 no cache (TOUCHGRASP_NO_CACHE), 1 a new deviation seed in every
+// iteration (the mesh entry made before the timing), 2 everything cached.
+// The cache is a folder of its own under the system's temporary directory.
+void BM_SimulationCopy(benchmark::State& state) {
+  const tg::TriangleMesh& bunny = mesh("bunny.ply");
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "tg-bench-simulation-copy";
+  std::filesystem::remove_all(folder);
+  ::setenv("TOUCHGRASP_CACHE_DIR", folder.c_str(), 1);
+  const int mode = static_cast<int>(state.range(0));
+  if (mode == 0) ::setenv("TOUCHGRASP_NO_CACHE", "1", 1);
+  std::uint64_t seed = 1;
+  if (mode > 0) benchmark::DoNotOptimize(tg::simulation_copy(bunny, 10000, "bunny", seed));
+  for (auto _ : state) {
+    if (mode == 1) ++seed;
+    benchmark::DoNotOptimize(tg::simulation_copy(bunny, 10000, "bunny", seed));
+  }
+  ::unsetenv("TOUCHGRASP_NO_CACHE");
+  ::unsetenv("TOUCHGRASP_CACHE_DIR");
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+
+BENCHMARK(BM_SimulationCopy)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
