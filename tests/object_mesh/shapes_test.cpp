@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
+#include <string>
 
 #include "core/error.h"
 #include "support/test_meshes.h"
@@ -95,11 +97,45 @@ TEST(ConvexHull, OfAnOpenBoxIsTheClosedBox) {
   EXPECT_TRUE(convex_hull(flat).empty());
 }
 
+// A cache folder of its own for one test, emptied, and the cache turned on
+// whatever the caller's environment says; removed again at the end.
+class TestCacheFolder {
+ public:
+  explicit TestCacheFolder(const std::string& name) : path(std::filesystem::path(::testing::TempDir()) / name) {
+    std::filesystem::remove_all(path);
+    ::unsetenv("TOUCHGRASP_NO_CACHE");
+    ::setenv("TOUCHGRASP_CACHE_DIR", path.c_str(), 1);
+  }
+  ~TestCacheFolder() {
+    ::unsetenv("TOUCHGRASP_CACHE_DIR");
+    std::filesystem::remove_all(path);
+  }
+  const std::filesystem::path path;
+};
+
+// The drawing tools' simplification is simplify_mesh's, bit for bit,
+// whether made or read from the cache; a mesh below the target is kept.
+TEST(SimulationCopy, CachedSimplificationIsSimplifyMeshExactly) {
+  const TestCacheFolder cache("tg-cached-simplification");
+  const TriangleMesh sphere = testing::sphere_mesh(0.04, 4);  // 2048 triangles
+  SimplifyOptions options;
+  options.target_triangles = 700;
+  const TriangleMesh expected = simplify_mesh(sphere, options, "sphere");
+  const TriangleMesh made = cached_simplification(sphere, 700, "sphere");
+  ASSERT_TRUE(std::filesystem::exists(cache.path));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(cache.path), std::filesystem::directory_iterator()), 1);
+  const TriangleMesh read = cached_simplification(sphere, 700, "sphere");
+  EXPECT_LE(expected.triangle_count(), 700u);
+  EXPECT_EQ(made.vertices, expected.vertices);
+  EXPECT_EQ(made.triangles, expected.triangles);
+  EXPECT_EQ(read.vertices, expected.vertices);
+  EXPECT_EQ(read.triangles, expected.triangles);
+  EXPECT_EQ(cached_simplification(sphere, 5000, "sphere").triangles, sphere.triangles);
+}
+
 // The cache gives back exactly the copy a fresh run makes, and is used.
 TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
-  const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tg-simulation-copy-cache";
-  std::filesystem::remove_all(folder);
-  ::setenv("TOUCHGRASP_CACHE_DIR", folder.c_str(), 1);
+  const TestCacheFolder cache("tg-simulation-copy-cache");
   const TriangleMesh sphere = testing::sphere_mesh(0.04, 4);  // 2048 triangles
   const SimulationCopy fresh = simulation_copy(sphere, 500, "sphere", 3);
   EXPECT_TRUE(fresh.simplified);
@@ -115,18 +151,30 @@ TEST(SimulationCopy, CachedCopyIsTheFreshCopyExactly) {
   EXPECT_EQ(cached.hausdorff, fresh.hausdorff);
   // Other parameters, another entry.
   EXPECT_FALSE(simulation_copy(sphere, 400, "sphere", 3).from_cache);
-  EXPECT_FALSE(simulation_copy(sphere, 500, "sphere", 4).from_cache);
+  // Another seed measures its own deviation, on the simplification of the first.
+  const SimulationCopy other_seed = simulation_copy(sphere, 500, "sphere", 4);
+  EXPECT_FALSE(other_seed.from_cache);
+  EXPECT_TRUE(other_seed.mesh_from_cache);
+  EXPECT_EQ(other_seed.mesh.vertices, fresh.mesh.vertices);
+  EXPECT_EQ(other_seed.hausdorff, simulation_copy(sphere, 500, "sphere", 4).hausdorff);
+  EXPECT_TRUE(simulation_copy(sphere, 500, "sphere", 4).from_cache);
+  // TOUCHGRASP_NO_CACHE turns the cache off: the same copy, made afresh.
+  ::setenv("TOUCHGRASP_NO_CACHE", "1", 1);
+  const SimulationCopy uncached = simulation_copy(sphere, 500, "sphere", 3);
+  ::unsetenv("TOUCHGRASP_NO_CACHE");
+  EXPECT_FALSE(uncached.mesh_from_cache);
+  EXPECT_EQ(uncached.mesh.vertices, fresh.mesh.vertices);
+  EXPECT_EQ(uncached.hausdorff, fresh.hausdorff);
   // A damaged entry is made afresh, not an error.
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+  for (const auto& entry : std::filesystem::directory_iterator(cache.path)) {
     std::filesystem::resize_file(entry.path(), 20);
   }
   const SimulationCopy remade = simulation_copy(sphere, 500, "sphere", 3);
   EXPECT_FALSE(remade.from_cache);
+  EXPECT_FALSE(remade.mesh_from_cache);
   EXPECT_EQ(remade.mesh.vertices, fresh.mesh.vertices);
   // Small meshes are not copied.
   EXPECT_FALSE(simulation_copy(sphere, 5000, "sphere", 3).simplified);
-  ::unsetenv("TOUCHGRASP_CACHE_DIR");
-  std::filesystem::remove_all(folder);
 }
 
 TEST(SimulationCopy, NonManifoldMeshIsKeptAndSaysWhy) {
