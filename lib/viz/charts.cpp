@@ -114,8 +114,10 @@ std::string bar_chart_script(const BarChart& chart, const std::string& terminal,
   for (const LegendEntry& entry : chart.legend) {
     plots += ", NaN with boxes lc rgb '" + entry.color.hex() + "' title " + gnuplot_quote(entry.label);
   }
-  // No colours to explain: no (empty) legend box.
+  // No colours to explain: no (empty) legend box. A stacked chart's bars
+  // reach the top (shares of 1), so its legend goes beside them.
   if (chart.legend.empty() && !stacked && !intervals) script += "unset key\n";
+  if (stacked) script += "set key outside right top opaque box\n";
   script += "plot " + plots + "\nunset output\n";
   return script;
 }
