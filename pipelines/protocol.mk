@@ -11,8 +11,8 @@ ifeq ($(filter $(SPLIT),test dev),)
 $(error SPLIT must be test or dev, got '$(SPLIT)')
 endif
 
-# Seeds: development 1-99, test 100-199 (DESIGN.md, "Sensing and evaluation,
-# the rules"). Seeds from 1000 up are not used by anything.
+# Seeds: development 1-99, test 100-199 (docs/evaluation.md, docs/design.md).
+# Seeds from 1000 up are not used by anything.
 DEV_SEEDS ?= 1 2 3 4 5 6 7 8 9 10
 TEST_SEEDS ?= 100 101 102 103 104 105 106 107 108 109
 SPLIT_SEEDS = $(if $(filter dev,$(SPLIT)),$(DEV_SEEDS),$(TEST_SEEDS))
