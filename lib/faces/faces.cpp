@@ -41,10 +41,10 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
-#include <thread>
 
 #include "core/error.h"
 #include "core/option_list.h"
+#include "core/parallel.h"
 #include "faces/faces.h"
 #include "cloud_geometry/pca.h"
 #include "cloud_geometry/polygon.h"
@@ -72,10 +72,7 @@ std::size_t range_count(std::size_t n, int threads) {
 template <typename Work>
 void over_ranges(std::size_t n, int threads, const Work& work) {
   const std::size_t count = range_count(n, threads);
-  std::vector<std::thread> workers;
-  for (std::size_t t = 1; t < count; ++t) workers.emplace_back(work, t, t * n / count, (t + 1) * n / count);
-  work(std::size_t{0}, std::size_t{0}, n / count);
-  for (std::thread& worker : workers) worker.join();
+  on_threads(count, [&](std::size_t t) { work(t, t * n / count, (t + 1) * n / count); });
 }
 
 // The neighbour searches of one point set, each point's independent of the
@@ -495,7 +492,7 @@ void declare_options(OptionList& list, FaceExtractionOptions& o) {
       .flag();
   list.add("--normal-neighbours", o.normal_neighbours, "neighbours (the point included) of the normal estimation")
       .at_least(3);
-  list.add("--threads", "threads", o.threads,
+  list.add("--threads", o.threads,
            "threads of the neighbour search and the normal estimation; the output is the same for every count")
       .at_least(1)
       .not_serialised();

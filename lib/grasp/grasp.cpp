@@ -4,9 +4,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <thread>
+#include <vector>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "cloud_geometry/polygon.h"
 
 namespace tg {
@@ -268,10 +269,7 @@ GraspSet plan_grasps(const FaceSet& faces, const GraspFilterParameters& filters,
   // Rows interleaved between the threads: row i has n - 1 - i pairs, so
   // interleaving balances the work.
   const std::size_t thread_count = std::min<std::size_t>(static_cast<std::size_t>(threads), n > 1 ? n - 1 : 1);
-  std::vector<std::thread> workers;
-  for (std::size_t t = 1; t < thread_count; ++t) workers.emplace_back(evaluate_rows, t, thread_count);
-  evaluate_rows(0, thread_count);
-  for (std::thread& worker : workers) worker.join();
+  on_threads(thread_count, [&](std::size_t t) { evaluate_rows(t, thread_count); });
 
   // The ranking sorts small keys, not the filter outputs.
   struct Ranked {
