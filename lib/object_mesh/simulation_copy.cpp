@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -147,6 +148,25 @@ std::string entry_path(const std::string& folder, const char* kind, const Hash& 
   return folder.empty() ? std::string() : folder + "/simulation-" + kind + "-" + hex(key.value()) + ".bin";
 }
 
+// The simplified mesh of `mesh`: read from its cache entry when there is
+// one, else simplified and cached (written false: it could not be).
+struct CachedMesh {
+  TriangleMesh mesh;
+  bool from_cache = false;
+  bool written = false;
+};
+CachedMesh simplified_mesh(const TriangleMesh& mesh, std::size_t target_triangles, const std::string& source,
+                           const std::string& folder, const std::string& entry) {
+  CachedMesh result;
+  result.from_cache = read_entry(entry, [&](const std::string& bytes) { return decode_mesh(bytes, result.mesh); });
+  if (result.from_cache) return result;
+  SimplifyOptions simplify;
+  simplify.target_triangles = target_triangles;
+  result.mesh = simplify_mesh(mesh, simplify, source);
+  result.written = !folder.empty() && write_entry(folder, entry, encode_mesh(result.mesh));
+  return result;
+}
+
 }  // namespace
 
 std::string simulation_cache_directory() {
@@ -187,13 +207,9 @@ SimulationCopy simulation_copy(const TriangleMesh& mesh, std::size_t target_tria
   const std::string deviation_entry = entry_path(folder, "deviation", deviation_key);
 
   copy.simplified = true;
-  copy.mesh_from_cache =
-      read_entry(mesh_entry, [&](const std::string& bytes) { return decode_mesh(bytes, copy.mesh); });
-  if (!copy.mesh_from_cache) {
-    SimplifyOptions simplify;
-    simplify.target_triangles = target_triangles;
-    copy.mesh = simplify_mesh(mesh, simplify, source);
-  }
+  CachedMesh simplified = simplified_mesh(mesh, target_triangles, source, folder, mesh_entry);
+  copy.mesh = std::move(simplified.mesh);
+  copy.mesh_from_cache = simplified.from_cache;
   copy.from_cache = copy.mesh_from_cache && read_entry(deviation_entry, [&](const std::string& bytes) {
                       return decode_deviation(bytes, copy.hausdorff);
                     });
@@ -209,7 +225,7 @@ SimulationCopy simulation_copy(const TriangleMesh& mesh, std::size_t target_tria
     copy.note += " (read from the cache " + mesh_entry + ")";
     return copy;
   }
-  const bool written = (copy.mesh_from_cache || write_entry(folder, mesh_entry, encode_mesh(copy.mesh))) &&
+  const bool written = (copy.mesh_from_cache || simplified.written) &&
                        write_entry(folder, deviation_entry, encode_deviation(copy.hausdorff));
   if (!written) {
     copy.note += " (not cached: " + folder + " is not writable)";
@@ -228,11 +244,7 @@ TriangleMesh cached_simplification(const TriangleMesh& mesh, std::size_t target_
   if (mesh.triangle_count() <= target_triangles) return mesh;
   const std::string folder = simulation_cache_directory();
   const std::string entry = entry_path(folder, "copy", simplification_key(mesh, target_triangles));
-  TriangleMesh result;
-  if (read_entry(entry, [&](const std::string& bytes) { return decode_mesh(bytes, result); })) return result;
-  result = simplify_mesh(mesh, simplify, source);
-  if (!folder.empty()) write_entry(folder, entry, encode_mesh(result));
-  return result;
+  return simplified_mesh(mesh, target_triangles, source, folder, entry).mesh;
 }
 
 }  // namespace tg
