@@ -43,10 +43,12 @@ $(1)/recorded/%/scene.json: $$(RECORDED)/%/scene.json
 	@mkdir -p $$(@D)
 	$$(LAUNCH) $$(BIN)/make-scene --base $$< -o $$@
 
-# Exploration (both outputs come from one run: a grouped pattern rule).
-$(1)/%/contacts.ply $(1)/%/explore-log.json: $(1)/%/scene.json $(1)/%/explore.params.json
+# Exploration (the outputs come from one run: a grouped pattern rule).
+# contacts-at-steps.ply is the cloud after the fixed budget (`steps`), the
+# same as contacts.ply unless an adaptive budget (`max-steps`) went on.
+$(1)/%/contacts.ply $(1)/%/explore-log.json $(1)/%/contacts-at-steps.ply: $(1)/%/scene.json $(1)/%/explore.params.json
 	$$(LAUNCH) $$(BIN)/simulate-explore $$< -o $(1)/$$*/contacts.ply --log $(1)/$$*/explore-log.json \
-	  --params $(1)/$$*/explore.params.json
+	  --output-at-steps $(1)/$$*/contacts-at-steps.ply --params $(1)/$$*/explore.params.json
 
 # A recorded cloud replaces the exploration (the shorter stem wins over the
 # rule above, so make never tries to simulate a recorded run).

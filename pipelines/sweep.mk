@@ -59,23 +59,27 @@ endef
 # $(call tg_preset_runs,DIR,BASE_SCENE,MAKE_SCENE_ARGS,EXPLORE_PARAMS,SEED,EXECUTE_FLAGS,PRESETS,TARGETS)
 # One exploration, executed once per executor preset: DIR/explore/ holds the
 # exploration (a run of its own, with its status), DIR/<preset>/ a run whose
-# cloud is a copy of it, planned and executed with {"seed": SEED, "preset":
+# cloud is a copy of it (tg_preset_cloud), planned and executed with {"seed": SEED, "preset":
 # "<preset>" EXECUTE_FLAGS} (tg_execute, tg_preset_flag; flags start with
 # $(comma)) on affordances that filter-grasps planned with the same preset
 # (tg_grasps_preset). A preset's run waits for the
 # exploration's status, so parallel presets never simulate it twice.
 define tg_preset_runs
-$(call tg_run,$(1)/explore,$(2),$(3),$(4),{},contacts.ply explore-log.json)
+$(call tg_run,$(1)/explore,$(2),$(3),$(4),{},contacts.ply explore-log.json contacts-at-steps.ply)
 $(foreach p,$(7),$(eval $(call tg_preset_run,$(1),$(p),$(2),$(3),$(4),$(call tg_execute,$(5),$(call tg_preset_flag,$(p))$(6)),$(8))))
 endef
 define tg_preset_run
 $(call tg_run,$(1)/$(2),$(3),$(4),$(5),$(6),$(7))
 $(1)/$(2)/grasps.params.json: GRASPS_PARAMS = $(call tg_grasps_preset,$(2))
 $(1)/$(2)/status: $(1)/explore/status
-$(1)/$(2)/contacts.ply: $(1)/explore/contacts.ply
+$(1)/$(2)/contacts.ply: $(1)/explore/$(call tg_preset_cloud,$(2))
 	@mkdir -p $$(@D)
 	cp $$< $$@
 endef
+# The cloud a preset plans on: the default preset's exploration may go on
+# past `steps` (the adaptive budget, explore params `max-steps`); every other
+# preset (the paper's) gets the cloud after `steps`, its fixed budget.
+tg_preset_cloud = $(if $(filter default,$(1)),contacts.ply,contacts-at-steps.ply)
 # The "preset" key of a preset's execute params. An executor without
 # --preset (before the presets landed) runs what is today's default, so
 # "default" is then left out; any other preset is passed on and fails

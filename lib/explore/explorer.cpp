@@ -76,7 +76,12 @@ SimulationOptions ExplorerOptions::exploration_simulation_options() {
   return options;
 }
 
-void ExplorerOptions::check() const { check_declared(*this, "explorer options"); }
+void ExplorerOptions::check() const {
+  check_declared(*this, "explorer options");
+  require_input(max_steps == 0 || max_steps >= steps, "explorer options",
+                "option --max-steps: must be 0 (no adaptive budget) or at least --steps (" + std::to_string(steps) +
+                    "), is " + std::to_string(max_steps));
+}
 
 Json ExplorerOptions::to_json() const { return declared_to_json(*this); }
 
@@ -96,12 +101,14 @@ class Explorer {
     field_.seed_estimate(estimate);
   }
 
-  ExplorationResult run(const ExplorationProgress& progress) {
+  ExplorationResult run(const ExplorationProgress& progress, const CloudTest& enough) {
     ExplorationResult result;
     result.estimate = estimate_;
     const Stopwatch clock;
     int steps_without_progress = 0;
-    for (int step = 1; step <= options_.steps; ++step) {
+    const bool adaptive = enough && options_.max_steps > options_.steps;
+    const int limit = adaptive ? options_.max_steps : options_.steps;
+    for (int step = 1; step <= limit; ++step) {
       const std::size_t deleted_before = deleted_attractive();
       control_step(static_cast<std::uint32_t>(step), result);
       result.steps_done = static_cast<std::uint32_t>(step);
@@ -111,20 +118,30 @@ class Explorer {
 
       const bool made_progress = recorder_.size() > 0 || deleted_attractive() > deleted_before;
       steps_without_progress = made_progress ? 0 : steps_without_progress + 1;
-      const bool last = step == options_.steps;
       const bool out_of_reach = recorder_.size() == 0 && steps_without_progress >= options_.unreachable_budget;
+      if (step == options_.steps) result.cloud_at_steps = recorder_.cloud();
+      bool last = step == limit;
+      if (adaptive && !last && !out_of_reach && step >= options_.steps &&
+          (step - options_.steps) % options_.check_interval == 0) {
+        const CloudVerdict verdict = enough(recorder_.cloud());
+        result.budget_checks.push_back({static_cast<std::uint32_t>(step), verdict.count, verdict.enough});
+        last = verdict.enough;
+      }
       if (step % options_.log_interval == 0 || last || out_of_reach) result.intervals.push_back(counts(step));
       if (progress) progress(counts(step), sim_);
       if (out_of_reach) {
         result.status = ExplorationStatus::unreachable;
         result.message = "object out of reach: no contact and no attractive source reached for " +
                          std::to_string(options_.unreachable_budget) + " control steps (stopped at step " +
-                         std::to_string(step) + " of " + std::to_string(options_.steps) + ")";
+                         std::to_string(step) + " of " + std::to_string(limit) + ")";
         break;
       }
+      if (last) break;
     }
     if (options_.steps == 0) result.intervals.push_back(counts(0));
     result.cloud = recorder_.cloud();
+    // An unreachable run ends before `steps` with the empty cloud.
+    if (result.steps_done < static_cast<std::uint32_t>(options_.steps)) result.cloud_at_steps = result.cloud;
     result.reconfigurations = observer_.events();
     result.simulated_time = sim_.time();
     result.physics_recoveries = sim_.recoveries();
@@ -342,10 +359,10 @@ class Explorer {
 
 ExplorationResult explore_object(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh_M,
                                  const ObjectEstimate& estimate, const ExplorerOptions& options,
-                                 const ExplorationProgress& progress) {
+                                 const ExplorationProgress& progress, const CloudTest& enough) {
   options.check();
   Explorer explorer(scene, robot, object_mesh_M, estimate, options);
-  return explorer.run(progress);
+  return explorer.run(progress, enough);
 }
 
 Json explore_log_to_json(const ExplorationResult& result, const ExplorerOptions& options,
@@ -413,6 +430,12 @@ Json explore_log_to_json(const ExplorationResult& result, const ExplorerOptions&
                            {"max_live_attractive_sources", result.max_live_attractive},
                            {"max_live_repulsive_sources", result.max_live_repulsive},
                            {"physics_recoveries", result.physics_recoveries}};
+  if (!result.budget_checks.empty()) {
+    Json checks = Json::array();
+    for (const BudgetCheck& c : result.budget_checks)
+      checks.push_back(Json{{"step", c.step}, {"count", c.count}, {"enough", c.enough}});
+    log["budget_checks"] = checks;
+  }
   const double steps_per_second = result.wall_time > 0.0 ? result.steps_done / result.wall_time : 0.0;
   log["timing"] = Json{{"wall_time", result.wall_time},
                        {"steps_per_second", steps_per_second},

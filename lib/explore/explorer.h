@@ -68,6 +68,14 @@ std::optional<NormalSource> normal_source_from_name(const std::string& name);
 struct ExplorerOptions {
   // Control steps of the exploration (the paper's 2000 of 40 ms).
   int steps = 2000;
+  // Adaptive budget (exploration that serves the grasp, issue 16): when
+  // max_steps > steps and the caller gives a cloud test (explore_object's
+  // `enough`), the test runs on the cloud after `steps` and every
+  // check_interval steps after it, and the run goes on to at most max_steps
+  // until the test passes. The first `steps` steps are the fixed-budget run
+  // exactly; result.cloud_at_steps is its cloud. 0: exactly `steps`.
+  int max_steps = 0;
+  int check_interval = 250;
   // Speed bound of a fingertip RCP (m/s).
   double fingertip_max_speed = 0.05;
   // Speed bound of the TCP (m/s).
@@ -177,10 +185,21 @@ enum class ExplorationStatus : std::uint8_t {
 // "completed", "unreachable".
 const char* exploration_status_name(ExplorationStatus status);
 
+// One look of the adaptive budget at the cloud (the log's "budget").
+struct BudgetCheck {
+  std::uint32_t step = 0;    // control steps done when the test ran
+  std::size_t count = 0;     // what the test counted (simulate-explore: valid affordances)
+  bool enough = false;
+};
+
 struct ExplorationResult {
   ExplorationStatus status = ExplorationStatus::completed;
   std::string message;                                 // why, for unreachable
   OrientedCloud cloud;
+  // The cloud after options.steps (the fixed budget); equal to `cloud` when
+  // the run did not go beyond it.
+  OrientedCloud cloud_at_steps;
+  std::vector<BudgetCheck> budget_checks;              // in step order; empty without the adaptive budget
   ObjectEstimate estimate;
   std::vector<ExplorationCounts> intervals;            // every log_interval steps, and the last step
   std::vector<ReconfigurationEvent> reconfigurations;
@@ -198,6 +217,16 @@ struct ExplorationResult {
 // Called after every control step with the counts so far and the simulation
 // in its state after the step (progress display, snapshots, traces).
 using ExplorationProgress = std::function<void(const ExplorationCounts&, const Simulation&)>;
+
+// The adaptive budget's test of the cloud so far: how many of what the
+// caller needs it has (simulate-explore: valid grasp affordances of the
+// default planner) and whether that is enough to stop. It sees only the
+// cloud, what the robot itself sensed.
+struct CloudVerdict {
+  std::size_t count = 0;
+  bool enough = false;
+};
+using CloudTest = std::function<CloudVerdict(const OrientedCloud&)>;
 
 // One contact per sensor: among the sensor's contacts of the last physics
 // step in which it touched, the medoid (least summed distance to the others).
@@ -218,7 +247,7 @@ std::array<std::optional<TactileContact>, kSensorCount> representative_contacts(
 // sees only `estimate`. Throws WorkError when the simulation diverges.
 ExplorationResult explore_object(const Scene& scene, const RobotModel& robot, const TriangleMesh& object_mesh_M,
                                  const ObjectEstimate& estimate, const ExplorerOptions& options,
-                                 const ExplorationProgress& progress = {});
+                                 const ExplorationProgress& progress = {}, const CloudTest& enough = {});
 
 // The "explore-log" document, version 1 (docs/formats/explore-log.md).
 // `resolved_options`: the tool's options as given; `scene_json`: the scene

@@ -109,6 +109,13 @@ void declare_options(OptionList& list, ReconfigurationOptions& o) {
 
 void declare_options(OptionList& list, ExplorerOptions& o) {
   list.add("--steps", o.steps, "control steps (of steps_per_control_step physics steps each)").range(0, 10000000);
+  list.add("--max-steps", o.max_steps,
+           "adaptive budget: after --steps, go on until the cloud has --until-affordances valid grasp affordances "
+           "(the default planner's), looking every --check-interval steps, to at most this many steps; "
+           "0: exactly --steps")
+      .range(0, 10000000);
+  list.add("--check-interval", o.check_interval, "adaptive budget: control steps between two looks at the cloud")
+      .at_least(1);
   list.add("--fingertip-max-speed", o.fingertip_max_speed, "speed bound of a fingertip RCP (m/s)").positive();
   list.add("--tcp-max-speed", o.tcp_max_speed, "speed bound of the TCP (m/s)").positive();
   list.add("--saturation-force", o.saturation_force,

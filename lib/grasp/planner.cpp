@@ -108,4 +108,10 @@ GraspSet plan_grasps_on_cloud(const FaceSet& faces, const OrientedCloud& cloud, 
   return set;
 }
 
+GraspSet plan_grasps_from_cloud(const OrientedCloud& cloud, const HandProfile& hand,
+                                const FaceExtractionOptions& faces, const GraspPlanningOptions& options) {
+  require_input(cloud.has_normals(), "cloud", "planning needs a cloud with normals");
+  return plan_grasps_on_cloud(extract_faces(cloud, faces), cloud, hand.filters, hand.geometry, options);
+}
+
 }  // namespace tg

@@ -26,6 +26,7 @@
 #include "grasp/antipodal.h"
 #include "grasp/grasp.h"
 #include "grasp/quality.h"
+#include "hand/hand_profile.h"
 
 namespace tg {
 
@@ -68,5 +69,12 @@ std::vector<GraspContact> contacts_at_targets(const OrientedCloud& cloud, const 
 // (with normals) the faces were extracted from; `planning` records options.
 GraspSet plan_grasps_on_cloud(const FaceSet& faces, const OrientedCloud& cloud, const GraspFilterParameters& filters,
                               const GraspGeometryParameters& geometry, const GraspPlanningOptions& options);
+
+// The planning stages in one call, as the pipeline runs them with default
+// parameters (extract-faces, then filter-grasps with the hand's filters and
+// geometry): the robot's own look at a cloud during exploration (the
+// adaptive budget of simulate-explore). The cloud must have normals.
+GraspSet plan_grasps_from_cloud(const OrientedCloud& cloud, const HandProfile& hand,
+                                const FaceExtractionOptions& faces = {}, const GraspPlanningOptions& options = {});
 
 }  // namespace tg

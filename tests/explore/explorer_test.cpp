@@ -109,6 +109,74 @@ TEST(Explorer, ObjectOutOfReachEndsEarlyWithAnEmptyCloud) {
   EXPECT_EQ(r.intervals.back().step, r.steps_done);
 }
 
+// The adaptive budget: a run that goes on past `steps` is the fixed run
+// up to `steps`, then looks at its cloud every check_interval steps and
+// stops at the first look that is enough.
+ExplorationResult run_with_test(const SphereScene& s, const ExplorerOptions& options, const CloudTest& enough) {
+  const RobotModel robot = RobotModel::load(s.scene.robot.hand_profile);
+  return explore_object(s.scene, robot, s.mesh_M, rough_estimate(s.scene, s.mesh_M, s.scene.seed), options, {},
+                        enough);
+}
+
+void expect_same_points(const OrientedCloud& a, const OrientedCloud& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.positions[i], b.positions[i]);
+    EXPECT_EQ(a.normals[i], b.normals[i]);
+    EXPECT_EQ(a.steps[i], b.steps[i]);
+  }
+}
+
+TEST(Explorer, AdaptiveBudgetGoesOnUntilTheCloudIsEnough) {
+  const SphereScene s = sphere_setup();
+  const ExplorationResult fixed = run(s, short_run(200));
+  ASSERT_GT(fixed.cloud.size(), 3u);
+  ExplorerOptions o = short_run(200);
+  o.max_steps = 500;
+  o.check_interval = 50;
+  // Enough once the cloud has grown by 5 points past the fixed run's.
+  const std::size_t wanted = fixed.cloud.size() + 5;
+  const ExplorationResult r = run_with_test(s, o, [&](const OrientedCloud& cloud) {
+    return CloudVerdict{cloud.size(), cloud.size() >= wanted};
+  });
+  expect_same_points(r.cloud_at_steps, fixed.cloud);
+  ASSERT_GE(r.budget_checks.size(), 2u);
+  for (std::size_t k = 0; k < r.budget_checks.size(); ++k) EXPECT_EQ(r.budget_checks[k].step, 200u + 50u * k);
+  EXPECT_FALSE(r.budget_checks.front().enough);
+  EXPECT_EQ(r.budget_checks.front().count, fixed.cloud.size());
+  for (std::size_t k = 0; k + 1 < r.budget_checks.size(); ++k) EXPECT_FALSE(r.budget_checks[k].enough);
+  EXPECT_TRUE(r.budget_checks.back().enough);
+  EXPECT_EQ(r.steps_done, r.budget_checks.back().step);
+  EXPECT_GE(r.cloud.size(), wanted);
+  EXPECT_EQ(r.intervals.back().step, r.steps_done);
+  // The fixed run's points come first, unchanged; the later ones are later.
+  for (std::size_t i = 0; i < fixed.cloud.size(); ++i) EXPECT_EQ(r.cloud.positions[i], fixed.cloud.positions[i]);
+  for (std::size_t i = fixed.cloud.size(); i < r.cloud.size(); ++i) EXPECT_GT(r.cloud.steps[i], 200u);
+}
+
+TEST(Explorer, AdaptiveBudgetStopsAtStepsWhenEnoughAndAtMaxStepsWhenNever) {
+  const SphereScene s = sphere_setup();
+  ExplorerOptions o = short_run(150);
+  o.max_steps = 250;
+  o.check_interval = 40;
+  const ExplorationResult fixed = run(s, short_run(150));
+  const ExplorationResult at_once = run_with_test(s, o, [](const OrientedCloud& c) { return CloudVerdict{c.size(), true}; });
+  EXPECT_EQ(at_once.steps_done, 150u);
+  ASSERT_EQ(at_once.budget_checks.size(), 1u);
+  expect_same_points(at_once.cloud, fixed.cloud);
+  const ExplorationResult never = run_with_test(s, o, [](const OrientedCloud& c) { return CloudVerdict{c.size(), false}; });
+  EXPECT_EQ(never.steps_done, 250u);
+  // Looks at 150, 190, 230; none at the last step, which ends the run anyway.
+  ASSERT_EQ(never.budget_checks.size(), 3u);
+  EXPECT_EQ(never.budget_checks.back().step, 230u);
+  expect_same_points(never.cloud_at_steps, fixed.cloud);
+  // Without a test, max_steps changes nothing.
+  const ExplorationResult untested = run(s, o);
+  EXPECT_EQ(untested.steps_done, 150u);
+  EXPECT_TRUE(untested.budget_checks.empty());
+  expect_same_points(untested.cloud, fixed.cloud);
+}
+
 TactileContact contact_at(Sensor sensor, double x, long physics_step) {
   return TactileContact{sensor, Eigen::Vector3d(x, 0.0, 0.2), Eigen::Vector3d::UnitZ(), physics_step};
 }
@@ -139,6 +207,8 @@ TEST(Explorer, OptionsAreChecked) {
   EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.placement.estimate_reach_fraction = -0.1; }));
   EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.trap_deletions_tcp = -1; }));
   EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.trap_deletions_fingertip = -1; }));
+  EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.max_steps = 1999; }));
+  EXPECT_TRUE(check_refuses<ExplorerOptions>([](auto& o) { o.check_interval = 0; }));
   EXPECT_EQ(normal_source_from_name("pad"), NormalSource::pad);
   EXPECT_FALSE(normal_source_from_name("pads").has_value());
 }

@@ -1,1 +1,1 @@
-touchgrasp_tool(simulate-explore SOURCES main.cpp DEPENDS touchgrasp_explore touchgrasp_robot touchgrasp_scene touchgrasp_core)
+touchgrasp_tool(simulate-explore SOURCES main.cpp DEPENDS touchgrasp_explore touchgrasp_grasp touchgrasp_faces touchgrasp_hand touchgrasp_robot touchgrasp_scene touchgrasp_core)

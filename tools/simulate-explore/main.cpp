@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/error.h"
 #include "core/json_io.h"
 #include "core/mesh_io.h"
 #include "core/option_list.h"
@@ -15,6 +16,9 @@
 #include "core/tool.h"
 #include "explore/estimate.h"
 #include "explore/explorer.h"
+#include "faces/faces.h"
+#include "grasp/planner.h"
+#include "hand/hand_profile.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
 #include "scene/scene_overrides.h"
@@ -25,8 +29,9 @@ int main(int argc, char** argv) {
                 "Tactile exploration of the scene's object by a dynamic potential field in the ODE simulation "
                 "(Bierbaum et al. 2009, Sec. IV-A). Writes the oriented contact cloud (PLY with sensor and "
                 "control step per point) and, with --log, the explore-log (JSON).");
-  std::string scene_path, output_path, log_path;
+  std::string scene_path, output_path, log_path, at_steps_path;
   bool ascii = false;
+  int until_affordances = 3;
   tg::ExplorerOptions o;
   tg::SceneOverrides overrides;
   tg::PoseRecordingOptions poses;
@@ -40,6 +45,14 @@ int main(int argc, char** argv) {
   tg::add_pose_recording_options(tool, poses);
   tool.app().add_flag("--ascii", ascii, "write the cloud as ascii PLY (default binary_little_endian)");
   tg::add_declared(tool, o, "explorer options");
+  tool.app()
+      .add_option("--until-affordances", until_affordances,
+                  "adaptive budget (--max-steps): valid affordances the cloud must give to stop")
+      ->check(CLI::Range(1, 1000000));
+  tool.app().add_option("--output-at-steps", at_steps_path,
+                        "also write the cloud as it was after --steps (PLY; the fixed budget's cloud when "
+                        "--max-steps went on)")
+      ->type_name("FILE");
 
   return tool.run(argc, argv, [&] {
     poses.check();
@@ -68,7 +81,20 @@ int main(int argc, char** argv) {
                    c.contacts, seconds > 0.0 ? c.step / seconds : 0.0);
       std::fflush(stderr);
     };
-    const tg::ExplorationResult result = tg::explore_object(scene, robot, mesh_M, estimate, o, progress);
+    // The adaptive budget's test: the planning stages with their default
+    // parameters on the cloud so far (the cloud alone, what the robot sensed).
+    const tg::HandProfile hand = tg::read_hand_profile(scene.robot.hand_profile);
+    const tg::CloudTest enough = [&](const tg::OrientedCloud& cloud) {
+      tg::CloudVerdict verdict;
+      try {
+        verdict.count = tg::plan_grasps_from_cloud(cloud, hand).valid_count();
+      } catch (const tg::InputError&) {
+        verdict.count = 0;  // too few points to grow faces or patches from
+      }
+      verdict.enough = verdict.count >= static_cast<std::size_t>(until_affordances);
+      return verdict;
+    };
+    const tg::ExplorationResult result = tg::explore_object(scene, robot, mesh_M, estimate, o, progress, enough);
     if (show_progress) std::fprintf(stderr, "\n");
     if (result.status != tg::ExplorationStatus::completed) std::fprintf(stderr, "simulate-explore: warning: %s\n", result.message.c_str());
     if (result.physics_recoveries > 0) {
@@ -80,6 +106,10 @@ int main(int argc, char** argv) {
 
     tg::write_cloud_ply(result.cloud, output_path,
                         ascii ? tg::PlyEncoding::ascii : tg::PlyEncoding::binary_little_endian);
+    if (!at_steps_path.empty()) {
+      tg::write_cloud_ply(result.cloud_at_steps, at_steps_path,
+                          ascii ? tg::PlyEncoding::ascii : tg::PlyEncoding::binary_little_endian);
+    }
     if (!poses.path.empty()) tg::write_poses(poses.path, pose_recorder.recording());
     if (!log_path.empty()) {
       tg::Json options = tool.resolved_options();
