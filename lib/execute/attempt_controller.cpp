@@ -9,8 +9,9 @@
 namespace tg {
 namespace {
 
-SimulationOptions simulation_options(const ExecutionOptions& execution) {
+SimulationOptions simulation_options(const ExecutionOptions& execution, bool preview) {
   SimulationOptions options;
+  options.report_mass_warnings = !preview;
   options.object_mode = ObjectMode::fixture;
   options.fingertip_max_force = execution.squeeze_force;
   options.fingertip_contact_stiffness = execution.fingertip_stiffness;
@@ -43,12 +44,14 @@ Eigen::Vector3d AttractiveSource::force(const Eigen::Vector3d& target_W, const E
 }
 
 AttemptController::AttemptController(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
-                                     const Grasp& grasp, const ExecutionOptions& options, Attempt& attempt)
+                                     const Grasp& grasp, const ExecutionOptions& options, Attempt& attempt,
+                                     const TriangleMesh* object_mesh)
     : robot_(robot),
       grasp_(grasp),
       options_(options),
       attempt_(attempt),
-      sim_(scene, robot, simulation_options(options)),
+      sim_(object_mesh ? Simulation(scene, robot, *object_mesh, simulation_options(options, true))
+                       : Simulation(scene, robot, simulation_options(options, false))),
       steps_per_control_step_(scene.physics.steps_per_control_step),
       towards_fingers_((fingers_centre(grasp) - grasp.thumb).normalized()),
       field_options_(field_options(options)),

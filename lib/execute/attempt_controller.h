@@ -47,8 +47,10 @@ class AttractiveSource {
 // trajectory, contacts and both verdicts.
 class AttemptController {
  public:
+  // `object_mesh`: the object the simulation collides, in the scene object's
+  // frame; null: the scene's mesh (the true object).
   AttemptController(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud, const Grasp& grasp,
-                    const ExecutionOptions& options, Attempt& attempt);
+                    const ExecutionOptions& options, Attempt& attempt, const TriangleMesh* object_mesh = nullptr);
 
   // Runs the phases; fills attempt.success / reason.
   void run(const std::vector<Eigen::Isometry3d>& path, const Eigen::Isometry3d& X_WH_goal);

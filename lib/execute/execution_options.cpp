@@ -24,6 +24,15 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
   list.add("--skip-infeasible", o.skip_infeasible,
            "pass over affordances with no reachable, planned goal before anything moves (not with --affordance); "
            "the result lists them as skipped");
+  list.add("--preview", o.preview,
+           "before moving, execute the best N feasible candidates in a simulation of the robot's own model of the "
+           "object (the triangulated cloud) and execute first the first that lifts there (not with --affordance); "
+           "0: off")
+      .non_negative();
+  list.add("--preview-density", o.preview_density, "object density the preview's model assumes (kg/m^3)").positive();
+  list.add("--preview-friction", o.preview_friction,
+           "Coulomb friction between hand and object the preview's model assumes (not the scene's)")
+      .non_negative();
   list.add("--plan-approach", o.plan_approach,
            "plan the approach with OMPL against the cloud (false: the TCP's source runs straight to the goal, as "
            "in the paper)");
@@ -152,6 +161,7 @@ Json paper_preset() {
       {"balance_squeeze", false},
       {"squeeze_from_touch", false},
       {"skip_infeasible", false},
+      {"preview", 0},
       {"unload_before_release", false},
       // The paper ends no approach on a contact (its open thumb, 2.5 cm
       // behind the TCP, brushes the thumb face on the way in); a saturated

@@ -136,6 +136,14 @@ struct ExecutionResult {
     std::string detail;
   };
   std::vector<Skipped> skipped;
+  // The candidates executed in the robot's own model before the real attempt
+  // (ExecutionOptions::preview), in the order tried.
+  struct Preview {
+    int rank = -1;
+    bool lifted = false;           // held and lifted in the model
+    ExecutionOutcome reason = ExecutionOutcome::none;
+  };
+  std::vector<Preview> previews;
   int chosen = -1;
   std::vector<Attempt> attempts;
   std::size_t cloud_points = 0;

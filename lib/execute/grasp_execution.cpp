@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/error.h"
+#include "cloud_geometry/triangulation.h"
 #include "core/stopwatch.h"
 #include "execute/attempt_controller.h"
 #include "execute/goal_selection.h"
@@ -11,27 +13,132 @@
 
 namespace tg {
 
-Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
-                           const Grasp& planned, const ExecutionOptions& options) {
+namespace {
+
+// An attempt's planning half (goal_selection.h: the goal, its variants and
+// the approach path; no simulation). The preview and the real attempt share
+// it, so that the real attempt executes exactly the plan the preview tried:
+// a planner run again would draw other random numbers (OMPL's seed is
+// process-wide) and could plan another path.
+struct PlannedAttempt {
+  Grasp grasp;            // the targets the executor uses (opposed_targets)
+  Grasp swapped_grasp;
+  Attempt attempt;        // the goal and plan filled in; the reason when infeasible
+  bool feasible = false;
+};
+
+PlannedAttempt plan_attempt(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
+                            const Grasp& planned, const ExecutionOptions& options) {
   options.check();
-  const Grasp grasp = options.opposed_targets ? opposed_targets(planned) : planned;
-  const Grasp swapped_grasp = thumb_swapped(grasp);
+  PlannedAttempt plan;
+  plan.grasp = options.opposed_targets ? opposed_targets(planned) : planned;
+  plan.swapped_grasp = thumb_swapped(plan.grasp);
   const Eigen::Isometry3d X_WB = base_pose(scene.robot.base_position, scene.robot.base_yaw);
   const Eigen::VectorXd q0 = robot.with_fingers(robot.initial_configuration(), 0.0);
-  Attempt attempt;
-  if (!choose_goal(robot, X_WB, q0, cloud, grasp, swapped_grasp, options, attempt)) return attempt;
+  plan.feasible = choose_goal(robot, X_WB, q0, cloud, plan.grasp, plan.swapped_grasp, options, plan.attempt);
+  return plan;
+}
 
+// The simulated half, on `object_mesh` (null: the scene's object).
+Attempt simulate_attempt(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
+                         const PlannedAttempt& plan, const ExecutionOptions& options,
+                         const TriangleMesh* object_mesh) {
+  Attempt attempt = plan.attempt;
+  if (!plan.feasible) return attempt;
   const Stopwatch clock;
-  const Grasp& executed = attempt.thumb_swapped ? swapped_grasp : grasp;
-  const Eigen::Isometry3d X_WH_goal = attempt.goal_W;
-  const std::vector<Eigen::Isometry3d> path = attempt.plan.path;
-  AttemptController controller(scene, robot, cloud, executed, options, attempt);
-  controller.run(path, X_WH_goal);
+  const Grasp& executed = attempt.thumb_swapped ? plan.swapped_grasp : plan.grasp;
+  AttemptController controller(scene, robot, cloud, executed, options, attempt, object_mesh);
+  controller.run(plan.attempt.plan.path, plan.attempt.goal_W);
   controller.finish();
   attempt.simulated = true;
   attempt.simulation_time = clock.seconds();
   return attempt;
 }
+
+}  // namespace
+
+Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
+                           const Grasp& planned, const ExecutionOptions& options, const TriangleMesh* object_mesh) {
+  return simulate_attempt(scene, robot, cloud, plan_attempt(scene, robot, cloud, planned, options), options,
+                          object_mesh);
+}
+
+Scene model_scene(const Scene& scene, double density, double friction) {
+  Scene model = scene;
+  model.object.mesh = "the robot's model of the object (triangulated contact cloud)";
+  model.object.position = Eigen::Vector3d::Zero();
+  model.object.orientation = Eigen::Quaterniond::Identity();
+  model.object.scale = 1.0;
+  model.object.density = density;
+  model.object.mass.reset();
+  model.physics.friction = friction;
+  return model;
+}
+
+namespace {
+
+// The plans of the affordances, made once each, when first needed.
+class Plans {
+ public:
+  Plans(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud, const GraspSet& grasps,
+        const ExecutionOptions& options)
+      : scene_(scene), robot_(robot), cloud_(cloud), grasps_(grasps), options_(options) {}
+  const PlannedAttempt& of(int rank) {
+    auto found = plans_.find(rank);
+    if (found == plans_.end())
+      found = plans_.emplace(rank, plan_attempt(scene_, robot_, cloud_, *grasps_.affordances[rank].grasp, options_))
+                  .first;
+    return found->second;
+  }
+
+ private:
+  const Scene& scene_;
+  const RobotModel& robot_;
+  const OrientedCloud& cloud_;
+  const GraspSet& grasps_;
+  const ExecutionOptions& options_;
+  std::map<int, PlannedAttempt> plans_;
+};
+
+// The preview (ExecutionOptions::preview): executes candidates in the
+// robot's model of the object, best first, passing over those the arm cannot
+// execute (skip_infeasible), until one lifts there or `preview` of them were
+// simulated; moves that one to the front of `ranks`. The options of the real attempt, less
+// what records it (trajectory, observer).
+void preview_in_model(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud, Plans& plans,
+                      const ExecutionOptions& options, std::vector<int>& ranks, ExecutionResult& result) {
+  const TriangleMesh model = triangulate_cloud(cloud, TriangulationOptions{});
+  if (model.triangles.empty()) return;
+  const Scene scene_of_model = model_scene(scene, options.preview_density, options.preview_friction);
+  ExecutionOptions preview_options = options;
+  preview_options.record_trajectory = false;
+  preview_options.control_step_observer = nullptr;
+  int simulated = 0;
+  for (std::size_t a = 0; a < ranks.size() && simulated < options.preview; ++a) {
+    const PlannedAttempt& plan = plans.of(ranks[a]);
+    if (!plan.feasible) {
+      // The arm cannot execute it: passed over as skip_infeasible passes it
+      // over (and kept when it is the last one). Without skip_infeasible it
+      // is the attempt when its turn comes, and no candidate behind it may
+      // overtake it.
+      if (!options.skip_infeasible) return;
+      if (ranks.size() == 1) return;
+      result.skipped.push_back({ranks[a], plan.attempt.reason, plan.attempt.detail});
+      ranks.erase(ranks.begin() + a);
+      --a;
+      continue;
+    }
+    const Attempt trial = simulate_attempt(scene_of_model, robot, cloud, plan, preview_options, &model);
+    ++simulated;
+    result.previews.push_back({ranks[a], trial.success, trial.reason});
+    if (trial.success) {
+      std::rotate(ranks.begin(), ranks.begin() + a, ranks.begin() + a + 1);
+      return;
+    }
+  }
+}
+
+}  // namespace
 
 ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
                               const GraspSet& grasps, const ExecutionOptions& options) {
@@ -60,10 +167,12 @@ ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const
     result.total_time = clock.seconds();
     return result;
   }
+  Plans plans(scene, robot, cloud, grasps, options);
+  if (options.preview > 0 && options.affordance < 0) preview_in_model(scene, robot, cloud, plans, options, ranks, result);
   const std::size_t most_attempts = options.fallback ? options.max_attempts : 1;
   for (std::size_t a = 0; a < ranks.size() && result.attempts.size() < most_attempts; ++a) {
     const Affordance& affordance = grasps.affordances[ranks[a]];
-    Attempt attempt = execute_affordance(scene, robot, cloud, *affordance.grasp, options);
+    Attempt attempt = simulate_attempt(scene, robot, cloud, plans.of(ranks[a]), options, nullptr);
     if (!attempt.simulated && options.skip_infeasible && options.affordance < 0 && a + 1 < ranks.size()) {
       result.skipped.push_back({ranks[a], attempt.reason, attempt.detail});
       continue;

@@ -56,6 +56,20 @@ struct ExecutionOptions {
   // explicit --affordance. false (the paper): the best-ranked one is tried
   // whatever its goal.
   bool skip_infeasible = true;
+  // Preview in the robot's own model (issue 16): before anything moves, the
+  // best `preview` candidates the arm can execute are executed in a
+  // simulation whose object is the robot's model of it, the triangulated
+  // contact cloud (triangulate's surface, cloud_geometry/triangulation.h) at
+  // preview_density, held and released as the real one; the first that
+  // lifts there is executed first, the others keep their order. Only the
+  // cloud and the robot's own models enter it. Not with an explicit
+  // --affordance. 0: off (the paper).
+  int preview = 3;
+  double preview_density = 500.0;        // kg/m^3, the object density the robot assumes
+  // Coulomb mu between hand and object the robot assumes (the planner's
+  // --friction); the scene's own friction is the world's, which the robot
+  // does not know.
+  double preview_friction = 0.5;
 
   // --- reachability (numerical IK, robot/kinematics.h) ---
   IkOptions ik;
@@ -265,9 +279,18 @@ void declare_options(OptionList& list, ExecutionOptions& options);
 ExecutionResult execute_grasp(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
                               const GraspSet& grasps, const ExecutionOptions& options);
 
-// One attempt on one affordance (the building block of execute_grasp, for tests).
+// One attempt on one affordance (the building block of execute_grasp, for
+// tests). `object_mesh`: the object simulated instead of the scene's (in the
+// scene object's frame), for the preview; null: the scene's.
 Attempt execute_affordance(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud,
-                           const Grasp& grasp, const ExecutionOptions& options);
+                           const Grasp& grasp, const ExecutionOptions& options,
+                           const TriangleMesh* object_mesh = nullptr);
+
+// The scene of the preview's model: the robot and the physics of `scene`,
+// the object at the world origin (its mesh, the triangulated cloud, is in
+// the world frame already) with the assumed density and friction instead of
+// the true object's.
+Scene model_scene(const Scene& scene, double density, double friction);
 
 // The `result` document, version 1 (docs/formats/result.md). Wall-clock
 // timings are written only when with_timings is true, so that a run can be

@@ -137,6 +137,10 @@ Json result_to_json(const ExecutionResult& result, const ExecutionOptions& optio
   for (const ExecutionResult::Skipped& k : result.skipped)
     skipped.push_back({{"rank", k.rank}, {"reason", execution_outcome_name(k.reason)}, {"detail", k.detail}});
   json["skipped"] = skipped;
+  Json previews = Json::array();
+  for (const ExecutionResult::Preview& v : result.previews)
+    previews.push_back({{"rank", v.rank}, {"lifted", v.lifted}, {"reason", execution_outcome_name(v.reason)}});
+  json["previews"] = previews;
   json["chosen_attempt"] = result.chosen;
   if (result.chosen >= 0) {
     const Attempt& a = result.attempts[result.chosen];

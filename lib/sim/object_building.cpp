@@ -124,7 +124,9 @@ void build_object(SimModel& model, SimData& data, const TriangleMesh& mesh) {
   MassProperties mass;
   if (model.options.object_mode == ObjectMode::fixture) {
     const ObjectMass object = object_mass(model.object_mesh_O, model.scene.object);
-    for (const std::string& warning : object.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    if (model.options.report_mass_warnings) {
+      for (const std::string& warning : object.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    }
     mass = object.properties;
     model.object_com_O = mass.com;
     offset = -mass.com;

@@ -129,6 +129,10 @@ struct SimulationOptions {
   // it in its own options (ExecutionOptions::fingertip_stiffness).
   double fingertip_contact_stiffness = 0.0;
   double fingertip_contact_damping = 0.0;
+  // Print the object's mass warnings (a mesh that is not closed gets its
+  // convex hull's mass) on stderr. Not recorded by to_json(). false for the
+  // executor's preview, whose object is the robot's own open model.
+  bool report_mass_warnings = true;
   bool hand_self_collision = true;     // hand links collide with each other (never adjacent links)
   bool ground = true;                  // a ground plane at z = 0 collides with robot and object
 

@@ -56,10 +56,22 @@ touchgrasp_golden_test(NAME execute-grasp.bunny-explored-lifts
   COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
           ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings
   OUTPUT result.json GOLDEN golden/bunny-explored-lifts.result.json COMPARE_ARGS ${execute_compare} ${lifts})
+# (--preview 0: the same grasp, the best candidate, not the one the preview
+# would choose instead.)
 touchgrasp_golden_test(NAME execute-grasp.bunny-explored-shallow-slips
   COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
           ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings --grasp-depth 0.015
+          --preview 0
   OUTPUT result.json GOLDEN golden/bunny-explored-shallow-slips.result.json COMPARE_ARGS ${execute_compare} ${slips})
+# The preview (default 3) at that depth: the best candidate slips out of the
+# robot's model of the bunny (its triangulated cloud) too, the second lifts
+# it, so the second is executed, and it lifts the bunny.
+touchgrasp_golden_test(NAME execute-grasp.bunny-explored-shallow-preview-lifts
+  COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
+          ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings --grasp-depth 0.015
+  OUTPUT result.json GOLDEN golden/bunny-explored-shallow-preview-lifts.result.json COMPARE_ARGS ${execute_compare}
+  ${lifts} "result.json /previews/0/lifted == false" "result.json /previews/1/lifted == true"
+  "result.json /affordance/rank == 1")
 
 # The paper's executor (--preset paper: no planner, the TCP at its target,
 # thumb and fingers at the face centres, closed by their joints) on the same
@@ -73,7 +85,8 @@ touchgrasp_golden_test(NAME execute-grasp.box-paper-preset-slips
 # Each golden that names an outcome (-lifts, -slips) shows it: checked on the
 # golden file from its recorded trajectory, independently of its verdicts.
 foreach(case box-lifts box-friction-0-slips receiver-explored-lifts receiver-explored-index-on-top-slips
-             bunny-explored-lifts bunny-explored-shallow-slips box-paper-preset-slips)
+             bunny-explored-lifts bunny-explored-shallow-slips bunny-explored-shallow-preview-lifts
+             box-paper-preset-slips)
   string(REGEX MATCH "(lifts|slips)$" outcome ${case})
   add_test(NAME execute-grasp.${case}.outcome
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_outcome.py ${CMAKE_CURRENT_SOURCE_DIR}/golden/${case}.result.json

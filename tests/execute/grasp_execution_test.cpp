@@ -369,18 +369,24 @@ TEST(ExecuteGrasp, AGoalOutOfTheArmsReachIsUnreachable) {
   EXPECT_FALSE(a.planned);
 }
 
+// The grasps with a copy of the best one, moved by `offset` (its ring and
+// pinkie dropped), put before it.
+GraspSet with_a_moved_copy_of_the_best(const GraspSet& grasps, const Eigen::Vector3d& offset) {
+  GraspSet set = grasps;
+  Affordance moved = grasps.affordances.front();
+  for (Eigen::Vector3d* p : {&moved.grasp->centre, &moved.grasp->tcp_target, &moved.grasp->thumb,
+                             &moved.grasp->index, &moved.grasp->middle})
+    *p += offset;
+  moved.grasp->ring.reset();
+  moved.grasp->pinkie.reset();
+  set.affordances.insert(set.affordances.begin(), moved);
+  return set;
+}
+
 // The box's grasps with an out-of-reach copy of its best affordance ranked
 // first: the arm cannot reach it, which the robot knows before it moves.
 GraspSet with_an_unreachable_best(const GraspSet& grasps) {
-  GraspSet set = grasps;
-  Affordance far = grasps.affordances.front();
-  for (Eigen::Vector3d* p : {&far.grasp->centre, &far.grasp->tcp_target, &far.grasp->thumb, &far.grasp->index,
-                             &far.grasp->middle})
-    *p += Eigen::Vector3d(2.0, 0.0, 0.0);
-  far.grasp->ring.reset();
-  far.grasp->pinkie.reset();
-  set.affordances.insert(set.affordances.begin(), far);
-  return set;
+  return with_a_moved_copy_of_the_best(grasps, Eigen::Vector3d(2.0, 0.0, 0.0));
 }
 
 // skip_infeasible (default): the unreachable best is passed over before
@@ -423,6 +429,76 @@ TEST(ExecuteGrasp, WithoutSkippingTheUnreachableBestIsTheAttempt) {
   ASSERT_EQ(result.attempts.size(), 1u);
   EXPECT_TRUE(result.skipped.empty());
   EXPECT_EQ(result.reason, ExecutionOutcome::unreachable);
+}
+
+// The box's best grasp moved 12 cm sideways: reachable and collision-free,
+// but the fingers close on air beside the box.
+GraspSet with_a_best_beside_the_box(const GraspSet& grasps) {
+  return with_a_moved_copy_of_the_best(grasps, Eigen::Vector3d(0.0, 0.12, 0.0));
+}
+
+// The preview (default 3): the best candidate closes on air in the robot's
+// model of the box (its triangulated cloud) as it would on the box; the next
+// one lifts the model, so it is the one executed, and it lifts the box.
+// Without the preview the best candidate is the attempt and grips nothing.
+TEST(ExecuteGrasp, ThePreviewExecutesFirstTheCandidateThatLiftsInTheRobotsModel) {
+  seed_planner(1);
+  const BoxCase box;
+  const GraspSet grasps = with_a_best_beside_the_box(box.grasps);
+  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, ExecutionOptions{});
+  ASSERT_EQ(result.previews.size(), 2u);
+  EXPECT_EQ(result.previews[0].rank, 0);
+  EXPECT_FALSE(result.previews[0].lifted);
+  EXPECT_EQ(result.previews[1].rank, 1);
+  EXPECT_TRUE(result.previews[1].lifted);
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_EQ(result.attempts.front().rank, 1);
+  EXPECT_TRUE(result.success) << result.reason << ": " << result.detail;
+  const Json json = result_to_json(result, ExecutionOptions{}, Json::object(), Json::object(), false);
+  ASSERT_EQ(json["previews"].size(), 2u);
+  EXPECT_EQ(json["previews"][1]["lifted"], true);
+
+  ExecutionOptions without;
+  without.preview = 0;
+  const ExecutionResult plain = execute_grasp(box.scene, box.robot, box.cloud, grasps, without);
+  EXPECT_TRUE(plain.previews.empty());
+  ASSERT_EQ(plain.attempts.size(), 1u);
+  EXPECT_EQ(plain.attempts.front().rank, 0);
+  EXPECT_FALSE(plain.success);
+}
+
+// The preview's choice comes from the cloud and the robot's models alone:
+// with the true box moved 30 cm out of the way the best grasp still lifts
+// the model, and only the real attempt, which closes on air, differs.
+TEST(ExecuteGrasp, ThePreviewSeesOnlyTheCloud) {
+  const BoxCase box;
+  const GraspSet& grasps = box.grasps;
+  ExecutionOptions options;
+  options.preview = 1;
+  seed_planner(1);
+  const ExecutionResult there = execute_grasp(box.scene, box.robot, box.cloud, grasps, options);
+  Scene moved = box.scene;
+  moved.object.position += Eigen::Vector3d(0.0, -0.3, 0.0);
+  const ExecutionResult elsewhere = execute_grasp(moved, box.robot, box.cloud, grasps, options);
+  ASSERT_EQ(there.previews.size(), 1u);
+  ASSERT_EQ(elsewhere.previews.size(), 1u);
+  EXPECT_EQ(there.previews[0].rank, elsewhere.previews[0].rank);
+  EXPECT_EQ(there.previews[0].lifted, elsewhere.previews[0].lifted);
+  EXPECT_EQ(there.previews[0].reason, elsewhere.previews[0].reason);
+  EXPECT_TRUE(there.previews[0].lifted);
+  EXPECT_TRUE(there.success) << there.reason << ": " << there.detail;
+  EXPECT_FALSE(elsewhere.success);
+  // The model: the scene's robot and time step, the object at the world
+  // origin (the cloud's frame) with the assumed density and friction, not the
+  // scene's.
+  Scene slippery = box.scene;
+  slippery.physics.friction = 0.1;
+  const Scene model = model_scene(slippery, 700.0, 0.5);
+  EXPECT_EQ(model.object.position, Eigen::Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(model.object.density, 700.0);
+  EXPECT_FALSE(model.object.mass.has_value());
+  EXPECT_DOUBLE_EQ(model.physics.friction, 0.5);
+  EXPECT_EQ(model.physics.time_step, box.scene.physics.time_step);
 }
 
 TEST(ExecutionOptions, CheckNamesTheOption) {
