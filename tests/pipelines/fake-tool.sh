@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Stand-in for every touchgrasp tool in the pipeline tests: writes each file
-# named by -o, --log, --markdown or --summary (one line: the tool's name)
+# named by -o, --log, --output-at-steps, --markdown or --summary (one line: the tool's name)
 # and nothing else. When an output path contains $TG_FAKE_FAIL, it fails
 # like a real tool (one error line, exit 1, no output).
 set -euo pipefail
@@ -8,7 +8,7 @@ tool=$(basename "$0")
 outputs=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    -o|--log|--markdown|--summary) outputs+=("$2"); shift 2 ;;
+    -o|--log|--output-at-steps|--markdown|--summary) outputs+=("$2"); shift 2 ;;
     *) shift ;;
   esac
 done

@@ -20,14 +20,15 @@ touchgrasp_golden_test(NAME simulate-explore.sphere-300-ideal-sensing
   OUTPUT contacts.ply
   GOLDEN golden/sphere-300-ideal.contacts.ply
   COMPARE_ARGS --tolerance-position 1e-6)
-# The adaptive budget (--max-steps): after 200 steps the default planner finds
-# no valid affordance on the sphere's cloud, after 300 it finds some, so the
-# run stops at 300. Its cloud is then the 300-step run's (the golden above),
+# The adaptive budget (--max-steps, one valid affordance wanted): after 200
+# steps the default planner finds none on the sphere's cloud, after 300 it
+# finds some, so the run stops at 300. Its cloud is then the 300-step run's (the golden above),
 # byte for byte, and its cloud after --steps the 200-step run's (the golden
 # made by a plain `--steps 200` run of the same options).
 touchgrasp_golden_test(NAME simulate-explore.adaptive-budget-stops-when-enough
   COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --log explore-log.json --steps 200 --seed 1
-          --log-interval 50 --gap-interval 50 --max-steps 1000 --check-interval 100 --output-at-steps at-steps.ply
+          --log-interval 50 --gap-interval 50 --max-steps 1000 --check-interval 100 --until-affordances 1
+          --output-at-steps at-steps.ply
   OUTPUT contacts.ply at-steps.ply
   GOLDEN golden/sphere-300.contacts.ply golden/sphere-200.contacts.ply
   COMPARE_ARGS --tolerance-position 1e-6
