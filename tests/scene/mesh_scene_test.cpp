@@ -27,7 +27,10 @@ TriangleMesh offset_box_mm() {
 class MeshSceneTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    path_ = (std::filesystem::path(::testing::TempDir()) / "tg-mesh-scene-box.off").string();
+    // One file per test: ctest -j runs the tests of this fixture at once, and
+    // one's TearDown must not remove the file another is reading.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    path_ = (std::filesystem::path(::testing::TempDir()) / ("tg-mesh-scene-box-" + test + ".off")).string();
     std::ofstream(path_) << "OFF\n0 0 0\n";  // the scene only needs the file to exist
   }
   void TearDown() override { std::filesystem::remove(path_); }
