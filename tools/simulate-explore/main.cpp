@@ -97,6 +97,18 @@ int main(int argc, char** argv) {
     const tg::ExplorationResult result = tg::explore_object(scene, robot, mesh_M, estimate, o, progress, enough);
     if (show_progress) std::fprintf(stderr, "\n");
     if (result.status != tg::ExplorationStatus::completed) std::fprintf(stderr, "simulate-explore: warning: %s\n", result.message.c_str());
+    if (!result.budget_checks.empty()) {
+      const tg::BudgetCheck& last = result.budget_checks.back();
+      if (last.enough) {
+        std::fprintf(stderr, "simulate-explore: adaptive budget: stopped at step %u (%zu valid affordances)\n",
+                     result.steps_done, last.count);
+      } else {
+        std::fprintf(stderr,
+                     "simulate-explore: adaptive budget: ran to step %u; the last look, at step %u, found %zu valid "
+                     "affordances of %d wanted\n",
+                     result.steps_done, last.step, last.count, until_affordances);
+      }
+    }
     if (result.physics_recoveries > 0) {
       std::fprintf(stderr,
                    "simulate-explore: warning: the physics watchdog caught %ld step(s); each was solved again from "
