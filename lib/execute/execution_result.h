@@ -141,7 +141,10 @@ struct ExecutionResult {
   struct Preview {
     int rank = -1;
     bool lifted = false;           // held and lifted in the model
-    ExecutionOutcome reason = ExecutionOutcome::none;
+    // The model attempt's outcome (execution_outcome_name), or
+    // "simulation_diverged" when the model's simulation blew up: a model
+    // that cannot be simulated predicts nothing, and the real attempt goes on.
+    std::string reason;
   };
   std::vector<Preview> previews;
   int chosen = -1;

@@ -128,9 +128,15 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
       --a;
       continue;
     }
-    const Attempt trial = simulate_attempt(scene_of_model, robot, cloud, plan, preview_options, &model);
     ++simulated;
-    result.previews.push_back({ranks[a], trial.success, trial.reason});
+    Attempt trial;
+    try {
+      trial = simulate_attempt(scene_of_model, robot, cloud, plan, preview_options, &model);
+    } catch (const WorkError&) {
+      result.previews.push_back({ranks[a], false, "simulation_diverged"});
+      continue;
+    }
+    result.previews.push_back({ranks[a], trial.success, execution_outcome_name(trial.reason)});
     if (trial.success) {
       std::rotate(ranks.begin(), ranks.begin() + a, ranks.begin() + a + 1);
       return;
