@@ -431,20 +431,15 @@ TEST(ExecuteGrasp, WithoutSkippingTheUnreachableBestIsTheAttempt) {
   EXPECT_EQ(result.reason, ExecutionOutcome::unreachable);
 }
 
-// The box's best grasp moved 12 cm sideways: reachable and collision-free,
-// but the fingers close on air beside the box.
-GraspSet with_a_best_beside_the_box(const GraspSet& grasps) {
-  return with_a_moved_copy_of_the_best(grasps, Eigen::Vector3d(0.0, 0.12, 0.0));
-}
-
-// The preview (default 3): the best candidate closes on air in the robot's
-// model of the box (its triangulated cloud) as it would on the box; the next
-// one lifts the model, so it is the one executed, and it lifts the box.
+// The preview (default 3): the best candidate, the box's best grasp moved 12
+// cm sideways (reachable, collision-free), closes on air in the robot's
+// model of the box (its triangulated cloud) as it would beside the box; the
+// next one lifts the model, so it is the one executed, and it lifts the box.
 // Without the preview the best candidate is the attempt and grips nothing.
 TEST(ExecuteGrasp, ThePreviewExecutesFirstTheCandidateThatLiftsInTheRobotsModel) {
-  seed_planner(1);
   const BoxCase box;
-  const GraspSet grasps = with_a_best_beside_the_box(box.grasps);
+  const GraspSet grasps = with_a_moved_copy_of_the_best(box.grasps, Eigen::Vector3d(0.0, 0.12, 0.0));
+  seed_planner(1);
   const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, ExecutionOptions{});
   ASSERT_EQ(result.previews.size(), 2u);
   EXPECT_EQ(result.previews[0].rank, 0);
