@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "core/error.h"
 #include "cloud_geometry/triangulation.h"
@@ -103,12 +104,13 @@ class Plans {
 // The preview (ExecutionOptions::preview): executes candidates in the
 // robot's model of the object, best first, passing over those the arm cannot
 // execute (skip_infeasible), until one lifts there or `preview` of them were
-// simulated; moves that one to the front of `ranks`. The options of the real attempt, less
-// what records it (trajectory, observer).
+// simulated; moves that one to the front of `ranks`. The options of the
+// real attempt, less what records it (trajectory, observer).
 void preview_in_model(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud, Plans& plans,
                       const ExecutionOptions& options, std::vector<int>& ranks, ExecutionResult& result) {
-  const TriangleMesh model = triangulate_cloud(cloud, TriangulationOptions{});
-  if (model.triangles.empty()) return;
+  // The model is triangulated once, when the first candidate to try on it
+  // comes up (none may: every candidate infeasible).
+  std::optional<TriangleMesh> model;
   const Scene scene_of_model = model_scene(scene, options.preview_density, options.preview_friction);
   ExecutionOptions preview_options = options;
   preview_options.record_trajectory = false;
@@ -128,10 +130,12 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
       --a;
       continue;
     }
+    if (!model) model = triangulate_cloud(cloud, TriangulationOptions{});
+    if (model->triangles.empty()) return;  // too few or collinear points: no surface to try on
     ++simulated;
     Attempt trial;
     try {
-      trial = simulate_attempt(scene_of_model, robot, cloud, plan, preview_options, &model);
+      trial = simulate_attempt(scene_of_model, robot, cloud, plan, preview_options, &*model);
     } catch (const WorkError&) {
       result.previews.push_back({ranks[a], false, "simulation_diverged"});
       continue;

@@ -119,7 +119,7 @@ class Explorer {
       const bool made_progress = recorder_.size() > 0 || deleted_attractive() > deleted_before;
       steps_without_progress = made_progress ? 0 : steps_without_progress + 1;
       const bool out_of_reach = recorder_.size() == 0 && steps_without_progress >= options_.unreachable_budget;
-      if (step == options_.steps) result.cloud_at_steps = recorder_.cloud();
+      if (adaptive && step == options_.steps) result.cloud_at_steps = recorder_.cloud();
       bool last = step == limit;
       if (adaptive && !last && !out_of_reach && step >= options_.steps &&
           (step - options_.steps) % options_.check_interval == 0) {
@@ -140,8 +140,9 @@ class Explorer {
     }
     if (options_.steps == 0) result.intervals.push_back(counts(0));
     result.cloud = recorder_.cloud();
-    // An unreachable run ends before `steps` with the empty cloud.
-    if (result.steps_done < static_cast<std::uint32_t>(options_.steps)) result.cloud_at_steps = result.cloud;
+    // A run that did not go past `steps` (no adaptive budget, enough at the
+    // first look, or out of reach before it) has one cloud.
+    if (result.steps_done <= static_cast<std::uint32_t>(options_.steps)) result.cloud_at_steps = result.cloud;
     result.reconfigurations = observer_.events();
     result.simulated_time = sim_.time();
     result.physics_recoveries = sim_.recoveries();

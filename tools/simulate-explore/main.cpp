@@ -18,7 +18,6 @@
 #include "explore/explorer.h"
 #include "faces/faces.h"
 #include "grasp/planner.h"
-#include "hand/hand_profile.h"
 #include "robot/robot_model.h"
 #include "scene/scene.h"
 #include "scene/scene_overrides.h"
@@ -83,11 +82,11 @@ int main(int argc, char** argv) {
     };
     // The adaptive budget's test: the planning stages with their default
     // parameters on the cloud so far (the cloud alone, what the robot sensed).
-    const tg::HandProfile hand = tg::read_hand_profile(scene.robot.hand_profile);
+    // The hand's filters and geometry come with the robot (the scene's profile).
     const tg::CloudTest enough = [&](const tg::OrientedCloud& cloud) {
       tg::CloudVerdict verdict;
       try {
-        verdict.count = tg::plan_grasps_from_cloud(cloud, hand).valid_count();
+        verdict.count = tg::plan_grasps_from_cloud(cloud, robot.hand()).valid_count();
       } catch (const tg::InputError&) {
         verdict.count = 0;  // too few points to grow faces or patches from
       }
