@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/random.h"
 #include "core/text.h"
@@ -15,7 +16,6 @@ namespace tg {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------- topologies
 
@@ -132,8 +132,20 @@ std::string metres(double value) {
 constexpr int kRings = 24;     // latitude rings of the sphere-like kinds
 constexpr int kSegments = 48;  // longitude segments
 
+// The half extents, one draw a statement: the order in which a call's
+// arguments are evaluated is unspecified (GCC goes right to left, clang left
+// to right), so three draws as one constructor's arguments gave a seed other
+// shapes under clang. z, y, x is the order GCC drew them in, which made the
+// shapes of data/objects/dev.
+Eigen::Vector3d random_half_extents(Random& random, double low, double high, double low_z) {
+  const double z = random.uniform(low_z, high);
+  const double y = random.uniform(low, high);
+  const double x = random.uniform(low, high);
+  return Eigen::Vector3d(x, y, z);
+}
+
 Shape superquadric(Random& random, double e1, double e2, const std::string& kind) {
-  const Eigen::Vector3d half(random.uniform(0.025, 0.045), random.uniform(0.025, 0.045), random.uniform(0.022, 0.045));
+  const Eigen::Vector3d half = random_half_extents(random, 0.025, 0.045, 0.022);
   Shape shape;
   shape.mesh = sphere_topology(kRings, kSegments, Eigen::Vector3d(0, 0, -half.z()), Eigen::Vector3d(0, 0, half.z()),
                                [&](int i, int j) {
@@ -150,7 +162,7 @@ Shape superquadric(Random& random, double e1, double e2, const std::string& kind
 }
 
 Shape rounded_box(Random& random) {
-  const Eigen::Vector3d half(random.uniform(0.02, 0.045), random.uniform(0.02, 0.045), random.uniform(0.02, 0.045));
+  const Eigen::Vector3d half = random_half_extents(random, 0.02, 0.045, 0.02);
   const double radius = random.uniform(0.003, 0.012);
   const Eigen::Vector3d inner = half.array() - radius;
   // A sphere of the corner radius split along the three mid-planes and
