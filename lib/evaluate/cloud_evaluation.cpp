@@ -5,6 +5,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/option_list.h"
 #include "core/random.h"
@@ -15,7 +16,6 @@ namespace tg {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMinCoverageSamples = 1000;
 constexpr std::size_t kMaxCoverageSamples = 2000000;
 constexpr std::uint32_t kNeverCovered = std::numeric_limits<std::uint32_t>::max();

@@ -4,6 +4,7 @@
 // them from it; check() and to_json() of each struct come from it.
 #include <cmath>
 
+#include "core/constants.h"
 #include "core/option_list.h"
 #include "explore/contact_recorder.h"
 #include "explore/exploration_field.h"
@@ -14,7 +15,6 @@
 namespace tg {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 void declare_options(OptionList& list, PotentialFieldOptions& o) {

@@ -32,9 +32,6 @@
 #include <flann/algorithms/kdtree_single_index.h>
 #include <flann/util/result_set.h>
 #pragma GCC visibility pop
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -46,6 +43,7 @@
 #include "core/option_list.h"
 #include "core/parallel.h"
 #include "faces/faces.h"
+#include "faces/radius_search.h"
 #include "cloud_geometry/pca.h"
 #include "cloud_geometry/polygon.h"
 
@@ -86,7 +84,8 @@ void over_ranges(std::size_t n, int threads, const Work& work) {
 // vectors and the OpenMP region FLANN opens for each one-query call (a
 // sixth of a single-threaded run's time): the same neighbours in the same order, ties
 // included (tests/faces: NearestListsAreKdTreeFlanns).
-// Within a radius: pcl::KdTreeFLANN's radiusSearch (sorted by distance).
+// Within a radius: pcl::KdTreeFLANN's radiusSearch (sorted by distance;
+// faces/radius_search.h).
 class NeighbourSearch {
  public:
   explicit NeighbourSearch(const std::vector<Eigen::Vector3d>& positions) : size_(positions.size()) {
@@ -124,24 +123,9 @@ class NeighbourSearch {
 
   // Every point's points within `radius` (itself included), by increasing distance.
   Neighbourhoods within(double radius, int threads) {
-    if (!radius_tree_) {
-      pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-      cloud->resize(size_);
-      for (std::size_t i = 0; i < size_; ++i) {
-        (*cloud)[i] = pcl::PointXYZ(points_[3 * i], points_[3 * i + 1], points_[3 * i + 2]);
-      }
-      radius_tree_ = std::make_unique<pcl::KdTreeFLANN<pcl::PointXYZ>>();
-      radius_tree_->setInputCloud(cloud);
-      radius_cloud_ = cloud;
-    }
+    if (!radius_search_) radius_search_ = std::make_unique<RadiusSearch>(points_);
     return search(threads, 0, [&](std::size_t first, std::size_t last, Neighbourhoods& part) {
-      pcl::Indices found;
-      std::vector<float> distances;
-      for (std::size_t i = first; i < last; ++i) {
-        radius_tree_->radiusSearch((*radius_cloud_)[i], radius, found, distances);
-        for (const auto j : found) part.indices.push_back(static_cast<int>(j));
-        part.begin.push_back(part.indices.size());
-      }
+      radius_search_->within(first, last, radius, part.begin, part.indices);
     });
   }
 
@@ -179,8 +163,7 @@ class NeighbourSearch {
   std::size_t size_;
   std::vector<float> points_;  // x, y, z of every point, as the kd-trees hold them
   std::unique_ptr<NearestIndex> nearest_index_;
-  std::unique_ptr<pcl::KdTreeFLANN<pcl::PointXYZ>> radius_tree_;
-  pcl::PointCloud<pcl::PointXYZ>::ConstPtr radius_cloud_;
+  std::unique_ptr<RadiusSearch> radius_search_;
 };
 
 // The k nearest lists (radius 0) or the lists within radius.

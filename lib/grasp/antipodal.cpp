@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/option_list.h"
 #include "cloud_geometry/polygon.h"
@@ -11,7 +12,6 @@
 namespace tg {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Corners of the polygon that stands for a patch's disc.
 constexpr int kDiscCorners = 16;
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "cloud_geometry/polygon.h"
@@ -13,7 +14,6 @@
 namespace tg {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Below this length a cross product of unit vectors counts as zero.
 constexpr double kParallelTolerance = 1e-9;
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/option_list.h"
 
@@ -17,7 +18,6 @@ extern "C" {
 namespace tg {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Singular values below this fraction of the largest count as zero: the
 // wrenches then span fewer than 6 dimensions.
 constexpr double kRankTolerance = 1e-9;

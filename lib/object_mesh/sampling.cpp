@@ -6,13 +6,13 @@
 
 #include <Eigen/Geometry>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/option_list.h"
 
 namespace tg {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // A unit vector perpendicular to n (n unit).
 Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& n) {

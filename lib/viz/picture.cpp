@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "viz/number_text.h"
 
@@ -11,7 +12,6 @@ namespace tg {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 using viz::number;
 

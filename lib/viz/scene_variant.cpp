@@ -4,13 +4,13 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace tg {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Relative to `folder` when both lie in one tree (their first component
 // below the root agrees, e.g. /work/...), so a run folder moves with its
