@@ -3,12 +3,19 @@
 # (-DTOUCHGRASP_SANITIZE=ON) in its own build folder. Any sanitizer report
 # fails the test it happens in: ASan aborts on the first error, UBSan is
 # built with -fno-sanitize-recover, and leaks are reported at exit.
+# The build is clang's with the libFuzzer instrumentation as well
+# (-DTOUCHGRASP_FUZZ=ON), so the same folder holds the fuzz targets and
+# scripts/ci-fuzz.sh can run them without building the libraries a second
+# time (FUZZ_NO_BUILD=1 BUILD_DIR=<this folder>): CI compiles the
+# instrumented code once. The instrumentation only counts; without the
+# libFuzzer driver its callbacks are the sanitizer runtime's no-ops.
 #   BUILD_DIR        build folder (default build-asan)
 #   SANITIZE_EXCLUDE ctest -LE regex of labels left out (default "slow": the
 #                    end-to-end pipelines, minutes each already without ASan;
 #                    their stages are covered by the per-tool tests)
 #   SANITIZE_TARGETS build only these targets (default: all)
 #   SANITIZE_TESTS   ctest -R regex, run only these tests (default: all)
+#   UNITY_BUILD      ON (default) or OFF, as in scripts/run-tests.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build-asan}
@@ -17,8 +24,8 @@ exclude=${SANITIZE_EXCLUDE-slow}
 # -O1 -g1: what the sanitizers' documentation recommends for usable reports
 # (line numbers in every frame), and half the compile time of -O2 -g on the
 # CGAL translation units (51 s against 109 s for triangulation_cgal.cpp).
-cmake -S . -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTOUCHGRASP_SANITIZE=ON \
-  -DTOUCHGRASP_BUILD_BENCHMARKS=OFF \
+CC=clang CXX=clang++ cmake -S . -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTOUCHGRASP_SANITIZE=ON \
+  -DTOUCHGRASP_FUZZ=ON -DTOUCHGRASP_BUILD_BENCHMARKS=OFF -DCMAKE_UNITY_BUILD="${UNITY_BUILD:-ON}" \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
 if [[ -n ${SANITIZE_TARGETS:-} ]]; then
   # shellcheck disable=SC2086
