@@ -24,9 +24,14 @@ if(TOUCHGRASP_SANITIZE)
   endif()
 endif()
 if(TOUCHGRASP_FUZZ)
-  # Coverage feedback and sanitizers in every library the fuzz targets link.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # The sanitizers everywhere; libFuzzer's coverage feedback
+  # (-fsanitize=fuzzer-no-link, see touchgrasp_module) only in the modules
+  # whose readers the fuzz targets drive: its comparison hooks doubled the
+  # time of the physics and geometry tests that scripts/ci-sanitize.sh runs
+  # in the same build, where no fuzz input ever goes.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  set(TOUCHGRASP_FUZZ_COVERAGE_MODULES core scene hand robot faces grasp)
 endif()
 
 # Third-party libraries, each through its own CMake config (Debian 12 packages,

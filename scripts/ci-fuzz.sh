@@ -18,15 +18,14 @@ seconds=${FUZZ_SECONDS:-60}
 jobs=${FUZZ_JOBS:-2}
 targets=${FUZZ_TARGETS:-"cloud_ply mesh obj scene faces grasps hand_profile urdf"}
 
-# The libraries get coverage instrumentation (fuzzer-no-link) and the
-# sanitizers; the fuzz targets themselves link the libFuzzer driver.
+# -DTOUCHGRASP_FUZZ=ON: the sanitizers everywhere, coverage instrumentation
+# (fuzzer-no-link) in the reader modules (CMakeLists.txt); the fuzz targets
+# themselves link the libFuzzer driver.
 if [[ -z ${FUZZ_NO_BUILD:-} ]]; then
-  sanitizers="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
   # -O1 -g1 as in ci-sanitize.sh: line numbers in reports, half the compile time.
   CC=clang CXX=clang++ cmake -S . -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    -DTOUCHGRASP_FUZZ=ON -DTOUCHGRASP_BUILD_TESTS=OFF -DTOUCHGRASP_BUILD_BENCHMARKS=OFF \
-    "-DCMAKE_CXX_FLAGS=${sanitizers}" "-DCMAKE_C_FLAGS=-fsanitize=fuzzer-no-link,address,undefined"
+    -DTOUCHGRASP_FUZZ=ON -DTOUCHGRASP_BUILD_TESTS=OFF -DTOUCHGRASP_BUILD_BENCHMARKS=OFF
   build_targets=()
   for target in ${targets}; do build_targets+=("fuzz_${target}"); done
   cmake --build "${build_dir}" -j2 --target "${build_targets[@]}"

@@ -7,8 +7,9 @@
 # (-DTOUCHGRASP_FUZZ=ON), so the same folder holds the fuzz targets and
 # scripts/ci-fuzz.sh can run them without building the libraries a second
 # time (FUZZ_NO_BUILD=1 BUILD_DIR=<this folder>): CI compiles the
-# instrumented code once. The instrumentation only counts; without the
-# libFuzzer driver its callbacks are the sanitizer runtime's no-ops.
+# instrumented code once. The coverage instrumentation (only in the reader
+# modules, CMakeLists.txt) only counts; without the libFuzzer driver its
+# callbacks are the sanitizer runtime's no-ops.
 #   BUILD_DIR        build folder (default build-asan)
 #   SANITIZE_EXCLUDE ctest -LE regex of labels left out (default "slow": the
 #                    end-to-end pipelines, minutes each already without ASan;
