@@ -15,7 +15,8 @@ option(TOUCHGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TOUCHGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOUCHGRASP_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
-if(TOUCHGRASP_SANITIZE)
+# The fuzz targets' build is sanitized as well (fuzz/, scripts/ci-fuzz.sh).
+if(TOUCHGRASP_SANITIZE OR TOUCHGRASP_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # GCC's ASan instrumentation gives false -Wmaybe-uninitialized inside <regex>.
@@ -24,13 +25,11 @@ if(TOUCHGRASP_SANITIZE)
   endif()
 endif()
 if(TOUCHGRASP_FUZZ)
-  # The sanitizers everywhere; libFuzzer's coverage feedback
-  # (-fsanitize=fuzzer-no-link, see touchgrasp_module) only in the modules
-  # whose readers the fuzz targets drive: its comparison hooks doubled the
-  # time of the physics and geometry tests that scripts/ci-sanitize.sh runs
-  # in the same build, where no fuzz input ever goes.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # libFuzzer's coverage feedback (-fsanitize=fuzzer-no-link, see
+  # touchgrasp_module) only in the modules whose readers the fuzz targets
+  # drive: its comparison hooks doubled the time of the physics and geometry
+  # tests that scripts/ci-sanitize.sh runs in the same build, where no fuzz
+  # input ever goes.
   set(TOUCHGRASP_FUZZ_COVERAGE_MODULES core scene hand robot faces grasp)
 endif()
 

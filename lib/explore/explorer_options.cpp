@@ -14,9 +14,6 @@
 
 namespace tg {
 
-namespace {
-}
-
 void declare_options(OptionList& list, PotentialFieldOptions& o) {
   list.add("--attractive-gain", o.attractive_gain, "k_a of each attractive source").positive();
   list.add("--attractive-softening", o.attractive_softening,

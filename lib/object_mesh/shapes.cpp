@@ -16,7 +16,6 @@ namespace tg {
 
 namespace {
 
-
 // ---------------------------------------------------------------- topologies
 
 // A sphere's topology: a bottom pole, `rings` rings of `segments` vertices

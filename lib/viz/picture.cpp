@@ -12,7 +12,6 @@ namespace tg {
 
 namespace {
 
-
 using viz::number;
 
 std::string point(const Eigen::Vector3d& p) { return number(p.x()) + "," + number(p.y()) + "," + number(p.z()); }

@@ -11,7 +11,6 @@ namespace tg {
 
 namespace {
 
-
 // Relative to `folder` when both lie in one tree (their first component
 // below the root agrees, e.g. /work/...), so a run folder moves with its
 // tree; absolute otherwise (a run in /tmp of data in /work).
