@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/option_list.h"
 #include "cloud_geometry/polygon.h"
+#include "grasp/mass_centre.h"
 
 namespace tg {
 namespace {
@@ -117,7 +118,8 @@ double patch_curvature(const OrientedCloud& cloud, const Face& patch) {
 std::vector<Affordance> antipodal_affordances(const OrientedCloud& cloud, const Eigen::Vector3d& principal_component,
                                               const GraspFilterParameters& filters,
                                               const GraspGeometryParameters& geometry, double friction,
-                                              const AntipodalOptions& options) {
+                                              const AntipodalOptions& options,
+                                              const std::optional<Eigen::Vector3d>& prefer_near) {
   std::vector<int> seeds;
   const std::vector<Face> patches = antipodal_patches(cloud, options, &seeds);
   const double cos_cone = std::cos(std::atan(friction));
@@ -126,6 +128,7 @@ std::vector<Affordance> antipodal_affordances(const OrientedCloud& cloud, const 
   struct Candidate {
     std::size_t i, j;
     FilterOutputs filters;
+    double offset;  // horizontal distance of the grasp centre from prefer_near; 0 without
   };
   std::vector<Candidate> candidates;
   for (std::size_t i = 0; i < patches.size(); ++i) {
@@ -136,10 +139,17 @@ std::vector<Affordance> antipodal_affordances(const OrientedCloud& cloud, const 
       const Eigen::Vector3d l = between / distance;
       if (-patches[i].normal.dot(l) < cos_cone || patches[j].normal.dot(l) < cos_cone) continue;
       const FilterOutputs o = evaluate_pair(patches[i], patches[j], patch_filters);
-      if (o.valid) candidates.push_back(Candidate{i, j, o});
+      if (!o.valid) continue;
+      // The lever of the grasp grasp_for_pair makes (centre and pinch axis as there).
+      const double offset =
+          prefer_near ? pinch_axis_lever(0.5 * (patches[i].centroid + patches[j].centroid),
+                                         grasping_plane_normal(patches[i].normal, patches[j].normal), *prefer_near)
+                      : 0.0;
+      candidates.push_back(Candidate{i, j, o, offset});
     }
   }
   std::sort(candidates.begin(), candidates.end(), [&](const Candidate& x, const Candidate& y) {
+    if (x.offset != y.offset) return x.offset < y.offset;
     if (x.filters.score != y.filters.score) return x.filters.score > y.filters.score;
     if (seeds[x.i] != seeds[y.i]) return seeds[x.i] < seeds[y.i];
     return seeds[x.j] < seeds[y.j];

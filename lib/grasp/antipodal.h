@@ -35,6 +35,7 @@
 // pairs (both seeds within patch_radius of an already kept pair's seeds,
 // either way round) only the best-scored is kept; at most max_affordances.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,9 +80,13 @@ double patch_curvature(const OrientedCloud& cloud, const Face& patch);
 
 // Valid antipodal affordances with their grasps, by decreasing score, equal
 // scores by seed indices; source antipodal, faces -1, points the seeds.
+// With `prefer_near`, by increasing lever arm of a weight there about the
+// grasp's pinch axis instead (grasp/mass_centre.h), then by score: the ranking by the estimated centre of
+// mass (grasp/planner.h) then also decides which max_affordances pairs are kept.
 std::vector<Affordance> antipodal_affordances(const OrientedCloud& cloud, const Eigen::Vector3d& principal_component,
                                               const GraspFilterParameters& filters,
                                               const GraspGeometryParameters& geometry, double friction,
-                                              const AntipodalOptions& options);
+                                              const AntipodalOptions& options,
+                                              const std::optional<Eigen::Vector3d>& prefer_near = std::nullopt);
 
 }  // namespace tg

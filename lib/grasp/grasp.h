@@ -123,6 +123,10 @@ struct Affordance {
   // planned finger targets, for the affordances it was computed for.
   std::optional<GraspQuality> quality;
   double quality_filter = 0.0;  // 0 without force closure, else 1 + min(epsilon / k_epsilon, 0.1)
+  // Lever arm (m) of the weight at the estimated centre of mass about the
+  // grasp's pinch axis (grasp/mass_centre.h), for the planned grasps beyond
+  // the paper.
+  std::optional<double> mass_centre_offset;
 };
 
 struct GraspSet {
@@ -139,6 +143,9 @@ struct GraspSet {
   // options, written as "planning"; the affordances then carry source and
   // quality fields. Null for the paper's pipeline, whose document is unchanged.
   Json planning;
+  // Beyond the paper: the centre of mass estimated from the cloud (the
+  // centroid of its convex hull, grasp/mass_centre.h), written in "cloud".
+  std::optional<Eigen::Vector3d> mass_centre_estimate;
 
   std::size_t valid_count() const;
 };

@@ -36,7 +36,7 @@ void declare_options(OptionList& list, GraspPlanningOptions& o) {
   // On the command line as on/off/preset and with --preset (filter-grasps).
   list.add("", "antipodal", o.antipodal, "antipodal patch pairs beside the planar face pairs");
   list.add("", "quality", o.quality, "the fifth filter: force closure and epsilon");
-  list.add("", "rank_by", o.rank_by, "ranking key").one_of({"score", "quality"});
+  list.add("", "rank_by", o.rank_by, "ranking key").one_of({"score", "quality", "mass_centre"});
   list.add("--k-epsilon", o.k_epsilon, "normalisation of the fifth filter").positive();
   declare_options(list, o.quality_options);
   declare_options(list, o.antipodal_options);

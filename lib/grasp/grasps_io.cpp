@@ -98,6 +98,7 @@ Json grasps_to_json(const GraspSet& set) {
                                 {"finger_spacing", set.geometry.finger_spacing}};
   document["cloud"] = Json{{"centroid", to_json(set.cloud_centroid)},
                            {"principal_component", to_json(set.principal_component)}};
+  if (set.mass_centre_estimate) document["cloud"]["mass_centre_estimate"] = to_json(*set.mass_centre_estimate);
   document["face_count"] = set.face_count;
   document["affordance_count"] = set.affordances.size();
   document["valid_count"] = set.valid_count();
@@ -123,6 +124,7 @@ Json grasps_to_json(const GraspSet& set) {
       entry["points"] = a.source == AffordanceSource::antipodal ? Json::array({a.point_1, a.point_2}) : Json(nullptr);
       entry["quality"] = quality_to_json(a.quality);
       entry["quality_filter"] = a.quality_filter;
+      entry["mass_centre_offset"] = a.mass_centre_offset ? Json(*a.mass_centre_offset) : Json(nullptr);
     }
     affordances.push_back(std::move(entry));
   }
@@ -148,6 +150,9 @@ GraspSet grasps_from_json(const JsonDocument& document) {
   const JsonView cloud = root.at("cloud");
   set.cloud_centroid = cloud.at("centroid").vector3();
   set.principal_component = cloud.at("principal_component").vector3();
+  if (const std::optional<JsonView> estimate = cloud.find("mass_centre_estimate")) {
+    set.mass_centre_estimate = estimate->vector3();
+  }
   set.face_count = static_cast<std::size_t>(root.integer_or("face_count", 0));
   if (const std::optional<JsonView> planning = root.find("planning")) set.planning = planning->json();
   for (const JsonView& entry : root.at("affordances").elements()) {
@@ -165,6 +170,9 @@ GraspSet grasps_from_json(const JsonDocument& document) {
     }
     if (const std::optional<JsonView> quality = entry.find("quality")) a.quality = quality_from_json(*quality);
     a.quality_filter = entry.number_or("quality_filter", 0.0);
+    if (const std::optional<JsonView> offset = entry.find("mass_centre_offset"); offset && !offset->is_null()) {
+      a.mass_centre_offset = offset->number();
+    }
     FilterOutputs& f = a.filters;
     f.phi = entry.at("phi").number();
     f.parallelism = entry.at("parallelism").number();

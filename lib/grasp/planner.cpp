@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/option_list.h"
+#include "grasp/mass_centre.h"
 
 namespace tg {
 namespace {
@@ -77,10 +78,14 @@ GraspSet plan_grasps_on_cloud(const FaceSet& faces, const OrientedCloud& cloud, 
   GraspSet set = plan_grasps(faces, filters, geometry, options.threads);
   if (!options.beyond_paper()) return set;
   set.planning = options.to_json();
+  // The lever arm of the object's weight about each planned grasp (grasp/mass_centre.h).
+  set.mass_centre_estimate = hull_centroid(cloud.positions);
+  if (!set.mass_centre_estimate && !cloud.empty()) set.mass_centre_estimate = centroid_of(cloud);
   if (options.antipodal && !cloud.empty()) {
-    std::vector<Affordance> antipodal = antipodal_affordances(cloud, faces.principal_component, filters, geometry,
-                                                              options.quality_options.friction,
-                                                              options.antipodal_options);
+    std::vector<Affordance> antipodal = antipodal_affordances(
+        cloud, faces.principal_component, filters, geometry, options.quality_options.friction,
+        options.antipodal_options,
+        options.rank_by == "mass_centre" ? set.mass_centre_estimate : std::optional<Eigen::Vector3d>());
     set.affordances.insert(set.affordances.end(), std::make_move_iterator(antipodal.begin()),
                            std::make_move_iterator(antipodal.end()));
   }
@@ -99,10 +104,18 @@ GraspSet plan_grasps_on_cloud(const FaceSet& faces, const OrientedCloud& cloud, 
       if (!a.filters.valid) a.grasp.reset();
     }
   }
+  if (set.mass_centre_estimate) {
+    for (Affordance& a : set.affordances) {
+      if (!a.grasp) continue;
+      a.mass_centre_offset = pinch_axis_lever(a.grasp->centre, a.grasp->plane_normal, *set.mass_centre_estimate);
+    }
+  }
   const auto epsilon = [](const Affordance& a) { return a.quality ? a.quality->epsilon : 0.0; };
+  const auto offset = [](const Affordance& a) { return a.mass_centre_offset.value_or(0.0); };
   std::stable_sort(set.affordances.begin(), set.affordances.end(), [&](const Affordance& x, const Affordance& y) {
     if (x.filters.valid != y.filters.valid) return x.filters.valid;
     if (options.rank_by == "quality" && epsilon(x) != epsilon(y)) return epsilon(x) > epsilon(y);
+    if (options.rank_by == "mass_centre" && offset(x) != offset(y)) return offset(x) < offset(y);
     return x.filters.score > y.filters.score;
   });
   return set;

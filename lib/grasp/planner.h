@@ -16,8 +16,11 @@
 //
 // Ranking: "score" sorts by decreasing score (planar pairs before antipodal
 // ones of equal score); "quality" puts the valid affordances first by
-// decreasing epsilon, then by score. The order of the document is the order
-// in which execute-grasp tries the affordances.
+// decreasing epsilon, then by score; "mass_centre" by increasing lever arm
+// of the weight at the estimated centre of mass about the grasp's pinch axis
+// (grasp/mass_centre.h; every planned grasp beyond the paper records it),
+// then by score. The order of the document is the order in which
+// execute-grasp tries the affordances.
 
 #include <string>
 
@@ -37,7 +40,9 @@ struct GraspPlanningOptions {
   // Off by default: on explored clouds of dev seeds it did not raise the
   // lifted rate (docs/planning.md).
   bool quality = false;
-  // "score" or "quality" (needs quality on).
+  // "score", "quality" (needs quality on) or "mass_centre". Score by default:
+  // on explored clouds of dev seeds neither other key raised the lifted rate
+  // (docs/planning.md).
   std::string rank_by = "score";
   // Normalisation k_epsilon of the fifth filter.
   double k_epsilon = 1.0;

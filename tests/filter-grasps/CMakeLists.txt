@@ -32,6 +32,13 @@ touchgrasp_golden_test(NAME filter-grasps.sphere-rank-by-quality
   COMMAND filter-grasps ${faces}/sphere.faces.json --cloud ${clouds}/sphere.ply --quality on --rank-by quality
     -o grasps.json
   OUTPUT grasps.json GOLDEN golden/sphere.rank-by-quality.grasps.json COMPARE_ARGS ${compare_default})
+# Ranked by the lever of the weight about the pinch axis (grasp/mass_centre.h):
+# on the receiver the pinches from its top to its bottom come first (a vertical
+# pinch axis: no lever), then the level pinches by their lever.
+touchgrasp_golden_test(NAME filter-grasps.receiver-rank-by-mass-centre
+  COMMAND filter-grasps ${faces}/receiver.faces.json --cloud ${clouds}/receiver.ply --rank-by mass_centre
+    -o grasps.json
+  OUTPUT grasps.json GOLDEN golden/receiver.rank-by-mass-centre.grasps.json COMPARE_ARGS ${compare_default})
 touchgrasp_exit_test(NAME filter-grasps.missing-cloud EXIT_CODE 2 NO_FILES_CREATED
   COMMAND filter-grasps ${faces}/box.faces.json --cloud ${CMAKE_CURRENT_SOURCE_DIR}/no-such-cloud.ply -o grasps.json
   STDERR_MATCHES "no-such-cloud.ply")

@@ -2,3 +2,5 @@ touchgrasp_unit_test(grasp_test SOURCES grasp_test.cpp DEPENDS touchgrasp_grasp 
 touchgrasp_unit_test(grasp_quality_test SOURCES quality_test.cpp DEPENDS touchgrasp_grasp touchgrasp_core)
 touchgrasp_unit_test(grasp_antipodal_test SOURCES antipodal_test.cpp
   DEPENDS touchgrasp_grasp touchgrasp_faces touchgrasp_core)
+touchgrasp_unit_test(grasp_mass_centre_test SOURCES mass_centre_test.cpp
+  DEPENDS touchgrasp_grasp touchgrasp_faces touchgrasp_core)

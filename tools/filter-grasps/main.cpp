@@ -42,8 +42,10 @@ the planned finger contacts as a fifth filter (--quality on); these read the clo
       ->check(CLI::IsMember({"on", "off", "preset"}));
   tool.app().add_option("--quality", quality, "fifth filter, force closure and epsilon: on, off, or preset")
       ->check(CLI::IsMember({"on", "off", "preset"}));
-  tool.app().add_option("--rank-by", rank_by, "ranking key: score, quality (epsilon first), or preset (score)")
-      ->check(CLI::IsMember({"score", "quality", "preset"}));
+  tool.app().add_option("--rank-by", rank_by,
+                        "ranking key of the valid affordances: score, quality (epsilon first), mass_centre (the grasp "
+                        "nearest the centre of mass the cloud's convex hull gives, across gravity, first), or preset")
+      ->check(CLI::IsMember({"score", "quality", "mass_centre", "preset"}));
   tg::add_declared(tool, options, "grasp planning options");
   return tool.run(argc, argv, [&] {
     if (hand_path.empty()) hand_path = tg::default_hand_profile_path();
