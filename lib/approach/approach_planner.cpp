@@ -178,7 +178,7 @@ bool recheck_path(const CloudCollisionChecker& checker, const PlannerOptions& op
   double min_clearance = std::numeric_limits<double>::infinity();
   bool all_valid = true;
   for (const auto& X : interpolate_path(result.path, 0.5 * options.motion_resolution, options.rotation_weight)) {
-    min_clearance = std::min(min_clearance, checker.clearance(X));
+    min_clearance = std::min(min_clearance, checker.clearance(X, min_clearance));
     all_valid = all_valid && checker.is_valid(X);
   }
   result.statistics.min_clearance = min_clearance;

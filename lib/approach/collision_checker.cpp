@@ -75,10 +75,12 @@ double CloudCollisionChecker::ground_clearance(const CollisionShape& shape, cons
   return centre_z - reach - options_.ground_height;
 }
 
-double CloudCollisionChecker::shape_clearance(const CollisionShape& shape, const Eigen::Isometry3d& X_WS) const {
+double CloudCollisionChecker::shape_clearance(const CollisionShape& shape, const Eigen::Isometry3d& X_WS,
+                                             double below) const {
   // The point nearest the shape origin bounds the answer from above (the
   // origin lies in the shape); every point nearer the shape than that bound
-  // lies within bound + bounding_radius of the origin.
+  // (or than `below`, when less) lies within bound + bounding_radius of the
+  // origin, since the shape lies within bounding_radius of it.
   const Eigen::Vector3d origin = X_WS.translation();
   std::size_t nearest = 0;
   double nearest_distance = 0.0;
@@ -86,7 +88,7 @@ double CloudCollisionChecker::shape_clearance(const CollisionShape& shape, const
   const Eigen::Isometry3d X_SW = X_WS.inverse();
   double best = shape.signed_distance(X_SW * obstacles_.point(nearest));
   // A minimum does not depend on the order of the points.
-  obstacles_.visit_within(origin, std::max(best, 0.0) + shape.bounding_radius(), [&](std::size_t i) {
+  obstacles_.visit_within(origin, std::max(std::min(best, below), 0.0) + shape.bounding_radius(), [&](std::size_t i) {
     best = std::min(best, shape.signed_distance(X_SW * obstacles_.point(i)));
     return true;
   });
@@ -112,12 +114,14 @@ bool CloudCollisionChecker::is_valid(const Eigen::Isometry3d& X_WH) const {
   return true;
 }
 
-ClearanceReport CloudCollisionChecker::report(const Eigen::Isometry3d& X_WH) const {
+ClearanceReport CloudCollisionChecker::report(const Eigen::Isometry3d& X_WH, double below) const {
   ClearanceReport report;
   for (std::size_t s = 0; s < hand_.shapes.size(); ++s) {
     const CollisionShape& shape = hand_.shapes[s];
     const Eigen::Isometry3d X_WS = X_WH * shape.X_HS;
-    const double to_points = shape_clearance(shape, X_WS);
+    // A shape replaces the nearest so far only when strictly nearer, so the
+    // nearest so far bounds what needs to be exact as `below` does.
+    const double to_points = shape_clearance(shape, X_WS, std::min(report.clearance, below));
     if (to_points < report.clearance) {
       report = ClearanceReport{to_points, static_cast<int>(s), false, false};
     }

@@ -76,9 +76,17 @@ class CloudCollisionChecker {
   // clearance(X_WH) > safety_margin, with early exits.
   bool is_valid(const Eigen::Isometry3d& X_WH) const;
   // Signed distance of the hand to the nearest obstacle point (m): exact for
-  // the shapes, negative when a shape origin is inside the cloud.
-  double clearance(const Eigen::Isometry3d& X_WH) const { return report(X_WH).clearance; }
-  ClearanceReport report(const Eigen::Isometry3d& X_WH) const;
+  // the shapes, negative when a shape origin is inside the cloud. With
+  // `below`, exact only where it is less than `below`; otherwise some value
+  // at least `below` (and the report's shape and flags may be others): the
+  // least clearance along a path needs each pose's value only where it is
+  // less than the least so far, and the points farther from a shape than
+  // that need not be visited.
+  double clearance(const Eigen::Isometry3d& X_WH,
+                   double below = std::numeric_limits<double>::infinity()) const {
+    return report(X_WH, below).clearance;
+  }
+  ClearanceReport report(const Eigen::Isometry3d& X_WH, double below = std::numeric_limits<double>::infinity()) const;
 
   // Inside test of one point (see CollisionCheckOptions::inside_test).
   bool inside_cloud(const Eigen::Vector3d& p_W) const;
@@ -89,7 +97,8 @@ class CloudCollisionChecker {
   std::size_t obstacle_point_count() const { return obstacles_.size(); }
 
  private:
-  double shape_clearance(const CollisionShape& shape, const Eigen::Isometry3d& X_WS) const;
+  // Exact where less than `below` (clearance() above).
+  double shape_clearance(const CollisionShape& shape, const Eigen::Isometry3d& X_WS, double below) const;
   double ground_clearance(const CollisionShape& shape, const Eigen::Isometry3d& X_WS) const;
 
   HandCollisionModel hand_;

@@ -68,6 +68,39 @@ TEST(CloudCollisionChecker, ClearanceMatchesBruteForceAndValidityAgrees) {
   EXPECT_GT(invalid, 30);
 }
 
+// The bounded clearance (what the least clearance along a path needs): bit
+// for bit the exact value where that is below the bound, at least the bound
+// elsewhere; the report's nearest shape is the exact report's below the bound.
+TEST(CloudCollisionChecker, ClearanceBelowABoundIsExactUnderItAndAtLeastItOtherwise) {
+  const Eigen::Vector3d centre(0.4, 0.0, 0.2);
+  const OrientedCloud cloud = test::box_cloud(centre, {0.035, 0.025, 0.075}, 0.01);
+  CollisionCheckOptions options;
+  options.ground_height = 0.15;  // the ground nearest for some poses
+  const CloudCollisionChecker checker(cloud, test::test_hand(), options);
+  Random random(8);
+  int under = 0, over = 0;
+  for (int i = 0; i < 400; ++i) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::AngleAxisd(random.uniform(0, 6.28), random.unit_vector()).toRotationMatrix();
+    X.translation() = centre + 0.2 * Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+    const ClearanceReport exact = checker.report(X);
+    const double below = random.uniform(-0.02, 0.1);
+    const ClearanceReport bounded = checker.report(X, below);
+    if (exact.clearance < below) {
+      ++under;
+      EXPECT_EQ(bounded.clearance, exact.clearance);
+      EXPECT_EQ(bounded.shape, exact.shape);
+      EXPECT_EQ(bounded.inside, exact.inside);
+      EXPECT_EQ(bounded.ground, exact.ground);
+    } else {
+      ++over;
+      EXPECT_GE(bounded.clearance, below);
+    }
+  }
+  EXPECT_GT(under, 50);
+  EXPECT_GT(over, 50);
+}
+
 TEST(CloudCollisionChecker, MarginIsTheThreshold) {
   OrientedCloud cloud;
   cloud.positions.push_back({0.0, 0.0, 0.5});
