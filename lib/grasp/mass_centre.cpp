@@ -2,13 +2,10 @@
 #include "grasp/mass_centre.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include <Eigen/Geometry>
 
-extern "C" {
-#include <libqhull_r/libqhull_r.h>
-}
+#include "grasp/qhull_hull.h"
 
 namespace tg {
 
@@ -24,36 +21,22 @@ std::optional<Eigen::Vector3d> hull_centroid(const std::vector<Eigen::Vector3d>&
   // The mean of the points lies inside their hull: every hull facet with it
   // spans a tetrahedron of the hull's solid, none overlapping.
   mean /= static_cast<double>(points.size());
-  qhT context;
-  qhT* qh = &context;
-  FILE* errors = std::fopen("/dev/null", "w");
-  qh_zero(qh, errors);
-  char command[] = "qhull Qt";  // triangulated output: every facet has three vertices
-  const int status =
-      qh_new_qhull(qh, 3, static_cast<int>(points.size()), coordinates.data(), False, command, nullptr, errors);
   double volume = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  if (status == 0) {
-    facetT* facet;
-    FORALLfacets {
-      Eigen::Vector3d corner[3];
-      int count = 0;
-      vertexT* vertex;
-      vertexT** vertexp;
-      FOREACHvertex_(facet->vertices) {
-        if (count < 3) corner[count] = Eigen::Vector3d(vertex->point[0], vertex->point[1], vertex->point[2]);
-        ++count;
-      }
-      if (count != 3) continue;
-      const double tetrahedron = std::abs((corner[0] - mean).dot((corner[1] - mean).cross(corner[2] - mean))) / 6.0;
-      volume += tetrahedron;
-      moment += tetrahedron * (mean + corner[0] + corner[1] + corner[2]) / 4.0;
+  for_each_hull_facet(3, coordinates, [&](const facetT& facet) {
+    Eigen::Vector3d corner[3];
+    int count = 0;
+    vertexT* vertex;
+    vertexT** vertexp;
+    FOREACHvertex_(facet.vertices) {
+      if (count < 3) corner[count] = Eigen::Vector3d(vertex->point[0], vertex->point[1], vertex->point[2]);
+      ++count;
     }
-  }
-  qh_freeqhull(qh, !qh_ALL);
-  int current_long = 0, total_long = 0;
-  qh_memfreeshort(qh, &current_long, &total_long);
-  if (errors) std::fclose(errors);
+    if (count != 3) return;
+    const double tetrahedron = std::abs((corner[0] - mean).dot((corner[1] - mean).cross(corner[2] - mean))) / 6.0;
+    volume += tetrahedron;
+    moment += tetrahedron * (mean + corner[0] + corner[1] + corner[2]) / 4.0;
+  });
   if (!(volume > 0.0)) return std::nullopt;
   return Eigen::Vector3d(moment / volume);
 }

@@ -4,16 +4,13 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "core/constants.h"
 #include "core/error.h"
 #include "core/option_list.h"
+#include "grasp/qhull_hull.h"
 
-extern "C" {
-#include <libqhull_r/libqhull_r.h>
-}
 
 namespace tg {
 namespace {
@@ -47,24 +44,10 @@ double origin_clearance(const std::vector<Wrench>& wrenches) {
   points.reserve(wrenches.size() * 6);
   for (const Wrench& w : wrenches)
     for (int k = 0; k < 6; ++k) points.push_back(w(k));
-  qhT context;
-  qhT* qh = &context;
-  // qhull reports its own errors on errfile; the caller sees only the result.
-  FILE* errors = std::fopen("/dev/null", "w");
-  qh_zero(qh, errors);
-  char command[] = "qhull Qt";
-  const int status = qh_new_qhull(qh, 6, static_cast<int>(wrenches.size()), points.data(), False, command, nullptr,
-                                  errors);
-  double clearance = -1.0;
-  if (status == 0) {
-    clearance = std::numeric_limits<double>::infinity();
-    facetT* facet;
-    FORALLfacets { clearance = std::min(clearance, -facet->offset); }
+  double clearance = std::numeric_limits<double>::infinity();
+  if (!for_each_hull_facet(6, points, [&](const facetT& facet) { clearance = std::min(clearance, -facet.offset); })) {
+    clearance = -1.0;
   }
-  qh_freeqhull(qh, !qh_ALL);
-  int current_long = 0, total_long = 0;
-  qh_memfreeshort(qh, &current_long, &total_long);
-  if (errors) std::fclose(errors);
   // A failure (wrenches nearly in a hyperplane, beyond what the affine rank
   // test caught) leaves clearance -1: no force closure is claimed.
   return clearance;
