@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "grasp/qhull_hull.h"
+#include "core/qhull_hull.h"
 
 namespace tg {
 

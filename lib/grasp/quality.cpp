@@ -9,7 +9,7 @@
 #include "core/constants.h"
 #include "core/error.h"
 #include "core/option_list.h"
-#include "grasp/qhull_hull.h"
+#include "core/qhull_hull.h"
 
 
 namespace tg {

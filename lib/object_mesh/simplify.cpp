@@ -5,7 +5,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_hull_3.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_placement.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
@@ -13,6 +12,7 @@
 
 #include <array>
 #include <vector>
+
 
 #include "core/error.h"
 #include "core/option_list.h"
@@ -92,20 +92,6 @@ TriangleMesh simplify_mesh(const TriangleMesh& mesh, const SimplifyOptions& opti
   surface.collect_garbage();
 
   return to_triangle_mesh(surface);
-}
-
-TriangleMesh convex_hull(const TriangleMesh& mesh) {
-  std::vector<Point> points;
-  points.reserve(mesh.vertex_count());
-  for (const Eigen::Vector3d& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
-  SurfaceMesh hull;
-  CGAL::convex_hull_3(points.begin(), points.end(), hull);
-  // Points on a plane (or fewer than four) make no solid: CGAL then gives a
-  // polygon or nothing, which is no hull here.
-  if (hull.number_of_faces() == 0 || !CGAL::is_triangle_mesh(hull)) return TriangleMesh();
-  TriangleMesh result = to_triangle_mesh(hull);
-  if (!(signed_volume(result) > 0.0)) return TriangleMesh();
-  return result;
 }
 
 }  // namespace tg

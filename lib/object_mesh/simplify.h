@@ -32,8 +32,10 @@ void declare_options(OptionList& list, SimplifyOptions& options);
 // 0..n-1 in CGAL's order; the same input always gives the same output.
 TriangleMesh simplify_mesh(const TriangleMesh& mesh, const SimplifyOptions& options, const std::string& source = "mesh");
 
-// The convex hull of the mesh's vertices, closed and outward (CGAL's
-// quickhull); empty when the vertices span no volume (all on a plane).
+// The convex hull of the mesh's vertices, closed and outward (qhull, its
+// triangulated output: the same vertices in the same order give the same
+// hull, bit for bit, in every run); empty when the vertices span no volume
+// (all on a plane).
 // The solid that stands in for an open scan where a volume is needed.
 TriangleMesh convex_hull(const TriangleMesh& mesh);
 

@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iterator>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "support/test_meshes.h"
 #include "object_mesh/mesh_topology.h"
@@ -95,6 +98,33 @@ TEST(ConvexHull, OfAnOpenBoxIsTheClosedBox) {
   flat.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
   flat.triangles = {{0, 1, 2}, {1, 3, 2}};
   EXPECT_TRUE(convex_hull(flat).empty());
+}
+
+// convex_hull_3 lists the same hull in another order from call to call (its
+// order follows the memory it was given); summed in another order, the mass
+// properties of the hull (an open mesh's, the executor's preview model's)
+// differed in their last bits between runs. The hull must be the same, bit
+// for bit, on every call.
+TEST(ConvexHull, IsTheSameOnEveryCall) {
+  // Points of a sphere of 4 cm rounded to a 2 mm grid, as a tactile sensor's
+  // taxels quantise contacts: many coplanar facets, whose triangulation is
+  // the hull's free choice.
+  TriangleMesh grid;
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < 600; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / 600;
+    const double r = std::sqrt(1.0 - z * z);
+    const Eigen::Vector3d p = 0.04 * Eigen::Vector3d(r * std::cos(golden * i), r * std::sin(golden * i), z);
+    grid.vertices.push_back((p / 0.002).array().round().matrix() * 0.002);
+  }
+  const TriangleMesh first = convex_hull(grid);
+  ASSERT_FALSE(first.empty());
+  for (int call = 2; call <= 6; ++call) {
+    const TriangleMesh hull = convex_hull(grid);
+    EXPECT_EQ(hull.vertices, first.vertices) << "call " << call;
+    EXPECT_EQ(hull.triangles, first.triangles) << "call " << call;
+    EXPECT_EQ(signed_volume(hull), signed_volume(first)) << "call " << call;
+  }
 }
 
 // A cache folder of its own for one test, emptied, and the cache turned on

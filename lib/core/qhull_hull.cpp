@@ -1,5 +1,5 @@
-// qhull's convex hull for lib/grasp; see grasp/qhull_hull.h.
-#include "grasp/qhull_hull.h"
+// qhull's convex hull; see core/qhull_hull.h.
+#include "core/qhull_hull.h"
 
 #include <cstdio>
 
