@@ -44,6 +44,14 @@ double brute_force_clearance(const OrientedCloud& cloud, const HandCollisionMode
   return best;
 }
 
+// A hand pose of random orientation within 20 cm (per axis) of `centre`.
+Eigen::Isometry3d random_pose_near(const Eigen::Vector3d& centre, Random& random) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(random.uniform(0, 6.28), random.unit_vector()).toRotationMatrix();
+  X.translation() = centre + 0.2 * Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+  return X;
+}
+
 TEST(CloudCollisionChecker, ClearanceMatchesBruteForceAndValidityAgrees) {
   const Eigen::Vector3d centre(0.4, 0.0, 0.2);
   const OrientedCloud cloud = test::box_cloud(centre, {0.035, 0.025, 0.075}, 0.01);
@@ -55,9 +63,7 @@ TEST(CloudCollisionChecker, ClearanceMatchesBruteForceAndValidityAgrees) {
   Random random(3);
   int valid = 0, invalid = 0;
   for (int i = 0; i < 300; ++i) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = Eigen::AngleAxisd(random.uniform(0, 6.28), random.unit_vector()).toRotationMatrix();
-    X.translation() = centre + 0.2 * Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+    const Eigen::Isometry3d X = random_pose_near(centre, random);
     const double expected = brute_force_clearance(cloud, hand, X);
     EXPECT_NEAR(checker.clearance(X), expected, 1e-12);
     EXPECT_EQ(checker.is_valid(X), expected > options.safety_margin);
@@ -80,9 +86,7 @@ TEST(CloudCollisionChecker, ClearanceBelowABoundIsExactUnderItAndAtLeastItOtherw
   Random random(8);
   int under = 0, over = 0;
   for (int i = 0; i < 400; ++i) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = Eigen::AngleAxisd(random.uniform(0, 6.28), random.unit_vector()).toRotationMatrix();
-    X.translation() = centre + 0.2 * Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+    const Eigen::Isometry3d X = random_pose_near(centre, random);
     const ClearanceReport exact = checker.report(X);
     const double below = random.uniform(-0.02, 0.1);
     const ClearanceReport bounded = checker.report(X, below);
