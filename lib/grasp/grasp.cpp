@@ -254,16 +254,26 @@ GraspSet plan_grasps(const FaceSet& faces, const GraspFilterParameters& filters,
   std::vector<PreparedFace> prepared;
   prepared.reserve(n);
   for (const Face& face : faces.faces) prepared.emplace_back(face);
+  // The ranking sorts small keys, not the filter outputs.
+  struct Ranked {
+    double score;
+    int face_1, face_2;
+    std::size_t pair, i, j;
+  };
   // Every pair has its own slot (row i's pairs start at first_of_row(i)), so
   // the result does not depend on which thread evaluated which row.
   const std::size_t pair_count = n * (n > 0 ? n - 1 : 0) / 2;
   std::vector<FilterOutputs> outputs(pair_count);
+  std::vector<Ranked> ranked(pair_count);
   const auto first_of_row = [n](std::size_t i) { return i * n - i * (i + 1) / 2; };
   const auto evaluate_rows = [&](std::size_t first_row, std::size_t row_step) {
     VisibilityBuffers buffers;
     for (std::size_t i = first_row; i < n; i += row_step) {
-      FilterOutputs* slot = outputs.data() + first_of_row(i);
-      for (std::size_t j = i + 1; j < n; ++j) *slot++ = evaluate_prepared(prepared[i], prepared[j], filters, buffers);
+      std::size_t pair = first_of_row(i);
+      for (std::size_t j = i + 1; j < n; ++j, ++pair) {
+        outputs[pair] = evaluate_prepared(prepared[i], prepared[j], filters, buffers);
+        ranked[pair] = Ranked{outputs[pair].score, faces.faces[i].id, faces.faces[j].id, pair, i, j};
+      }
     }
   };
   // Rows interleaved between the threads: row i has n - 1 - i pairs, so
@@ -271,36 +281,30 @@ GraspSet plan_grasps(const FaceSet& faces, const GraspFilterParameters& filters,
   const std::size_t thread_count = std::min<std::size_t>(static_cast<std::size_t>(threads), n > 1 ? n - 1 : 1);
   on_threads(thread_count, [&](std::size_t t) { evaluate_rows(t, thread_count); });
 
-  // The ranking sorts small keys, not the filter outputs.
-  struct Ranked {
-    double score;
-    int face_1, face_2;
-    std::size_t pair, i, j;
-  };
-  std::vector<Ranked> ranked;
-  ranked.reserve(pair_count);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const std::size_t pair = first_of_row(i) + (j - i - 1);
-      ranked.push_back(Ranked{outputs[pair].score, faces.faces[i].id, faces.faces[j].id, pair, i, j});
-    }
-  std::sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) {
-    if (x.score != y.score) return x.score > y.score;
-    if (x.face_1 != y.face_1) return x.face_1 < y.face_1;
-    if (x.face_2 != y.face_2) return x.face_2 < y.face_2;
-    return x.pair < y.pair;  // only for repeated face ids
-  });
+  // A strict total order (the pair slot breaks ties of repeated face ids),
+  // so the sorted order is the same on every thread count.
+  sort_on_threads(
+      ranked,
+      [](const Ranked& x, const Ranked& y) {
+        if (x.score != y.score) return x.score > y.score;
+        if (x.face_1 != y.face_1) return x.face_1 < y.face_1;
+        if (x.face_2 != y.face_2) return x.face_2 < y.face_2;
+        return x.pair < y.pair;
+      },
+      thread_count);
   set.affordances.resize(ranked.size());
-  for (std::size_t k = 0; k < ranked.size(); ++k) {
-    Affordance& affordance = set.affordances[k];
-    const Ranked& r = ranked[k];
-    affordance.face_1 = r.face_1;
-    affordance.face_2 = r.face_2;
-    affordance.filters = outputs[r.pair];
-    if (affordance.filters.valid) {
-      affordance.grasp = grasp_for_pair(faces.faces[r.i], faces.faces[r.j], faces.principal_component, geometry);
+  on_threads(thread_count, [&](std::size_t t) {
+    for (std::size_t k = t; k < ranked.size(); k += thread_count) {
+      Affordance& affordance = set.affordances[k];
+      const Ranked& r = ranked[k];
+      affordance.face_1 = r.face_1;
+      affordance.face_2 = r.face_2;
+      affordance.filters = outputs[r.pair];
+      if (affordance.filters.valid) {
+        affordance.grasp = grasp_for_pair(faces.faces[r.i], faces.faces[r.j], faces.principal_component, geometry);
+      }
     }
-  }
+  });
   return set;
 }
 
