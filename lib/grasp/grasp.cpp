@@ -53,12 +53,37 @@ struct PreparedFace {
   explicit PreparedFace(const Face& f) : face(&f), unit_normal(f.normal.normalized()), radius(boundary_radius(f)) {
     for (const Eigen::Vector3d& p : f.boundary)
       out_of_plane = std::max(out_of_plane, std::abs((p - f.centroid).dot(unit_normal)));
+    for (std::size_t i = 0, j = f.boundary.size() - 1; i < f.boundary.size(); j = i++)
+      vector_area += 0.5 * (f.boundary[j] - f.centroid).cross(f.boundary[i] - f.centroid);
   }
   const Face* face;
   Eigen::Vector3d unit_normal;
   double radius;
   double out_of_plane = 0.0;  // largest distance of a boundary corner from the face's plane
+  // Half the sum of the boundary's edge cross products: the signed area of
+  // the boundary's projection into a plane of unit normal n is
+  // vector_area . n (for any closed polygon, planar or not).
+  Eigen::Vector3d vector_area = Eigen::Vector3d::Zero();
 };
+
+// A face's boundary in the plane of `frame`, counter-clockwise, as
+// project_boundary writes it, bit for bit. Its orientation is read off
+// vector_area . n where that is far from zero: the projected coordinates
+// are within `reach` of the origin, so the summed signed area is off by
+// about boundary size * reach^2 * 1e-16 and the product by less; a margin
+// of 1e-9 of that leaves the sign of the sum beyond doubt. Nearer to
+// zero (a face seen almost edge-on) the sum decides, as before.
+void project_prepared(const PreparedFace& prepared, const PlaneFrame& frame, Polygon2& polygon) {
+  const Face& face = *prepared.face;
+  polygon.resize(face.boundary.size());
+  Eigen::Vector2d* projected = polygon.data();
+  for (const Eigen::Vector3d& p : face.boundary) *projected++ = frame.to_plane(p);
+  const double reach = (face.centroid - frame.origin).norm() + prepared.radius;
+  const double margin = 1e-9 * static_cast<double>(face.boundary.size()) * reach * reach;
+  const double along = prepared.vector_area.dot(frame.normal);
+  const bool clockwise = along > margin ? false : along < -margin ? true : signed_area(polygon) < 0.0;
+  if (clockwise) std::reverse(polygon.begin(), polygon.end());
+}
 
 // Where the projection of a face into the plane of `frame` can lie: the
 // boundary is within `radius` of the centroid and within `out_of_plane` of
@@ -108,8 +133,8 @@ double visibility_area(const PreparedFace& a, const PreparedFace& b, VisibilityB
   // Exact shortcut: projections whose bounding discs are apart do not meet.
   const double reach = a.radius + b.radius;
   if ((frame.to_plane(face_1.centroid) - frame.to_plane(face_2.centroid)).squaredNorm() > reach * reach) return 0.0;
-  project_boundary(face_1, frame, buffers.first);
-  project_boundary(face_2, frame, buffers.second);
+  project_prepared(a, frame, buffers.first);
+  project_prepared(b, frame, buffers.second);
   const PolygonBound bound = projection_bound(a, frame);
   intersect_convex(buffers.first, buffers.second, buffers.intersection, buffers.clip, &bound);
   return polygon_area(buffers.intersection);

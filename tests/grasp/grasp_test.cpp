@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -272,6 +273,67 @@ TEST(PlanGrasps, EveryPairHasTheFiltersOfEvaluatePairBitForBit) {
     overlapping += a.filters.intersection_area > 0.0 ? 1 : 0;
   }
   EXPECT_GT(overlapping, 100u);
+}
+
+// The visibility of IV-B.2 as written out from the public geometry: both
+// boundaries projected into the grasping plane at the centroids' midpoint,
+// each turned counter-clockwise by the sign of its summed area, clipped.
+double visibility_from_the_definition(const Face& face_1, const Face& face_2, bool& edge_on) {
+  const PlaneFrame frame =
+      make_plane_frame(0.5 * (face_1.centroid + face_2.centroid), grasping_plane_normal(face_1.normal, face_2.normal));
+  const auto project = [&](const Face& face) {
+    Polygon2 polygon;
+    for (const Eigen::Vector3d& p : face.boundary) polygon.push_back(frame.to_plane(p));
+    edge_on = edge_on || std::abs(signed_area(polygon)) < 1e-6 * face.area;
+    if (signed_area(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());
+    return polygon;
+  };
+  return polygon_area(intersect_convex(project(face_1), project(face_2)));
+}
+
+// Faces of either orientation of their boundary, some bumpy, in pairs
+// whose normals are random, opposed or nearly the same (then the grasping
+// plane sees the faces almost edge-on and the orientation is decided by
+// the sum, not the face's vector area).
+TEST(Filters, MutualVisibilityIsTheDefinitionBitForBitAlsoEdgeOn) {
+  Random random(29);
+  const auto random_face = [&](const Eigen::Vector3d& centroid, const Eigen::Vector3d& normal, int id) {
+    Face face;
+    face.id = id;
+    face.normal = normal;
+    face.centroid = centroid;
+    const PlaneFrame frame = make_plane_frame(face.centroid, normal);
+    const int corners = 3 + static_cast<int>(random.index(10));
+    const double radius = random.uniform(0.003, 0.03), turn = random.uniform(0.0, 6.28), bump = random.index(2) * 1e-4;
+    for (int k = 0; k < corners; ++k) {
+      const double a = turn + 2.0 * 3.14159265358979 * k / corners;
+      face.boundary.push_back(frame.to_world(Eigen::Vector2d(radius * std::cos(a), radius * std::sin(a))) +
+                              random.uniform(-bump, bump) * normal);
+    }
+    if (random.index(2) == 1) std::reverse(face.boundary.begin(), face.boundary.end());
+    face.area = 0.5 * corners * radius * radius * std::sin(2.0 * 3.14159265358979 / corners);
+    return face;
+  };
+  int edge_on_pairs = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Eigen::Vector3d n1 = random.unit_vector();
+    Eigen::Vector3d n2 = random.unit_vector();
+    const std::uint64_t kind = random.index(3);
+    if (kind > 0) {
+      const Eigen::Vector3d axis = n1.cross(random.unit_vector()).normalized();
+      const double angle = std::pow(10.0, random.uniform(-9.0, -1.0));
+      n2 = Eigen::AngleAxisd(angle, axis) * (kind == 1 ? n1 : Eigen::Vector3d(-n1));
+    }
+    const Eigen::Vector3d c1(random.uniform(-0.05, 0.05), random.uniform(-0.05, 0.05), random.uniform(0.0, 0.1));
+    const Face face_1 = random_face(c1, n1, 0);
+    const Face face_2 = random_face(c1 + random.uniform(0.0, 0.04) * random.unit_vector(), n2, 1);
+    bool edge_on = false;
+    const double expected = visibility_from_the_definition(face_1, face_2, edge_on);
+    edge_on_pairs += edge_on ? 1 : 0;
+    ASSERT_EQ(mutual_visibility_area(face_1, face_2), expected) << "trial " << trial;
+    ASSERT_EQ(evaluate_pair(face_1, face_2, frh4()).intersection_area, expected) << "trial " << trial;
+  }
+  EXPECT_GT(edge_on_pairs, 100);  // the fallback of the orientation shortcut is exercised
 }
 
 TEST(PlanGrasps, ParametersAreChecked) {
