@@ -86,7 +86,6 @@ void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& o
                       const PolygonBound* subject_bound) {
   output.clear();
   if (subject.size() < 3 || clip.size() < 3) return;
-  output.assign(subject.begin(), subject.end());
   // The clipped polygon stays inside the subject's bound, so a clip edge
   // whose line has the whole bound, grown by a margin far beyond the
   // rounding of a side test (1e-9 of the coordinates' magnitude, against
@@ -106,6 +105,14 @@ void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& o
     disc.major = disc.minor = std::sqrt(radius_squared);
     subject_bound = &disc;
   }
+  // The polygon is clipped back and forth between the two working buffers,
+  // which only grow (each edge adds at most one crossing per vertex); the
+  // caller's `output` gets the last one. `current` is 0 while the polygon is
+  // still the subject itself.
+  Polygon2* buffer[2] = {&buffers.input, &buffers.output};
+  const Eigen::Vector2d* current = subject.data();
+  std::size_t n = subject.size();
+  int next = 0;
   for (std::size_t i = 0; i < clip.size(); ++i) {
     const Eigen::Vector2d& a = clip[i];
     const Eigen::Vector2d& b = clip[i + 1 == clip.size() ? 0 : i + 1];
@@ -116,18 +123,15 @@ void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& o
     if (subject_bound->beyond(std::abs(side_centre), Eigen::Vector2d(-d.y(), d.x()),
                               margin * (std::abs(d.x()) + std::abs(d.y())))) {
       if (side_centre > 0.0) continue;  // every vertex inside: the output is the input
-      output.clear();                   // every vertex outside: nothing is left
-      return;
+      return;                           // every vertex outside: nothing is left
     }
     // cross(a, b, q) with the edge's terms held in locals: the same
     // operations in the same order, so the same bits.
     const double ax = a.x(), ay = a.y(), dx = b.x() - ax, dy = b.y() - ay;
-    std::swap(output, buffers.input);  // the last output is this edge's input
-    const Polygon2& input = buffers.input;
-    const std::size_t n = input.size();
-    output.resize(2 * n);  // each vertex adds at most itself and one crossing
-    const Eigen::Vector2d* in = input.data();
-    Eigen::Vector2d* out = output.data();
+    Polygon2& target = *buffer[next];
+    if (target.size() < 2 * n) target.resize(2 * n);
+    const Eigen::Vector2d* in = current;
+    Eigen::Vector2d* out = target.data();
     std::size_t count = 0;
     // Each vertex's side is computed once and reused as the next edge's start.
     const double side_first = dx * (in[0].y() - ay) - dy * (in[0].x() - ax);
@@ -144,10 +148,12 @@ void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& o
       }
       side_p = side_q;
     }
-    output.resize(count);
     if (count == 0) return;
+    current = target.data();
+    n = count;
+    next = 1 - next;
   }
-  if (output.size() < 3) output.clear();
+  if (n >= 3) output.assign(current, current + n);
 }
 
 bool convex_contains(const Polygon2& polygon, const Eigen::Vector2d& p, double tolerance) {

@@ -46,7 +46,7 @@ double polygon_area(const Polygon2& polygon);
 Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip);
 // Working space of intersect_convex, reused between calls.
 struct ClipBuffers {
-  Polygon2 input;
+  Polygon2 input, output;
 };
 // A region known to contain a polygon: the ellipse about `centre` with
 // semi-axes `major` along the unit `axis` and `minor` across it, widened
