@@ -21,23 +21,6 @@ void require_parameter(bool ok, const std::string& source, const std::string& na
   if (!ok) throw InputError(source + ": parameter " + name + ": " + what);
 }
 
-// A face's boundary in the plane of `frame`, counter-clockwise, into
-// `polygon`. The boundary is convex (faces.h), and so is its projection; only
-// its orientation flips when the face looks away from the frame's normal.
-void project_boundary(const Face& face, const PlaneFrame& frame, Polygon2& polygon) {
-  polygon.resize(face.boundary.size());
-  Eigen::Vector2d* projected = polygon.data();
-  for (const Eigen::Vector3d& p : face.boundary) *projected++ = frame.to_plane(p);
-  if (signed_area(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());
-}
-
-Polygon2 projected_boundary(const Face& face, const PlaneFrame& frame) {
-  Polygon2 polygon;
-  polygon.reserve(face.boundary.size());
-  project_boundary(face, frame, polygon);
-  return polygon;
-}
-
 // Largest distance of a boundary corner from the face centroid: the
 // projection of the face lies within this radius of the projected centroid.
 double boundary_radius(const Face& face) {
@@ -66,13 +49,15 @@ struct PreparedFace {
   Eigen::Vector3d vector_area = Eigen::Vector3d::Zero();
 };
 
-// A face's boundary in the plane of `frame`, counter-clockwise, as
-// project_boundary writes it, bit for bit. Its orientation is read off
-// vector_area . n where that is far from zero: the projected coordinates
-// are within `reach` of the origin, so the summed signed area is off by
-// about boundary size * reach^2 * 1e-16 and the product by less; a margin
-// of 1e-9 of that leaves the sign of the sum beyond doubt. Nearer to
-// zero (a face seen almost edge-on) the sum decides, as before.
+// A face's boundary in the plane of `frame`, counter-clockwise, into
+// `polygon`. The boundary is convex (faces.h), and so is its projection; only
+// its orientation flips when the face looks away from the frame's normal.
+// The orientation is read off vector_area . n where that is far from zero:
+// the projected coordinates are within `reach` of the origin, so their
+// summed signed area is off by about boundary size * reach^2 * 1e-16 and
+// the product by less; a margin of 1e-9 of that leaves the sign of the sum
+// beyond doubt. Nearer to zero (a face seen almost edge-on) the sum
+// decides.
 void project_prepared(const PreparedFace& prepared, const PlaneFrame& frame, Polygon2& polygon) {
   const Face& face = *prepared.face;
   polygon.resize(face.boundary.size());
@@ -83,6 +68,12 @@ void project_prepared(const PreparedFace& prepared, const PlaneFrame& frame, Pol
   const double along = prepared.vector_area.dot(frame.normal);
   const bool clockwise = along > margin ? false : along < -margin ? true : signed_area(polygon) < 0.0;
   if (clockwise) std::reverse(polygon.begin(), polygon.end());
+}
+
+Polygon2 projected_boundary(const Face& face, const PlaneFrame& frame) {
+  Polygon2 polygon;
+  project_prepared(PreparedFace(face), frame, polygon);
+  return polygon;
 }
 
 // Where the projection of a face into the plane of `frame` can lie: the
