@@ -12,7 +12,9 @@
 namespace tg {
 
 // Runs work(t) for t = 0 .. count - 1, each on a thread of its own (the
-// calling thread takes t = 0), and returns when all are done.
+// calling thread takes t = 0), and returns when all are done. work must not
+// throw: an exception on another thread ends the process (std::terminate),
+// so inputs are checked before the work is shared.
 template <typename Work>
 void on_threads(std::size_t count, const Work& work) {
   std::vector<std::thread> workers;
