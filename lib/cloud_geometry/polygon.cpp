@@ -107,8 +107,8 @@ void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& o
   }
   // The polygon is clipped back and forth between the two working buffers,
   // which only grow (each edge adds at most one crossing per vertex); the
-  // caller's `output` gets the last one. `current` is 0 while the polygon is
-  // still the subject itself.
+  // caller's `output` gets the last one. `current` points into the subject
+  // itself until an edge cuts it.
   Polygon2* buffer[2] = {&buffers.input, &buffers.output};
   const Eigen::Vector2d* current = subject.data();
   std::size_t n = subject.size();

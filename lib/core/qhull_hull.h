@@ -2,8 +2,8 @@
 // The one place that runs qhull (reentrant libqhull_r): the triangulated
 // convex hull ("qhull Qt") of points in any dimension, in a context of its
 // own, qhull's messages discarded. Used by grasp/quality.cpp (6D wrenches),
-// grasp/mass_centre.cpp (3D cloud points) and object_mesh/simplify.cpp (the
-// convex hull of a mesh). Deterministic: its output follows the input's
+// grasp/mass_centre.cpp (3D cloud points) and object_mesh/convex_hull.cpp
+// (the convex hull of a mesh). Deterministic: its output follows the input's
 // order, not the memory it runs in.
 
 #include <functional>

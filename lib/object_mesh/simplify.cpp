@@ -13,7 +13,6 @@
 #include <array>
 #include <vector>
 
-
 #include "core/error.h"
 #include "core/option_list.h"
 #include "object_mesh/mesh_topology.h"
