@@ -26,12 +26,18 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
            "the result lists them as skipped");
   list.add("--preview", o.preview,
            "before moving, execute the best N feasible candidates in a simulation of the robot's own model of the "
-           "object (the triangulated cloud) and execute first the first that lifts there (not with --affordance); "
-           "0: off")
+           "object (the triangulated cloud), --preview-trials times each, and execute first the one that lifts "
+           "there most often (not with --affordance); 0: off")
       .non_negative();
   list.add("--preview-density", o.preview_density, "object density the preview's model assumes (kg/m^3)").positive();
   list.add("--preview-friction", o.preview_friction,
            "Coulomb friction between hand and object the preview's model assumes (not the scene's)")
+      .non_negative();
+  list.add("--preview-trials", o.preview_trials,
+           "simulations of each previewed candidate (the seed plus the trial, the model shifted by "
+           "--preview-offset along an axis after the first); the candidate lifting in most is executed first")
+      .at_least(1);
+  list.add("--preview-offset", o.preview_offset, "m the preview's model is shifted in the trials after the first")
       .non_negative();
   list.add("--plan-approach", o.plan_approach,
            "plan the approach with OMPL against the cloud (false: the TCP's source runs straight to the goal, as "

@@ -140,10 +140,13 @@ struct ExecutionResult {
   // (ExecutionOptions::preview), in the order tried.
   struct Preview {
     int rank = -1;
-    bool lifted = false;           // held and lifted in the model
-    // The model attempt's outcome (execution_outcome_name), or
-    // "simulation_diverged" when the model's simulation blew up: a model
-    // that cannot be simulated predicts nothing, and the real attempt goes on.
+    bool lifted = false;           // held and lifted in the model, in every trial
+    int trials = 0;                // simulations of it (ExecutionOptions::preview_trials)
+    int lifts = 0;                 // of them, the ones that lifted
+    // The first trial's outcome (execution_outcome_name) when it lifted in
+    // every trial, else the first failed trial's, or "simulation_diverged"
+    // when that trial's simulation blew up (counted as not lifted: a model
+    // that cannot be simulated predicts nothing, and the real attempt goes on).
     std::string reason;
   };
   std::vector<Preview> previews;

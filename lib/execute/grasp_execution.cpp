@@ -101,11 +101,26 @@ class Plans {
   std::map<int, PlannedAttempt> plans_;
 };
 
+// The model of one preview trial (ExecutionOptions::preview_trials): trial
+// 0 is the model as sensed; trial t > 0 has the solver seed plus t and the
+// model shifted by preview_offset along the axis directions +x, -x, +y, -y,
+// +z, -z in turn.
+Scene preview_trial_scene(const Scene& scene_of_model, int trial, double offset) {
+  Scene trial_scene = scene_of_model;
+  if (trial == 0) return trial_scene;
+  trial_scene.seed = scene_of_model.seed + static_cast<std::uint64_t>(trial);
+  const int direction = (trial - 1) % 6;
+  trial_scene.object.position[direction / 2] = direction % 2 == 0 ? offset : -offset;
+  return trial_scene;
+}
+
 // The preview (ExecutionOptions::preview): executes candidates in the
 // robot's model of the object, best first, passing over those the arm cannot
-// execute (skip_infeasible), until one lifts there or `preview` of them were
-// simulated; moves that one to the front of `ranks`. The options of the
-// real attempt, less what records it (trajectory, observer).
+// execute (skip_infeasible), each preview_trials times, until one lifts in
+// every trial or `preview` of them were simulated; moves the one that lifted
+// in the most trials (the better-ranked among equals) to the front of
+// `ranks`, none when none lifted. The options of the real attempt, less what
+// records it (trajectory, observer).
 void preview_in_model(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud, Plans& plans,
                       const ExecutionOptions& options, std::vector<int>& ranks, ExecutionResult& result) {
   // The model is triangulated once, when the first candidate to try on it
@@ -116,6 +131,8 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
   preview_options.record_trajectory = false;
   preview_options.control_step_observer = nullptr;
   int simulated = 0;
+  std::size_t best = 0;
+  int best_lifts = 0;
   for (std::size_t a = 0; a < ranks.size() && simulated < options.preview; ++a) {
     const PlannedAttempt& plan = plans.of(ranks[a]);
     if (!plan.feasible) {
@@ -123,8 +140,8 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
       // over (and kept when it is the last one). Without skip_infeasible it
       // is the attempt when its turn comes, and no candidate behind it may
       // overtake it.
-      if (!options.skip_infeasible) return;
-      if (ranks.size() == 1) return;
+      if (!options.skip_infeasible) break;
+      if (ranks.size() == 1) break;
       result.skipped.push_back({ranks[a], plan.attempt.reason, plan.attempt.detail});
       ranks.erase(ranks.begin() + a);
       --a;
@@ -133,19 +150,32 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
     if (!model) model = triangulate_cloud(cloud, TriangulationOptions{});
     if (model->triangles.empty()) return;  // too few or collinear points: no surface to try on
     ++simulated;
-    Attempt trial;
-    try {
-      trial = simulate_attempt(scene_of_model, robot, cloud, plan, preview_options, &*model);
-    } catch (const WorkError&) {
-      result.previews.push_back({ranks[a], false, "simulation_diverged"});
-      continue;
+    ExecutionResult::Preview preview;
+    preview.rank = ranks[a];
+    for (int trial = 0; trial < options.preview_trials; ++trial) {
+      std::string reason;
+      bool lifted = false;
+      try {
+        const Attempt attempt = simulate_attempt(preview_trial_scene(scene_of_model, trial, options.preview_offset),
+                                                 robot, cloud, plan, preview_options, &*model);
+        lifted = attempt.success;
+        reason = execution_outcome_name(attempt.reason);
+      } catch (const WorkError&) {
+        reason = "simulation_diverged";
+      }
+      ++preview.trials;
+      preview.lifts += lifted ? 1 : 0;
+      if (trial == 0 || (!lifted && preview.lifts == trial)) preview.reason = reason;
     }
-    result.previews.push_back({ranks[a], trial.success, execution_outcome_name(trial.reason)});
-    if (trial.success) {
-      std::rotate(ranks.begin(), ranks.begin() + a, ranks.begin() + a + 1);
-      return;
+    preview.lifted = preview.lifts == preview.trials;
+    result.previews.push_back(preview);
+    if (preview.lifts > best_lifts) {
+      best = a;
+      best_lifts = preview.lifts;
     }
+    if (preview.lifted) break;
   }
+  if (best_lifts > 0) std::rotate(ranks.begin(), ranks.begin() + best, ranks.begin() + best + 1);
 }
 
 }  // namespace

@@ -60,16 +60,27 @@ struct ExecutionOptions {
   // best `preview` candidates the arm can execute are executed in a
   // simulation whose object is the robot's model of it, the triangulated
   // contact cloud (triangulate's surface, cloud_geometry/triangulation.h) at
-  // preview_density, held and released as the real one; the first that
-  // lifts there is executed first, the others keep their order. Only the
-  // cloud and the robot's own models enter it. Not with an explicit
-  // --affordance. 0: off (the paper).
+  // preview_density, held and released as the real one, preview_trials
+  // times each; the one that lifts there most often is executed first, the
+  // others keep their order. Only the cloud and the robot's own models
+  // enter it. Not with an explicit --affordance. 0: off (the paper).
   int preview = 3;
   double preview_density = 500.0;        // kg/m^3, the object density the robot assumes
   // Coulomb mu between hand and object the robot assumes (the planner's
   // --friction); the scene's own friction is the world's, which the robot
   // does not know.
   double preview_friction = 0.5;
+  // Trials per candidate in the preview. A hold that lifts in one
+  // simulation may slip in another that differs only in the solver's
+  // constraint order or by a millimetre of where the surface is, and the
+  // real object is neither the model nor its one simulation: trial 0 is the
+  // model as sensed, trial t > 0 draws another solver order (the seed plus
+  // t) and shifts the model by preview_offset along one of the six axis
+  // directions in turn. The candidate that lifts in the most trials (the
+  // better-ranked among equals) is executed first; one that lifts in all
+  // ends the preview. 1: the first that lifts once (docs/execution.md §21).
+  int preview_trials = 3;
+  double preview_offset = 0.002;  // m, the model's shift in trials after the first
 
   // --- reachability (numerical IK, robot/kinematics.h) ---
   IkOptions ik;

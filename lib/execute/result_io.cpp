@@ -139,7 +139,8 @@ Json result_to_json(const ExecutionResult& result, const ExecutionOptions& optio
   json["skipped"] = skipped;
   Json previews = Json::array();
   for (const ExecutionResult::Preview& v : result.previews)
-    previews.push_back({{"rank", v.rank}, {"lifted", v.lifted}, {"reason", v.reason}});
+    previews.push_back(
+        {{"rank", v.rank}, {"lifted", v.lifted}, {"trials", v.trials}, {"lifts", v.lifts}, {"reason", v.reason}});
   json["previews"] = previews;
   json["chosen_attempt"] = result.chosen;
   if (result.chosen >= 0) {

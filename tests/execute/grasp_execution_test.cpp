@@ -462,6 +462,60 @@ TEST(ExecuteGrasp, ThePreviewExecutesFirstTheCandidateThatLiftsInTheRobotsModel)
   EXPECT_FALSE(plain.success);
 }
 
+// Trials (ExecutionOptions::preview_trials): the candidate closing on air
+// lifts in none of three, the box's best grasp in all three (a 2 mm shift
+// of the model and another solver order change nothing for a box), which
+// ends the preview.
+TEST(ExecuteGrasp, ThePreviewCountsTheLiftsOfEachCandidatesTrials) {
+  const BoxCase box;
+  const GraspSet grasps = with_a_moved_copy_of_the_best(box.grasps, Eigen::Vector3d(0.0, 0.12, 0.0));
+  ExecutionOptions options;
+  options.preview_trials = 3;
+  seed_planner(1);
+  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, options);
+  ASSERT_EQ(result.previews.size(), 2u);
+  EXPECT_EQ(result.previews[0].trials, 3);
+  EXPECT_EQ(result.previews[0].lifts, 0);
+  EXPECT_FALSE(result.previews[0].lifted);
+  EXPECT_EQ(result.previews[1].trials, 3);
+  EXPECT_EQ(result.previews[1].lifts, 3);
+  EXPECT_TRUE(result.previews[1].lifted);
+  EXPECT_EQ(result.previews[1].reason, "none");
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_EQ(result.attempts.front().rank, 1);
+  const Json json = result_to_json(result, options, Json::object(), Json::object(), false);
+  EXPECT_EQ(json["previews"][0]["trials"], 3);
+  EXPECT_EQ(json["previews"][0]["lifts"], 0);
+  EXPECT_EQ(json["previews"][1]["lifts"], 3);
+}
+
+// A candidate that lifts in some trials only does not end the preview: with
+// the model shifted 10 cm in the trials after the first, a grasp of the box
+// closes on air there and lifts only in trial 0. The candidates: the box's
+// best grasp moved 1 mm, the best grasp itself, the box's other grasp
+// (infeasible, passed over). Both feasible ones are simulated, and the
+// better-ranked, lifting as often as the other, is executed first.
+TEST(ExecuteGrasp, ThePreviewPrefersTheBetterRankedAmongEqualLifts) {
+  const BoxCase box;
+  const GraspSet grasps = with_a_moved_copy_of_the_best(box.grasps, Eigen::Vector3d(0.0, 0.001, 0.0));
+  ExecutionOptions options;
+  options.preview_trials = 3;
+  options.preview_offset = 0.1;
+  seed_planner(1);
+  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, options);
+  ASSERT_EQ(result.previews.size(), 2u);
+  for (const ExecutionResult::Preview& preview : result.previews) {
+    EXPECT_EQ(preview.trials, 3);
+    EXPECT_EQ(preview.lifts, 1) << "rank " << preview.rank;
+    EXPECT_FALSE(preview.lifted);
+    EXPECT_NE(preview.reason, "none");
+  }
+  EXPECT_EQ(result.previews[0].rank, 0);
+  EXPECT_EQ(result.previews[1].rank, 1);
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_EQ(result.attempts.front().rank, 0);
+}
+
 // The preview's choice comes from the cloud and the robot's models alone:
 // with the true box moved 30 cm out of the way the best grasp still lifts
 // the model, and only the real attempt, which closes on air, differs.
