@@ -163,9 +163,11 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
       } catch (const WorkError&) {
         reason = "simulation_diverged";
       }
+      // The reason shown: trial 0's, until a later trial is the first to fail.
+      const bool first_failure = !lifted && preview.lifts == trial;
+      if (trial == 0 || first_failure) preview.reason = reason;
       ++preview.trials;
-      preview.lifts += lifted ? 1 : 0;
-      if (trial == 0 || (!lifted && preview.lifts == trial)) preview.reason = reason;
+      if (lifted) ++preview.lifts;
     }
     preview.lifted = preview.lifts == preview.trials;
     result.previews.push_back(preview);
