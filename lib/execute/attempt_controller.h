@@ -96,6 +96,7 @@ class AttemptController {
   void hold_and_lift();
   void hold_before_release();
   void lift_and_hold(const Eigen::Vector3d& tcp0);
+  bool object_dropped();
   void judge(double object_z0, const Eigen::Vector3d& tcp0);
 
   const RobotModel& robot_;
@@ -119,6 +120,7 @@ class AttemptController {
   std::vector<Eigen::Vector3d> touch_anchor_;  // per targets_ entry: its RCP at the touch, relative to the TCP target
   Eigen::Quaterniond palm_hold_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d tcp_hold_ = Eigen::Vector3d::Zero();
+  long untouched_steps_ = 0;  // control steps since the robot last touched the object (lift.cpp)
 };
 
 }  // namespace tg

@@ -141,7 +141,9 @@ struct ExecutionResult {
   struct Preview {
     int rank = -1;
     bool lifted = false;           // held and lifted in the model, in every trial
-    int trials = 0;                // simulations of it (ExecutionOptions::preview_trials)
+    // Simulations of it: ExecutionOptions::preview_trials, fewer when the
+    // rest could not have made it lift more often than the best before it.
+    int trials = 0;
     int lifts = 0;                 // of them, the ones that lifted
     // The first trial's outcome (execution_outcome_name) when it lifted in
     // every trial, else the first failed trial's, or "simulation_diverged"

@@ -117,10 +117,12 @@ Scene preview_trial_scene(const Scene& scene_of_model, int trial, double offset)
 // The preview (ExecutionOptions::preview): executes candidates in the
 // robot's model of the object, best first, passing over those the arm cannot
 // execute (skip_infeasible), each preview_trials times, until one lifts in
-// every trial or `preview` of them were simulated; moves the one that lifted
-// in the most trials (the better-ranked among equals) to the front of
-// `ranks`, none when none lifted. The options of the real attempt, less what
-// records it (trajectory, observer).
+// every trial or `preview` of them were simulated (a candidate's trials
+// end early once it cannot lift more often than the best before it); moves
+// the one that lifted in the most trials (the better-ranked among equals) to
+// the front of `ranks`, none when none lifted. The options of the real
+// attempt, less what records it (trajectory, observer), and a trial ends
+// when the object has left the hand (end_when_dropped).
 void preview_in_model(const Scene& scene, const RobotModel& robot, const OrientedCloud& cloud, Plans& plans,
                       const ExecutionOptions& options, std::vector<int>& ranks, ExecutionResult& result) {
   // The model is triangulated once, when the first candidate to try on it
@@ -130,6 +132,7 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
   ExecutionOptions preview_options = options;
   preview_options.record_trajectory = false;
   preview_options.control_step_observer = nullptr;
+  preview_options.end_when_dropped = true;
   int simulated = 0;
   std::size_t best = 0;
   int best_lifts = 0;
@@ -153,6 +156,10 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
     ExecutionResult::Preview preview;
     preview.rank = ranks[a];
     for (int trial = 0; trial < options.preview_trials; ++trial) {
+      // A candidate behind the best so far is executed first only if it
+      // lifts in more trials: once its lifts and the trials left cannot
+      // exceed the best's, its remaining trials cannot change the choice.
+      if (preview.lifts + (options.preview_trials - trial) <= best_lifts) break;
       std::string reason;
       bool lifted = false;
       try {
@@ -169,7 +176,7 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
       ++preview.trials;
       if (lifted) ++preview.lifts;
     }
-    preview.lifted = preview.lifts == preview.trials;
+    preview.lifted = preview.lifts == options.preview_trials;
     result.previews.push_back(preview);
     if (preview.lifts > best_lifts) {
       best = a;

@@ -78,7 +78,9 @@ struct ExecutionOptions {
   // t) and shifts the model by preview_offset along one of the six axis
   // directions in turn. The candidate that lifts in the most trials (the
   // better-ranked among equals) is executed first; one that lifts in all
-  // ends the preview. 1: the first that lifts once (docs/execution.md §21).
+  // ends the preview, and a candidate's trials stop once it can no longer
+  // lift in more than the best before it (they could not change the
+  // choice). 1: the first that lifts once (docs/execution.md §21).
   int preview_trials = 3;
   double preview_offset = 0.002;  // m, the model's shift in trials after the first
 
@@ -253,6 +255,12 @@ struct ExecutionOptions {
   double lift_height = 0.10;             // m; 0 = no lift
   double lift_speed = 0.05;              // m/s
   double hold_time = 2.0;                // s of holding after the lift
+  // End the lift or the lifted hold (the verdict: slipped) once no link of
+  // the robot has touched the object for end_when_dropped_after seconds. Set
+  // for the preview's simulations, whose only use is lifted or not; the
+  // real attempt runs its lift and hold to the end.
+  bool end_when_dropped = false;
+  double end_when_dropped_after = 0.2;   // s
   double lift_ratio = 0.8;               // success: object rise >= lift_ratio * lift_height
 
   // --- output ---

@@ -55,14 +55,34 @@ void AttemptController::lift_and_hold(const Eigen::Vector3d& tcp0) {
   while (lifted < options_.lift_height) {
     lifted = std::min(options_.lift_height, lifted + options_.lift_speed * dt());
     step(holding_command(tcp0 + Eigen::Vector3d(0.0, 0.0, lifted), Eigen::Vector3d(0.0, 0.0, options_.lift_speed)));
+    if (object_dropped()) {
+      end_phase();
+      return;
+    }
   }
   end_phase();
   begin_phase("hold_lifted");
   const Eigen::Vector3d top = tcp0 + Eigen::Vector3d(0.0, 0.0, options_.lift_height);
   const long hold_steps = steps_for(options_.hold_time);
-  for (long i = 0; i < hold_steps; ++i) step(holding_command(top, Eigen::Vector3d::Zero()));
+  long held = 0;
+  while (held < hold_steps) {
+    step(holding_command(top, Eigen::Vector3d::Zero()));
+    ++held;
+    if (object_dropped()) break;
+  }
   end_phase();
-  attempt_.hold_time = hold_steps * dt();
+  attempt_.hold_time = held * dt();
+}
+
+// With ExecutionOptions::end_when_dropped: whether the robot has touched
+// the object with none of its links for end_when_dropped_after. The hand
+// only rises or stays while the object falls or lies on the table, so
+// the grasp cannot close on it again, and the rest of the lift would only
+// confirm the slip.
+bool AttemptController::object_dropped() {
+  if (!options_.end_when_dropped) return false;
+  untouched_steps_ = sim_.robot_object_contacts().empty() ? untouched_steps_ + 1 : 0;
+  return untouched_steps_ >= steps_for(options_.end_when_dropped_after);
 }
 
 // Both verdicts at the end of the lifted hold; object_z0 and tcp0 were

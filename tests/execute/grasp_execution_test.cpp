@@ -516,6 +516,63 @@ TEST(ExecuteGrasp, ThePreviewPrefersTheBetterRankedAmongEqualLifts) {
   EXPECT_EQ(result.attempts.front().rank, 0);
 }
 
+// A candidate's trials stop once they cannot change the choice: with the
+// model shifted 10 cm in the trials after the first, the box's best grasp
+// lifts in trial 0 only (1 of 3); the candidate behind it, the best grasp
+// moved 12 cm sideways, closes on air in trial 0 and in trial 1, after which
+// one trial left cannot give it more than 1 lift: it is not simulated a
+// third time, and the best is executed.
+TEST(ExecuteGrasp, ThePreviewStopsTheTrialsThatCannotChangeTheChoice) {
+  const BoxCase box;
+  GraspSet grasps = with_a_moved_copy_of_the_best(box.grasps, Eigen::Vector3d(0.0, 0.12, 0.0));
+  std::swap(grasps.affordances[0], grasps.affordances[1]);
+  ExecutionOptions options;
+  options.preview_trials = 3;
+  options.preview_offset = 0.1;
+  seed_planner(1);
+  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, options);
+  ASSERT_GE(result.previews.size(), 2u);
+  EXPECT_EQ(result.previews[0].rank, 0);
+  EXPECT_EQ(result.previews[0].trials, 3);
+  EXPECT_EQ(result.previews[0].lifts, 1);
+  EXPECT_EQ(result.previews[1].rank, 1);
+  EXPECT_EQ(result.previews[1].trials, 2);
+  EXPECT_EQ(result.previews[1].lifts, 0);
+  EXPECT_FALSE(result.previews[1].lifted);
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_EQ(result.attempts.front().rank, 0);
+  const Json json = result_to_json(result, options, Json::object(), Json::object(), false);
+  EXPECT_EQ(json["previews"][1]["trials"], 2);
+}
+
+// end_when_dropped (the preview's simulations): on a nearly frictionless
+// box the grasp drops it after the release; the attempt then ends as soon
+// as no link has touched the box for end_when_dropped_after, with the
+// verdict of the full lift, in fewer control steps. A grasp that holds runs
+// its lift and hold to the end either way.
+TEST(ExecuteGrasp, EndingWhenDroppedShortensASlipAndKeepsItsVerdict) {
+  const BoxCase box;
+  const Grasp& best = *box.grasps.affordances.front().grasp;
+  Scene slippery = box.scene;
+  slippery.physics.friction = 0.02;
+  ExecutionOptions options;
+  seed_planner(1);
+  const Attempt full = execute_affordance(slippery, box.robot, box.cloud, best, options);
+  options.end_when_dropped = true;
+  seed_planner(1);
+  const Attempt ended = execute_affordance(slippery, box.robot, box.cloud, best, options);
+  ASSERT_EQ(full.reason, ExecutionOutcome::slipped) << full.detail;
+  EXPECT_EQ(ended.reason, ExecutionOutcome::slipped) << ended.detail;
+  EXPECT_FALSE(ended.success);
+  EXPECT_LT(ended.control_steps, full.control_steps);
+  EXPECT_LT(ended.hold_time, full.hold_time);
+
+  seed_planner(1);
+  const Attempt held = execute_affordance(box.scene, box.robot, box.cloud, best, options);
+  EXPECT_TRUE(held.success) << held.reason << ": " << held.detail;
+  EXPECT_NEAR(held.hold_time, options.hold_time, 0.05);
+}
+
 // The preview's choice comes from the cloud and the robot's models alone:
 // with the true box moved 30 cm out of the way the best grasp still lifts
 // the model, and only the real attempt, which closes on air, differs.
