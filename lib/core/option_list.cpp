@@ -66,7 +66,12 @@ std::shared_ptr<OptionEntry::Field> make_field(T& field) {
   made->add_to = [&field](CLI::App& app, const std::string& name, const std::string& description,
                           OptionEntry::Form form) -> CLI::Option* {
     if constexpr (std::is_same_v<T, bool>) {
-      if (form == OptionEntry::Form::flag) return app.add_flag(name, field, description);
+      if (form == OptionEntry::Form::flag) {
+        // A flag set in a --params file is turned off only as --NAME=false
+        // (a separate "false" would be read as a positional argument).
+        const std::string long_form = name.substr(name.rfind(',') == std::string::npos ? 0 : name.rfind(',') + 1);
+        return app.add_flag(name, field, description + " (a flag; " + long_form + "=false turns it off)");
+      }
       if (form == OptionEntry::Form::negated_flag) {
         // Recorded like a plain flag (false unless given); sets the field to false.
         return app.add_flag_function(

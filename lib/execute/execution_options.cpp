@@ -35,7 +35,8 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
       .non_negative();
   list.add("--preview-trials", o.preview_trials,
            "simulations of each previewed candidate (the seed plus the trial, the model shifted by "
-           "--preview-offset along an axis after the first); the candidate lifting in most is executed first")
+           "--preview-offset along an axis after the first); the candidate lifting in most is executed first, and a "
+           "candidate's trials stop once they cannot change that")
       .at_least(1);
   list.add("--preview-offset", o.preview_offset, "m the preview's model is shifted in the trials after the first")
       .non_negative();

@@ -92,6 +92,19 @@ TEST_F(OptionListTest, ToolRecordsTheOptionsAsBeforeWithNegatedFlagsAsFlags) {
   EXPECT_EQ(recorded["mode"], Json("fast"));
 }
 
+// A flag turned on by a --params file can be turned off on the command
+// line as --NAME=false, and its help says so.
+TEST_F(OptionListTest, AFlagIsTurnedOffAsNameEqualsFalseAndItsHelpSaysSo) {
+  options.fallback = true;
+  const ToolRun parsed = parse({"--fallback=false"});
+  ASSERT_EQ(parsed.status, 0) << parsed.err;
+  EXPECT_FALSE(options.fallback);
+  const CLI::Option* fallback = tool.app().get_option_no_throw("--fallback");
+  ASSERT_NE(fallback, nullptr);
+  EXPECT_NE(fallback->get_description().find("--fallback=false turns it off"), std::string::npos)
+      << fallback->get_description();
+}
+
 TEST_F(OptionListTest, ToJsonHasEveryKeyedFieldWithGroupsNested) {
   declare_options(list, options);
   options.shape = Shape::box;
