@@ -489,6 +489,16 @@ TEST(ExecuteGrasp, ThePreviewCountsTheLiftsOfEachCandidatesTrials) {
   EXPECT_EQ(json["previews"][1]["lifts"], 3);
 }
 
+// The box's grasps executed with three preview trials whose model is
+// shifted 10 cm after the first: a grasp of the box lifts in trial 0 only.
+ExecutionResult execute_with_far_later_trials(const BoxCase& box, const GraspSet& grasps) {
+  ExecutionOptions options;
+  options.preview_trials = 3;
+  options.preview_offset = 0.1;
+  seed_planner(1);
+  return execute_grasp(box.scene, box.robot, box.cloud, grasps, options);
+}
+
 // A candidate that lifts in some trials only does not end the preview: with
 // the model shifted 10 cm in the trials after the first, a grasp of the box
 // closes on air there and lifts only in trial 0. The candidates: the box's
@@ -497,12 +507,8 @@ TEST(ExecuteGrasp, ThePreviewCountsTheLiftsOfEachCandidatesTrials) {
 // better-ranked, lifting as often as the other, is executed first.
 TEST(ExecuteGrasp, ThePreviewPrefersTheBetterRankedAmongEqualLifts) {
   const BoxCase box;
-  const GraspSet grasps = with_a_moved_copy_of_the_best(box.grasps, Eigen::Vector3d(0.0, 0.001, 0.0));
-  ExecutionOptions options;
-  options.preview_trials = 3;
-  options.preview_offset = 0.1;
-  seed_planner(1);
-  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, options);
+  const ExecutionResult result = execute_with_far_later_trials(
+      box, with_a_moved_copy_of_the_best(box.grasps, Eigen::Vector3d(0.0, 0.001, 0.0)));
   ASSERT_EQ(result.previews.size(), 2u);
   for (const ExecutionResult::Preview& preview : result.previews) {
     EXPECT_EQ(preview.trials, 3);
@@ -526,11 +532,7 @@ TEST(ExecuteGrasp, ThePreviewStopsTheTrialsThatCannotChangeTheChoice) {
   const BoxCase box;
   GraspSet grasps = with_a_moved_copy_of_the_best(box.grasps, Eigen::Vector3d(0.0, 0.12, 0.0));
   std::swap(grasps.affordances[0], grasps.affordances[1]);
-  ExecutionOptions options;
-  options.preview_trials = 3;
-  options.preview_offset = 0.1;
-  seed_planner(1);
-  const ExecutionResult result = execute_grasp(box.scene, box.robot, box.cloud, grasps, options);
+  const ExecutionResult result = execute_with_far_later_trials(box, grasps);
   ASSERT_GE(result.previews.size(), 2u);
   EXPECT_EQ(result.previews[0].rank, 0);
   EXPECT_EQ(result.previews[0].trials, 3);
@@ -541,7 +543,7 @@ TEST(ExecuteGrasp, ThePreviewStopsTheTrialsThatCannotChangeTheChoice) {
   EXPECT_FALSE(result.previews[1].lifted);
   ASSERT_EQ(result.attempts.size(), 1u);
   EXPECT_EQ(result.attempts.front().rank, 0);
-  const Json json = result_to_json(result, options, Json::object(), Json::object(), false);
+  const Json json = result_to_json(result, ExecutionOptions{}, Json::object(), Json::object(), false);
   EXPECT_EQ(json["previews"][1]["trials"], 2);
 }
 
