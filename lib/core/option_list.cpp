@@ -32,6 +32,12 @@ std::string joined(const std::vector<std::string>& names) {
   return text;
 }
 
+// "--count" of "-n,--count".
+std::string long_name(const std::string& cli_name) {
+  const std::size_t comma = cli_name.rfind(',');
+  return comma == std::string::npos ? cli_name : cli_name.substr(comma + 1);
+}
+
 template <class T>
 std::shared_ptr<OptionEntry::Field> make_field(T& field) {
   auto made = std::make_shared<OptionEntry::Field>();
@@ -69,8 +75,7 @@ std::shared_ptr<OptionEntry::Field> make_field(T& field) {
       if (form == OptionEntry::Form::flag) {
         // A flag set in a --params file is turned off only as --NAME=false
         // (a separate "false" would be read as a positional argument).
-        const std::string long_form = name.substr(name.rfind(',') == std::string::npos ? 0 : name.rfind(',') + 1);
-        return app.add_flag(name, field, description + " (a flag; " + long_form + "=false turns it off)");
+        return app.add_flag(name, field, description + " (a flag; " + long_name(name) + "=false turns it off)");
       }
       if (form == OptionEntry::Form::negated_flag) {
         // Recorded like a plain flag (false unless given); sets the field to false.
@@ -82,12 +87,6 @@ std::shared_ptr<OptionEntry::Field> make_field(T& field) {
     return app.add_option(name, field, description);
   };
   return made;
-}
-
-// "--count" of "-n,--count".
-std::string long_name(const std::string& cli_name) {
-  const std::size_t comma = cli_name.rfind(',');
-  return comma == std::string::npos ? cli_name : cli_name.substr(comma + 1);
 }
 
 // "option --steps" or "explorer options: steps".

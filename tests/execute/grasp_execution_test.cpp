@@ -566,6 +566,7 @@ TEST(ExecuteGrasp, EndingWhenDroppedShortensASlipAndKeepsItsVerdict) {
   ASSERT_EQ(full.reason, ExecutionOutcome::slipped) << full.detail;
   EXPECT_EQ(ended.reason, ExecutionOutcome::slipped) << ended.detail;
   EXPECT_FALSE(ended.success);
+  // Simulated time, not the test's own: the control steps the lift ran.
   EXPECT_LT(ended.control_steps, full.control_steps);
   EXPECT_LT(ended.hold_time, full.hold_time);
 
