@@ -87,6 +87,8 @@ class AttemptController {
   bool touch_is_off_face(Sensor finger) const;
   Eigen::Vector3d squeeze_velocity(std::size_t t, const Eigen::Vector3d& tcp_target,
                                    const Eigen::Vector3d& carry_W) const;
+  Eigen::Vector3d to_squeeze_aim(std::size_t t, const Eigen::Vector3d& tcp_target) const;
+  Eigen::Vector3d squeeze_direction(std::size_t t, const Eigen::Vector3d& tcp_target) const;
   void command_finger(ControlCommand& command, std::size_t t, const Eigen::Vector3d& tcp_target,
                       const Eigen::Vector3d& carry_W, double closure) const;
   std::size_t opposing_in_grasp() const;

@@ -99,6 +99,12 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
            "squeeze the touching opposing fingers by their RCP actuators too (false: by their joints)");
   list.add("--balance-squeeze", o.balance_squeeze,
            "opposing fingers share the thumb's squeeze force (false: each presses with --squeeze-force)");
+  list.add("--axial-squeeze", o.axial_squeeze,
+           "a squeezed fingertip presses with its force bound along the direction to its aim only (false: on "
+           "each world axis alone)");
+  list.add("--squeeze-cross-force", o.squeeze_cross_force,
+           "N, with --axial-squeeze: force bound across the squeeze direction (0: the squeeze's own bound)")
+      .non_negative();
   list.add("--fingertip-stiffness", o.fingertip_stiffness,
            "N/m per contact point: compliant fingertip contacts with the object (0: off, rigid)")
       .non_negative();
@@ -167,6 +173,7 @@ Json paper_preset() {
       {"squeeze_fingers", false},
       {"balance_squeeze", false},
       {"squeeze_from_touch", false},
+      {"axial_squeeze", false},
       {"skip_infeasible", false},
       {"preview", 0},
       {"unload_before_release", false},

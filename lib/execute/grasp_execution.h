@@ -191,6 +191,15 @@ struct ExecutionOptions {
   // thumb and the released object is not pushed towards the thumb (the
   // sphere, docs/execution.md §6); false: every finger with squeeze_force.
   bool balance_squeeze = true;
+  // true: a squeezed fingertip's actuator presses with its force bound
+  // along the direction to its aim only, and follows the command across it
+  // with the bound squeeze_cross_force (N; 0: the axial bound). false: the
+  // bound acts on each world axis alone (lib/sim), so that a blocked
+  // fingertip pushes along the diagonal of the axes it is commanded along,
+  // with up to sqrt(3) times the bound, and thumb and fingers do not
+  // cancel unless their directions share the same axes.
+  bool axial_squeeze = false;
+  double squeeze_cross_force = 0.0;
   // true: a squeezed finger aims squeeze_overshoot along the pinch
   // direction past where its RCP touched instead of past its target. A
   // finger that touched 1.4 cm beside its target (index on the explored

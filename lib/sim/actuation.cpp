@@ -64,6 +64,19 @@ std::array<bool, kRcpCount> apply_finger_targets(const SimModel& model, const Co
   return direct;
 }
 
+// The axes of an RCP's linear motor: the push axis first and two directions
+// across it, or the world axes (whose dot products with a velocity are its
+// components exactly, so that an RCP without a push axis is driven bit for
+// bit as before the axes were set per command).
+using MotorAxes = std::array<Eigen::Vector3d, 3>;
+MotorAxes motor_axes(const std::optional<Eigen::Vector3d>& push_axis_W) {
+  if (!push_axis_W) return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  const Eigen::Vector3d u = push_axis_W->normalized();
+  const Eigen::Vector3d helper = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d a = u.cross(helper).normalized();
+  return {u, a, u.cross(a)};
+}
+
 void apply_rcp_velocities(const SimModel& model, const ControlCommand& command,
                           const std::array<bool, kRcpCount>& direct) {
   for (int r = 0; r < kRcpCount; ++r) {
@@ -82,12 +95,17 @@ void apply_rcp_velocities(const SimModel& model, const ControlCommand& command,
     dJointEnable(motor);
     const double force = command.rcp_max_force[r].value_or(default_rcp_max_force(model.options, static_cast<Rcp>(r)));
     TG_DEMAND(force > 0.0);
-    dJointSetLMotorParam(motor, dParamFMax, force);
-    dJointSetLMotorParam(motor, dParamFMax2, force);
-    dJointSetLMotorParam(motor, dParamFMax3, force);
-    dJointSetLMotorParam(motor, dParamVel, v_com.x());
-    dJointSetLMotorParam(motor, dParamVel2, v_com.y());
-    dJointSetLMotorParam(motor, dParamVel3, v_com.z());
+    const MotorAxes axes = motor_axes(command.rcp_push_axis_W[r]);
+    const double cross_force = command.rcp_push_axis_W[r] ? command.rcp_cross_max_force[r].value_or(force) : force;
+    TG_DEMAND(cross_force > 0.0);
+    const std::array<double, 3> bound = {force, cross_force, cross_force};
+    static constexpr std::array<int, 3> kFMax = {dParamFMax, dParamFMax2, dParamFMax3};
+    static constexpr std::array<int, 3> kVel = {dParamVel, dParamVel2, dParamVel3};
+    for (int k = 0; k < 3; ++k) {
+      dJointSetLMotorAxis(motor, k, 0, axes[k].x(), axes[k].y(), axes[k].z());
+      dJointSetLMotorParam(motor, kFMax[k], bound[k]);
+      dJointSetLMotorParam(motor, kVel[k], v_com.dot(axes[k]));
+    }
   }
 }
 

@@ -20,6 +20,14 @@ struct ControlCommand {
   // Force bound (N) of an RCP's virtual actuator for this command; unset:
   // SimulationOptions::fingertip_max_force / tcp_max_force.
   std::array<std::optional<double>, kRcpCount> rcp_max_force;
+  // Unit direction (world) of an RCP's push: with it, the actuator's force
+  // bound rcp_max_force acts along this direction only, and across it the
+  // actuator follows the command's cross components with the bound
+  // rcp_cross_max_force (unset: rcp_max_force). Unset: the bound acts on
+  // each world axis alone, so a blocked RCP pushes up to sqrt(3) times the
+  // bound, along the diagonal of the axes its command has a share in.
+  std::array<std::optional<Eigen::Vector3d>, kRcpCount> rcp_push_axis_W;
+  std::array<std::optional<double>, kRcpCount> rcp_cross_max_force;
   // Palm (TCP frame) orientation target, or a desired angular velocity (world,
   // rad/s); not both.
   std::optional<Eigen::Quaterniond> palm_orientation_W;

@@ -300,8 +300,10 @@ TactileSensorModel noiseless_sensing() {
   return model;
 }
 
+// push_along_command: the RCP's actuator bounded along its commanded
+// direction only (ControlCommand::rcp_push_axis_W).
 PressResult press_onto_sphere(Sensor sensor, std::optional<double> max_force = std::nullopt,
-                              const TactileSensorModel& model = ideal_sensing()) {
+                              const TactileSensorModel& model = ideal_sensing(), bool push_along_command = false) {
   Simulation probe(free_space(), bundled_robot(), SimulationOptions{});
   const Eigen::Vector3d pad = probe.sensor_center_W(sensor);
   const Eigen::Vector3d normal = probe.sensor_normal_W(sensor);
@@ -315,6 +317,7 @@ PressResult press_onto_sphere(Sensor sensor, std::optional<double> max_force = s
   command.rcp_velocity_W[static_cast<int>(rcp_at(sensor))] = 0.05 * normal;
   if (sensor == Sensor::palm) command.palm_orientation_W = sim.palm_pose().orientation_W;
   if (max_force) command.rcp_max_force[static_cast<int>(rcp_at(sensor))] = *max_force;
+  if (push_along_command) command.rcp_push_axis_W[static_cast<int>(rcp_at(sensor))] = normal;
   PressResult result;
   int first = -1;
   for (int i = 0; i < 40 && (first < 0 || i <= first + 5); ++i) {
@@ -390,6 +393,30 @@ TEST(SimulationTest, CommandedForceBoundLimitsThePush) {
   RecordProperty("strong_push_N", std::to_string(strong.last_force_on_object.norm()));
   EXPECT_GT(strong.last_force_on_object.norm(), 3.0 * weak.last_force_on_object.norm());
   EXPECT_LT(weak.last_force_on_object.norm(), 0.5 * std::sqrt(3.0) + 0.3);  // + the finger joints' share
+}
+
+// With a push axis the bound acts along the commanded direction: the
+// fingertip pushes the sphere with at most the bound (plus the finger joints'
+// share), not with up to sqrt(3) times it along the diagonal of the world
+// axes the command has a share in, and along the command.
+TEST(SimulationTest, APushAxisBoundsTheForceAlongTheCommand) {
+  const double bound = 2.0;
+  const PressResult per_axis = press_onto_sphere(Sensor::index, bound);
+  const PressResult along = press_onto_sphere(Sensor::index, bound, ideal_sensing(), true);
+  ASSERT_GT(per_axis.forces, 0);
+  ASSERT_GT(along.forces, 0);
+  const Eigen::Vector3d normal = Simulation(free_space(), bundled_robot(), SimulationOptions{}).sensor_normal_W(Sensor::index);
+  RecordProperty("per_axis_push_N", std::to_string(per_axis.last_force_on_object.norm()));
+  RecordProperty("along_push_N", std::to_string(along.last_force_on_object.norm()));
+  const auto angle_to_command = [&normal](const Eigen::Vector3d& force) {
+    return std::acos(std::clamp(force.normalized().dot(normal), -1.0, 1.0));
+  };
+  RecordProperty("per_axis_angle_deg", std::to_string(angle_to_command(per_axis.last_force_on_object) * 180 / M_PI));
+  RecordProperty("along_angle_deg", std::to_string(angle_to_command(along.last_force_on_object) * 180 / M_PI));
+  EXPECT_LT(along.last_force_on_object.norm(), bound + 0.3);  // + the finger joints' share, as above
+  EXPECT_GT(per_axis.last_force_on_object.norm(), along.last_force_on_object.norm());
+  EXPECT_LT(angle_to_command(along.last_force_on_object), 10.0 * M_PI / 180);
+  EXPECT_LT(angle_to_command(along.last_force_on_object), angle_to_command(per_axis.last_force_on_object));
 }
 
 TEST(SimulationTest, PalmContactIsReportedAsThePalm) {
