@@ -1,5 +1,5 @@
 touchgrasp_module(core
-  SOURCES error.cpp cloud.cpp mesh.cpp random.cpp file_io.cpp json_io.cpp json_fields.cpp tool.cpp option_list.cpp ply_header.cpp ply_data_reader.cpp ply_read.cpp ply_write.cpp mesh_io.cpp qhull_hull.cpp
+  SOURCES error.cpp cloud.cpp mesh.cpp random.cpp file_io.cpp json_io.cpp json_fields.cpp tool.cpp option_list.cpp ply_header.cpp ply_data_reader.cpp ply_read.cpp ply_write.cpp mesh_io.cpp qhull_hull.cpp forked.cpp
   DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)
 # Printed by --version and written into PLY comments.
 target_compile_definitions(touchgrasp_core PRIVATE TOUCHGRASP_VERSION_STRING="${TOUCHGRASP_VERSION_STRING}")

@@ -40,6 +40,11 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
       .at_least(1);
   list.add("--preview-offset", o.preview_offset, "m the preview's model is shifted in the trials after the first")
       .non_negative();
+  list.add("--preview-jobs", o.preview_jobs,
+           "preview trials simulated at once, each in a child process (the result is the same for every value; "
+           "1: one after the other in this process)")
+      .range(1, 64)
+      .not_serialised();
   list.add("--plan-approach", o.plan_approach,
            "plan the approach with OMPL against the cloud (false: the TCP's source runs straight to the goal, as "
            "in the paper)");

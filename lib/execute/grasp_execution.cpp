@@ -4,8 +4,11 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
+#include "core/forked.h"
 #include "cloud_geometry/triangulation.h"
 #include "core/stopwatch.h"
 #include "execute/attempt_controller.h"
@@ -114,6 +117,35 @@ Scene preview_trial_scene(const Scene& scene_of_model, int trial, double offset)
   return trial_scene;
 }
 
+// What the preview keeps of one trial; as text, the answer of a trial run
+// in a child process (core/forked.h).
+struct TrialOutcome {
+  bool lifted = false;
+  std::string reason;
+  std::string to_text() const { return (lifted ? "1 " : "0 ") + reason; }
+  static TrialOutcome from_text(const std::string& text) {
+    TrialOutcome outcome;
+    outcome.lifted = text.rfind("1 ", 0) == 0;
+    outcome.reason = text.size() > 2 ? text.substr(2) : std::string();
+    return outcome;
+  }
+};
+
+// One preview trial on the model; a diverged simulation is a failed trial.
+TrialOutcome simulate_trial(const Scene& trial_scene, const RobotModel& robot, const OrientedCloud& cloud,
+                            const PlannedAttempt& plan, const ExecutionOptions& preview_options,
+                            const TriangleMesh& model) {
+  TrialOutcome outcome;
+  try {
+    const Attempt attempt = simulate_attempt(trial_scene, robot, cloud, plan, preview_options, &model);
+    outcome.lifted = attempt.success;
+    outcome.reason = execution_outcome_name(attempt.reason);
+  } catch (const WorkError&) {
+    outcome.reason = "simulation_diverged";
+  }
+  return outcome;
+}
+
 // The preview (ExecutionOptions::preview): executes candidates in the
 // robot's model of the object, best first, passing over those the arm cannot
 // execute (skip_infeasible), each preview_trials times, until one lifts in
@@ -155,26 +187,34 @@ void preview_in_model(const Scene& scene, const RobotModel& robot, const Oriente
     ++simulated;
     ExecutionResult::Preview preview;
     preview.rank = ranks[a];
+    const auto run_trial = [&](int trial) {
+      return simulate_trial(preview_trial_scene(scene_of_model, trial, options.preview_offset), robot, cloud, plan,
+                            preview_options, *model);
+    };
+    std::vector<std::optional<TrialOutcome>> outcomes(static_cast<std::size_t>(options.preview_trials));
     for (int trial = 0; trial < options.preview_trials; ++trial) {
       // A candidate behind the best so far is executed first only if it
       // lifts in more trials: once its lifts and the trials left cannot
       // exceed the best's, its remaining trials cannot change the choice.
       if (preview.lifts + (options.preview_trials - trial) <= best_lifts) break;
-      std::string reason;
-      bool lifted = false;
-      try {
-        const Attempt attempt = simulate_attempt(preview_trial_scene(scene_of_model, trial, options.preview_offset),
-                                                 robot, cloud, plan, preview_options, &*model);
-        lifted = attempt.success;
-        reason = execution_outcome_name(attempt.reason);
-      } catch (const WorkError&) {
-        reason = "simulation_diverged";
+      if (!outcomes[trial]) {
+        // This trial and the next ones, up to preview_jobs, at once in child
+        // processes; an outcome the rule above then does not ask for is
+        // dropped, so the result is the same for every preview_jobs.
+        const int batch = std::min(options.preview_trials - trial, options.preview_jobs);
+        const std::vector<std::optional<std::string>> answers =
+            run_forked(static_cast<std::size_t>(batch), static_cast<std::size_t>(batch),
+                       [&](std::size_t k) { return run_trial(trial + static_cast<int>(k)).to_text(); });
+        for (int k = 0; k < batch; ++k)
+          if (answers[k]) outcomes[trial + k] = TrialOutcome::from_text(*answers[k]);
+        if (!outcomes[trial]) outcomes[trial] = run_trial(trial);
       }
+      const TrialOutcome& outcome = *outcomes[trial];
       // The reason shown: trial 0's, until a later trial is the first to fail.
-      const bool first_failure = !lifted && preview.lifts == trial;
-      if (trial == 0 || first_failure) preview.reason = reason;
+      const bool first_failure = !outcome.lifted && preview.lifts == trial;
+      if (trial == 0 || first_failure) preview.reason = outcome.reason;
       ++preview.trials;
-      if (lifted) ++preview.lifts;
+      if (outcome.lifted) ++preview.lifts;
     }
     preview.lifted = preview.lifts == options.preview_trials;
     result.previews.push_back(preview);

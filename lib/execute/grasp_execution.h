@@ -83,6 +83,12 @@ struct ExecutionOptions {
   // choice). 1: the first that lifts once (docs/execution.md §21).
   int preview_trials = 3;
   double preview_offset = 0.002;  // m, the model's shift in trials after the first
+  // Preview trials of a candidate simulated at the same time, each in a
+  // child process (ODE's collision data is process-wide, so not threads):
+  // a trial is the same simulation wherever it runs, and trials the
+  // preview turns out not to need are dropped, so the result does not
+  // depend on it. 1: every trial in this process, one after the other.
+  int preview_jobs = 1;
 
   // --- reachability (numerical IK, robot/kinematics.h) ---
   IkOptions ik;

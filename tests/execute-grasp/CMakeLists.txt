@@ -56,6 +56,14 @@ touchgrasp_golden_test(NAME execute-grasp.bunny-explored-lifts
   COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
           ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings
   OUTPUT result.json GOLDEN golden/bunny-explored-lifts.result.json COMPARE_ARGS ${execute_compare} ${lifts})
+# The same run with its preview's trials simulated two at a time in child
+# processes (--preview-jobs 2) writes the same document, compared with the
+# same golden file; only the recorded option differs.
+touchgrasp_golden_test(NAME execute-grasp.bunny-explored-lifts-two-preview-jobs
+  COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
+          ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings --preview-jobs 2
+  OUTPUT result.json GOLDEN golden/bunny-explored-lifts.result.json
+  COMPARE_ARGS ${execute_compare} --ignore /tool_options/preview-jobs ${lifts})
 # (--preview 0: the same grasp, the best candidate, not the one the preview
 # would choose instead.)
 touchgrasp_golden_test(NAME execute-grasp.bunny-explored-shallow-slips

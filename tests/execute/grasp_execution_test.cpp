@@ -491,8 +491,10 @@ TEST(ExecuteGrasp, ThePreviewCountsTheLiftsOfEachCandidatesTrials) {
 
 // The box's grasps executed with three preview trials whose model is
 // shifted 10 cm after the first: a grasp of the box lifts in trial 0 only.
-ExecutionResult execute_with_far_later_trials(const BoxCase& box, const GraspSet& grasps) {
+// preview_jobs: the trials simulated at once.
+ExecutionResult execute_with_far_later_trials(const BoxCase& box, const GraspSet& grasps, int preview_jobs = 1) {
   ExecutionOptions options;
+  options.preview_jobs = preview_jobs;
   options.preview_trials = 3;
   options.preview_offset = 0.1;
   seed_planner(1);
@@ -545,6 +547,36 @@ TEST(ExecuteGrasp, ThePreviewStopsTheTrialsThatCannotChangeTheChoice) {
   EXPECT_EQ(result.attempts.front().rank, 0);
   const Json json = result_to_json(result, ExecutionOptions{}, Json::object(), Json::object(), false);
   EXPECT_EQ(json["previews"][1]["trials"], 2);
+}
+
+// The preview's trials simulated two or three at a time, in child
+// processes, give the same result as one after the other: the same trials
+// counted (the third trial of the second candidate, simulated at once with
+// the others when three run at a time, is dropped as the rule drops it),
+// the same lifts and reasons, the same candidate executed the same way.
+TEST(ExecuteGrasp, ThePreviewIsTheSameForEveryNumberOfJobs) {
+  const BoxCase box;
+  GraspSet grasps = with_a_moved_copy_of_the_best(box.grasps, Eigen::Vector3d(0.0, 0.12, 0.0));
+  std::swap(grasps.affordances[0], grasps.affordances[1]);
+  const ExecutionResult one = execute_with_far_later_trials(box, grasps, 1);
+  ASSERT_GE(one.previews.size(), 2u);
+  ASSERT_EQ(one.previews[1].trials, 2);
+  for (int jobs : {2, 3}) {
+    const ExecutionResult many = execute_with_far_later_trials(box, grasps, jobs);
+    ASSERT_EQ(many.previews.size(), one.previews.size()) << jobs << " jobs";
+    for (std::size_t p = 0; p < one.previews.size(); ++p) {
+      EXPECT_EQ(many.previews[p].rank, one.previews[p].rank) << jobs << " jobs, preview " << p;
+      EXPECT_EQ(many.previews[p].trials, one.previews[p].trials) << jobs << " jobs, preview " << p;
+      EXPECT_EQ(many.previews[p].lifts, one.previews[p].lifts) << jobs << " jobs, preview " << p;
+      EXPECT_EQ(many.previews[p].lifted, one.previews[p].lifted) << jobs << " jobs, preview " << p;
+      EXPECT_EQ(many.previews[p].reason, one.previews[p].reason) << jobs << " jobs, preview " << p;
+    }
+    ASSERT_EQ(many.attempts.size(), one.attempts.size());
+    EXPECT_EQ(many.attempts.front().rank, one.attempts.front().rank);
+    EXPECT_EQ(many.attempts.front().reason, one.attempts.front().reason);
+    EXPECT_EQ(many.attempts.front().control_steps, one.attempts.front().control_steps);
+    EXPECT_EQ(many.attempts.front().object_rise, one.attempts.front().object_rise) << "bit for bit";
+  }
 }
 
 // end_when_dropped (the preview's simulations): on a nearly frictionless
