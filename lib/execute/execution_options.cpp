@@ -106,7 +106,7 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
            "opposing fingers share the thumb's squeeze force (false: each presses with --squeeze-force)");
   list.add("--axial-squeeze", o.axial_squeeze,
            "a squeezed fingertip presses with its force bound along the direction to its aim only (false: on "
-           "each world axis alone)");
+           "each world axis alone, as before 18 Dec 2026)");
   list.add("--squeeze-cross-force", o.squeeze_cross_force,
            "N, with --axial-squeeze: force bound across the squeeze direction (0: the squeeze's own bound)")
       .non_negative();

@@ -203,8 +203,11 @@ struct ExecutionOptions {
   // bound acts on each world axis alone (lib/sim), so that a blocked
   // fingertip pushes along the diagonal of the axes it is commanded along,
   // with up to sqrt(3) times the bound, and thumb and fingers do not
-  // cancel unless their directions share the same axes.
-  bool axial_squeeze = false;
+  // cancel unless their directions share the same axes. On the
+  // development split the best candidate lifts 61 of 108 runs instead of
+  // 56, and 53 of those lifts hold with at least 7 of 8 solver seeds
+  // instead of 41 (docs/execution.md §24).
+  bool axial_squeeze = true;
   double squeeze_cross_force = 0.0;
   // true: a squeezed finger aims squeeze_overshoot along the pinch
   // direction past where its RCP touched instead of past its target. A

@@ -35,23 +35,31 @@ touchgrasp_golden_test(NAME execute-grasp.box-friction-0-slips
 # its side face, and is opened (--off-face-angle 1). With that check off the
 # index presses down on the top, the grasp turns the receiver out of the hand
 # at the release and it falls (docs/execution.md §12). Both at the grasp
-# depth of that finding, 1.5 cm (the default is 3.5 cm since §16).
+# depth of that finding, 1.5 cm (the default is 3.5 cm since §16), and with
+# its squeeze bounded per world axis (--axial-squeeze false; the default
+# since §24, with which this receiver slips either way).
 touchgrasp_golden_test(NAME execute-grasp.receiver-explored-lifts
   COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
           ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --grasp-depth 0.015
+          --axial-squeeze false
   OUTPUT result.json GOLDEN golden/receiver-explored-lifts.result.json COMPARE_ARGS ${execute_compare} ${lifts})
 touchgrasp_golden_test(NAME execute-grasp.receiver-explored-index-on-top-slips
   COMMAND execute-grasp ${PROJECT_SOURCE_DIR}/data/scenes/receiver.json ${execute_data}/receiver-explored.ply
           ${execute_data}/receiver-explored.grasps.json -o result.json --seed 2 --no-timings --grasp-depth 0.015
-          --off-face-angle 3.14159265
+          --axial-squeeze false --off-face-angle 3.14159265
   OUTPUT result.json GOLDEN golden/receiver-explored-index-on-top-slips.result.json COMPARE_ARGS ${execute_compare} ${slips})
 
 # An explored bunny (development seed 1, turned 12 degrees: make-scene --base
 # data/scenes/bunny.json --yaw-deg 12 --seed 1; simulate-explore, the paper's
-# 2000 control steps; extract-faces, filter-grasps defaults). Its best
+# 2000 control steps; extract-faces, filter-grasps defaults). With the
+# defaults the preview finds that its best affordance slips out of the
+# model in all three trials and that the second lifts it in two of three,
+# and the second lifts the bunny. The two findings of docs/execution.md §16
+# and §17 below were made with the squeeze bounded per world axis
+# (--axial-squeeze false, the default before §24): there the best
 # affordance, an antipodal pair across its body, lifts the bunny at the
-# default grasp depth of 3.5 cm; 2 cm shallower the same grasp squeezes it
-# out of the hand at the release (docs/execution.md §16).
+# grasp depth of 3.5 cm, and 2 cm shallower the same grasp squeezes it out
+# of the hand at the release (with the axial squeeze it holds there too).
 touchgrasp_golden_test(NAME execute-grasp.bunny-explored-lifts
   COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
           ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings
@@ -69,7 +77,7 @@ touchgrasp_golden_test(NAME execute-grasp.bunny-explored-lifts-two-preview-jobs
 touchgrasp_golden_test(NAME execute-grasp.bunny-explored-shallow-slips
   COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
           ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings --grasp-depth 0.015
-          --preview 0
+          --preview 0 --axial-squeeze false
   OUTPUT result.json GOLDEN golden/bunny-explored-shallow-slips.result.json COMPARE_ARGS ${execute_compare} ${slips})
 # The preview (default 3) at that depth: the best candidate slips out of the
 # robot's model of the bunny (its triangulated cloud) too, the second lifts
@@ -77,6 +85,7 @@ touchgrasp_golden_test(NAME execute-grasp.bunny-explored-shallow-slips
 touchgrasp_golden_test(NAME execute-grasp.bunny-explored-shallow-preview-lifts
   COMMAND execute-grasp ${execute_data}/bunny-yaw12.json ${execute_data}/bunny-explored.ply
           ${execute_data}/bunny-explored.grasps.json -o result.json --seed 1 --no-timings --grasp-depth 0.015
+          --axial-squeeze false
   OUTPUT result.json GOLDEN golden/bunny-explored-shallow-preview-lifts.result.json COMPARE_ARGS ${execute_compare}
   ${lifts} "result.json /previews/0/lifted == false" "result.json /previews/1/lifted == true"
   "result.json /affordance/rank == 1")
