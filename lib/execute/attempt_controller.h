@@ -85,10 +85,10 @@ class AttemptController {
   bool close();
   void note_touch(std::size_t t, const Eigen::Vector3d& tcp_target);
   bool touch_is_off_face(Sensor finger) const;
-  Eigen::Vector3d squeeze_velocity(std::size_t t, const Eigen::Vector3d& tcp_target,
-                                   const Eigen::Vector3d& carry_W) const;
+  Eigen::Vector3d squeeze_velocity(const Eigen::Vector3d& to_aim, const Eigen::Vector3d& carry_W) const;
+  double pinch_sign(std::size_t t) const;
   Eigen::Vector3d to_squeeze_aim(std::size_t t, const Eigen::Vector3d& tcp_target) const;
-  Eigen::Vector3d squeeze_direction(std::size_t t, const Eigen::Vector3d& tcp_target) const;
+  Eigen::Vector3d squeeze_direction(std::size_t t, const Eigen::Vector3d& to_aim) const;
   void command_finger(ControlCommand& command, std::size_t t, const Eigen::Vector3d& tcp_target,
                       const Eigen::Vector3d& carry_W, double closure) const;
   std::size_t opposing_in_grasp() const;

@@ -89,29 +89,31 @@ bool AttemptController::touch_is_off_face(Sensor finger) const {
 // past its target), moved with the TCP's target, plus the velocity
 // `carry_W` of that target (the lift), so that the squeeze speed is not
 // spent on following the hand. A blocked RCP presses with its actuator's
-// force bound.
-Eigen::Vector3d AttemptController::squeeze_velocity(std::size_t t, const Eigen::Vector3d& tcp_target,
+// force bound. to_aim: from the RCP to that point (to_squeeze_aim).
+Eigen::Vector3d AttemptController::squeeze_velocity(const Eigen::Vector3d& to_aim,
                                                     const Eigen::Vector3d& carry_W) const {
-  const Eigen::Vector3d to_aim = to_squeeze_aim(t, tcp_target);
   const double distance = to_aim.norm();
   return distance < 1e-9 ? carry_W : Eigen::Vector3d(carry_W + options_.squeeze_speed / distance * to_aim);
 }
 
+// +1 for the thumb (it squeezes towards the fingers), -1 for an opposing
+// finger (towards the thumb).
+double AttemptController::pinch_sign(std::size_t t) const {
+  return targets_[t].first == Sensor::thumb ? 1.0 : -1.0;
+}
+
 // From targets_[t]'s RCP to its squeeze aim (see squeeze_velocity).
 Eigen::Vector3d AttemptController::to_squeeze_aim(std::size_t t, const Eigen::Vector3d& tcp_target) const {
-  const Sensor finger = targets_[t].first;
-  const double sign = finger == Sensor::thumb ? 1.0 : -1.0;
   const Eigen::Vector3d& base = options_.squeeze_from_touch && touched_[t] ? touch_anchor_[t] : targets_[t].second;
-  const Eigen::Vector3d aim = base + sign * options_.squeeze_overshoot * towards_fingers_ + (tcp_target - tcp_hold_);
-  return aim - sim_.rcp_position_W(fingertip_rcp(finger));
+  const Eigen::Vector3d aim =
+      base + pinch_sign(t) * options_.squeeze_overshoot * towards_fingers_ + (tcp_target - tcp_hold_);
+  return aim - sim_.rcp_position_W(fingertip_rcp(targets_[t].first));
 }
 
 // The direction targets_[t]'s squeeze presses along (axial_squeeze): to its
 // aim, or along the pinch direction once the RCP is at its aim.
-Eigen::Vector3d AttemptController::squeeze_direction(std::size_t t, const Eigen::Vector3d& tcp_target) const {
-  const Eigen::Vector3d to_aim = to_squeeze_aim(t, tcp_target);
-  const double sign = targets_[t].first == Sensor::thumb ? 1.0 : -1.0;
-  return to_aim.norm() < 1e-9 ? Eigen::Vector3d(sign * towards_fingers_) : Eigen::Vector3d(to_aim.normalized());
+Eigen::Vector3d AttemptController::squeeze_direction(std::size_t t, const Eigen::Vector3d& to_aim) const {
+  return to_aim.norm() < 1e-9 ? Eigen::Vector3d(pinch_sign(t) * towards_fingers_) : Eigen::Vector3d(to_aim.normalized());
 }
 
 // The command of targets_[t] while closing and holding: the thumb is
@@ -127,16 +129,14 @@ void AttemptController::command_finger(ControlCommand& command, std::size_t t, c
   }
   const bool squeezed = finger == Sensor::thumb ? options_.squeeze_thumb : touched_[t] && options_.squeeze_fingers;
   if (squeezed) {
-    const Rcp rcp = fingertip_rcp(finger);
-    const int r = static_cast<int>(rcp);
-    command.rcp_velocity_W[r] = squeeze_velocity(t, tcp_target, carry_W);
-    const double force = options_.balance_squeeze && finger != Sensor::thumb
-                             ? options_.squeeze_force / static_cast<double>(opposing_in_grasp())
-                             : options_.squeeze_force;
-    if (options_.balance_squeeze && finger != Sensor::thumb) command.rcp_max_force[r] = force;
+    const int r = static_cast<int>(fingertip_rcp(finger));
+    const Eigen::Vector3d to_aim = to_squeeze_aim(t, tcp_target);
+    command.rcp_velocity_W[r] = squeeze_velocity(to_aim, carry_W);
+    // Unset, the bound is the attempt's fingertip_max_force, squeeze_force.
+    if (options_.balance_squeeze && finger != Sensor::thumb)
+      command.rcp_max_force[r] = options_.squeeze_force / static_cast<double>(opposing_in_grasp());
     if (options_.axial_squeeze) {
-      command.rcp_push_axis_W[r] = squeeze_direction(t, tcp_target);
-      command.rcp_max_force[r] = force;
+      command.rcp_push_axis_W[r] = squeeze_direction(t, to_aim);
       if (options_.squeeze_cross_force > 0.0) command.rcp_cross_max_force[r] = options_.squeeze_cross_force;
     }
   } else {
