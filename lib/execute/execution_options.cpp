@@ -74,6 +74,11 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
   list.add("--roll-step", o.roll_step, "rad between the tried rolls").positive();
   list.add("--check-path-reachability", o.check_path_reachability, "IK along the planned path too");
   list.add("--path-reachability-step", o.path_reachability_step, "TCP travel between IK checks (m)").positive();
+  list.add("--path-continuous", o.path_continuous,
+           "a path waypoint counts as reachable only from the previous one's arm configuration, every arm joint "
+           "--path-limit-margin inside its limits (false: IK with random restarts on the full range)");
+  list.add("--path-limit-margin", o.path_limit_margin, "rad kept from every arm joint's limits along the path")
+      .non_negative();
   list.add("--path-speed", o.path_speed, "speed of the attractive source along the path (m/s)").positive();
   list.add("--path-lead", o.path_lead, "largest lead of that source over the TCP (m)").positive();
   list.add("--tcp-max-speed", o.tcp_max_speed, "m/s").positive();

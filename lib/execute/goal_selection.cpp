@@ -35,14 +35,21 @@ TcpTarget tcp_target_of(const RobotModel& robot, const Eigen::Isometry3d& X_WH) 
   return target;
 }
 
-// The arm along the planned path, warm-started waypoint by waypoint.
+// The arm along the planned path, warm-started waypoint by waypoint; with
+// path_continuous only from there (the controller's arm cannot jump to
+// another branch of the IK) and away from the joint limits.
 // Returns the number of waypoints; fills path_reach_checked / _failed.
 std::size_t check_path_reach(const RobotModel& robot, const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q0,
                              const ExecutionOptions& options, Attempt& attempt) {
   const auto waypoints = interpolate_path(attempt.plan.path, options.path_reachability_step, 1e-9);
+  IkOptions ik_options = options.ik;
+  if (options.path_continuous) {
+    ik_options.restarts = 0;
+    ik_options.limit_margin = options.path_limit_margin;
+  }
   Eigen::VectorXd q = q0;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    const IkResult ik = solve_tcp_ik(robot, X_WB, tcp_target_of(robot, waypoints[i]), q, options.ik);
+    const IkResult ik = solve_tcp_ik(robot, X_WB, tcp_target_of(robot, waypoints[i]), q, ik_options);
     ++attempt.path_reach_checked;
     if (!ik.reached) {
       attempt.path_reach_failed = static_cast<int>(i);

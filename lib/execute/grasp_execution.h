@@ -96,6 +96,14 @@ struct ExecutionOptions {
   // waypoint, every path_reachability_step of TCP travel.
   bool check_path_reachability = true;
   double path_reachability_step = 0.03;  // m
+  // The path as the arm's controller follows it (docs/execution.md §25): it
+  // moves the joints continuously and stalls where one reaches its limit, so
+  // a waypoint counts as reached only from the previous waypoint's
+  // configuration (no random restarts onto another branch of the arm) and
+  // with every arm joint path_limit_margin inside its limits. false: the IK
+  // of each waypoint with restarts, on the full range.
+  bool path_continuous = true;
+  double path_limit_margin = 0.05;  // rad
 
   // --- the TCP goal ---
   // Shift the TCP goal in the palm plane so that the hand's pinch point

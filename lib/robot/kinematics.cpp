@@ -135,6 +135,7 @@ void declare_options(OptionList& list, IkOptions& o) {
   list.add("", "damping", o.damping, "Levenberg-Marquardt damping (m)").positive();
   list.add("", "orientation_weight", o.orientation_weight, "m per rad of direction errors").positive();
   list.add("", "seed", o.seed, "seed of the restarts");
+  list.add("", "limit_margin", o.limit_margin, "rad: the joint limits narrowed by this on both sides").non_negative();
 }
 
 void IkOptions::check() const { check_declared(*this, "ik options"); }
@@ -144,8 +145,13 @@ IkResult solve_tcp_ik(const RobotModel& robot, const Eigen::Isometry3d& X_WB, co
   options.check();
   TG_DEMAND(q_start.size() == robot.dof_count());
   const std::vector<int>& arm = robot.arm_dofs();
-  const Eigen::VectorXd lower = robot.lower_limits();
-  const Eigen::VectorXd upper = robot.upper_limits();
+  const Eigen::VectorXd lower = robot.lower_limits().array() + options.limit_margin;
+  const Eigen::VectorXd upper = robot.upper_limits().array() - options.limit_margin;
+  for (const int dof : arm) {
+    require_input(lower[dof] <= upper[dof], "ik options",
+                  "limit_margin " + std::to_string(options.limit_margin) + " rad closes the range of joint " +
+                      robot.dof_joint(dof).name);
+  }
   Random random(options.seed);
 
   IkResult best;

@@ -47,6 +47,9 @@ struct IkOptions {
   double damping = 0.05;               // Levenberg-Marquardt damping (m)
   double orientation_weight = 0.1;     // m per rad: weighs direction errors against position errors
   std::uint64_t seed = 1;              // for the restarts
+  // rad: solve inside the limits narrowed by this on both sides (a joint
+  // the arm's controller drives onto its limit stalls it, docs/execution.md §25)
+  double limit_margin = 0.0;
   void check() const;
 };
 
@@ -63,7 +66,8 @@ struct IkResult {
 };
 
 // Solves for the arm DoFs only (fingers stay as in q_start), inside the joint
-// limits, from q_start first and then from seeded random starts.
+// limits (less limit_margin), from q_start first and then from seeded random
+// starts.
 IkResult solve_tcp_ik(const RobotModel& robot, const Eigen::Isometry3d& X_WB, const TcpTarget& target,
                       const Eigen::VectorXd& q_start, const IkOptions& options = {});
 

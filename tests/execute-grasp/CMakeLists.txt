@@ -49,6 +49,31 @@ touchgrasp_golden_test(NAME execute-grasp.receiver-explored-index-on-top-slips
           --axial-squeeze false --off-face-angle 3.14159265
   OUTPUT result.json GOLDEN golden/receiver-explored-index-on-top-slips.result.json COMPARE_ARGS ${execute_compare} ${slips})
 
+# An explored sphere (development seed 1, moved and turned: make-scene --base
+# data/scenes/sphere.json --translate 0.015 -0.005 0 --yaw-deg -20 --seed 1;
+# simulate-explore --max-steps 4000 --until-affordances 3; extract-faces,
+# filter-grasps defaults). The arm's controller moves its joints
+# continuously: along the approach paths of the best candidates the wrist
+# reaches its limits (pitch -2.0, yaw 1.5 rad), and with the path checked as
+# the arm follows it (--path-continuous, docs/execution.md §25) those
+# candidates are passed over as unreachable before anything moves; the
+# preview's second feasible candidate (rank 14) lifts the sphere. Checked as the IK with random restarts
+# checks it, the path of rank 5 passes, and the arm stalls on it
+# (approach_blocked; --preview 0, that candidate itself).
+touchgrasp_golden_test(NAME execute-grasp.sphere-wrist-limit-passed-over-lifts
+  COMMAND execute-grasp ${execute_data}/sphere-d2.json ${execute_data}/sphere-d2-explored.ply
+          ${execute_data}/sphere-d2-explored.grasps.json -o result.json --seed 1 --no-timings
+  OUTPUT result.json GOLDEN golden/sphere-wrist-limit-passed-over-lifts.result.json COMPARE_ARGS ${execute_compare}
+  ${lifts} "result.json /skipped/5/rank == 5" "result.json /skipped/5/reason == unreachable"
+  "result.json /attempts/0/affordance/rank > 5")
+touchgrasp_golden_test(NAME execute-grasp.sphere-wrist-limit-restarts-stall
+  COMMAND execute-grasp ${execute_data}/sphere-d2.json ${execute_data}/sphere-d2-explored.ply
+          ${execute_data}/sphere-d2-explored.grasps.json -o result.json --seed 1 --no-timings
+          --path-continuous false --preview 0
+  OUTPUT result.json GOLDEN golden/sphere-wrist-limit-restarts-stall.result.json COMPARE_ARGS ${execute_compare}
+  EXPECT "result.json /success == false" "result.json /attempts/0/affordance/rank == 5"
+  "result.json /attempts/0/reason == approach_blocked")
+
 # An explored bunny (development seed 1, turned 12 degrees: make-scene --base
 # data/scenes/bunny.json --yaw-deg 12 --seed 1; simulate-explore, the paper's
 # 2000 control steps; extract-faces, filter-grasps defaults). With the

@@ -432,6 +432,48 @@ TEST(KinematicsTest, IkReportsAnUnreachableTarget) {
   EXPECT_GT(result.position_error, 0.5);
 }
 
+// The TCP pose of a configuration with the wrist pitch 0.01 rad off its
+// lower limit: reached where it is without a margin; with a 0.05 rad
+// margin and no restarts the arm cannot hold that pose on the same branch,
+// and whatever the solver returns keeps every arm joint inside the narrowed
+// limits. A margin that closes a joint's range is refused.
+TEST(KinematicsTest, ALimitMarginKeepsTheArmThatFarInsideItsLimits) {
+  const RobotModel& robot = bundled_robot();
+  const int wrist_pitch = robot.find_dof("wrist_pitch");
+  ASSERT_GE(wrist_pitch, 0);
+  Eigen::VectorXd q = robot.initial_configuration();
+  q[wrist_pitch] = robot.lower_limits()[wrist_pitch] + 0.01;
+  const Eigen::Isometry3d X_WT = tcp_pose(robot, poses(q));
+  TcpTarget target;
+  target.p_W = X_WT.translation();
+  target.palm_normal_W = X_WT.linear() * robot.palm_normal_in_tcp();
+  target.finger_direction_W = X_WT.linear().col(0);
+
+  IkOptions options;
+  options.restarts = 0;
+  const IkResult free = solve_tcp_ik(robot, Eigen::Isometry3d::Identity(), target, q, options);
+  EXPECT_TRUE(free.reached);
+  EXPECT_EQ(free.iterations, 0);
+
+  options.limit_margin = 0.05;
+  const IkResult narrowed = solve_tcp_ik(robot, Eigen::Isometry3d::Identity(), target, q, options);
+  EXPECT_FALSE(narrowed.reached) << "position error " << narrowed.position_error << " m, angle error "
+                                 << narrowed.angle_error << " rad";
+  for (const int dof : robot.arm_dofs()) {
+    EXPECT_GE(narrowed.q[dof], robot.lower_limits()[dof] + options.limit_margin) << robot.dof_joint(dof).name;
+    EXPECT_LE(narrowed.q[dof], robot.upper_limits()[dof] - options.limit_margin) << robot.dof_joint(dof).name;
+  }
+
+  options.limit_margin = 1.6;  // the shoulder's range is 2.8 rad
+  try {
+    solve_tcp_ik(robot, Eigen::Isometry3d::Identity(), target, q, options);
+    ADD_FAILURE() << "no error for a margin that closes a joint's range";
+  } catch (const InputError& error) {
+    EXPECT_TRUE(std::regex_search(std::string(error.what()), std::regex("limit_margin .* closes the range of joint")))
+        << error.what();
+  }
+}
+
 class RobotModelErrorTest : public ::testing::Test {
  protected:
   void SetUp() override {
