@@ -44,6 +44,7 @@ std::size_t check_path_reach(const RobotModel& robot, const Eigen::Isometry3d& X
   const auto waypoints = interpolate_path(attempt.plan.path, options.path_reachability_step, 1e-9);
   IkOptions ik_options = options.ik;
   if (options.path_continuous) {
+    check_limit_margin(robot, options.path_limit_margin, "option --path-limit-margin");
     ik_options.restarts = 0;
     ik_options.limit_margin = options.path_limit_margin;
   }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/option_list.h"
@@ -140,18 +141,24 @@ void declare_options(OptionList& list, IkOptions& o) {
 
 void IkOptions::check() const { check_declared(*this, "ik options"); }
 
+void check_limit_margin(const RobotModel& robot, double margin, const std::string& source) {
+  for (const int dof : robot.arm_dofs()) {
+    const RobotJoint& joint = robot.dof_joint(dof);
+    std::ostringstream what;
+    what << margin << " rad on both sides closes the range of arm joint " << joint.name << " (" << joint.lower
+         << " to " << joint.upper << " rad)";
+    require_input(joint.lower + margin <= joint.upper - margin, source, what.str());
+  }
+}
+
 IkResult solve_tcp_ik(const RobotModel& robot, const Eigen::Isometry3d& X_WB, const TcpTarget& target,
                       const Eigen::VectorXd& q_start, const IkOptions& options) {
   options.check();
   TG_DEMAND(q_start.size() == robot.dof_count());
   const std::vector<int>& arm = robot.arm_dofs();
+  check_limit_margin(robot, options.limit_margin, "ik options: limit_margin");
   const Eigen::VectorXd lower = robot.lower_limits().array() + options.limit_margin;
   const Eigen::VectorXd upper = robot.upper_limits().array() - options.limit_margin;
-  for (const int dof : arm) {
-    require_input(lower[dof] <= upper[dof], "ik options",
-                  "limit_margin " + std::to_string(options.limit_margin) + " rad closes the range of joint " +
-                      robot.dof_joint(dof).name);
-  }
   Random random(options.seed);
 
   IkResult best;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "robot/robot_model.h"
@@ -56,6 +57,10 @@ struct IkOptions {
 class OptionList;
 // The one declaration of the options above (kinematics.cpp).
 void declare_options(OptionList& list, IkOptions& options);
+
+// InputError (from `source`) when narrowing the arm joints' limits by
+// `margin` on both sides closes one's range.
+void check_limit_margin(const RobotModel& robot, double margin, const std::string& source);
 
 struct IkResult {
   bool reached = false;

@@ -5,7 +5,9 @@
 #  3. two runs with one seed and --no-timings write identical bytes, and the
 #     result is a `result` document with a planned path;
 #  4. --preset paper sets the options not given, explicit ones win, and an
-#     unknown preset exits 2 without output.
+#     unknown preset exits 2 without output;
+#  5. a --path-limit-margin that closes an arm joint's range exits 2 without
+#     output, naming the option.
 # Usage: run_tool_checks.sh BIN_DIR DATA_DIR WORK_DIR
 set -euo pipefail
 bin=$1 data=$2 work=$3
@@ -97,4 +99,15 @@ status=$?
 set -e
 [ "$status" -eq 2 ] || fail "unknown preset: exit $status, expected 2"
 [ ! -e bad_preset.json ] || fail "unknown preset left an output file"
+# A path margin that closes an arm joint's range: exit 2, named by its
+# option, no output.
+set +e
+"$bin/execute-grasp" "$data/scenes/box.json" contacts.ply grasps.json -o bad_margin.json --path-limit-margin 2 \
+  2> bad_margin.err
+status=$?
+set -e
+[ "$status" -eq 2 ] || fail "closing path margin: exit $status, expected 2"
+[ ! -e bad_margin.json ] || fail "closing path margin left an output file"
+grep -q -- "--path-limit-margin: 2 rad on both sides closes the range of arm joint" bad_margin.err \
+  || fail "the error line does not name the option: $(cat bad_margin.err)"
 echo "execute-grasp tool checks: 1 passed, 0 failed"

@@ -469,7 +469,9 @@ TEST(KinematicsTest, ALimitMarginKeepsTheArmThatFarInsideItsLimits) {
     solve_tcp_ik(robot, Eigen::Isometry3d::Identity(), target, q, options);
     ADD_FAILURE() << "no error for a margin that closes a joint's range";
   } catch (const InputError& error) {
-    EXPECT_TRUE(std::regex_search(std::string(error.what()), std::regex("limit_margin .* closes the range of joint")))
+    EXPECT_TRUE(std::regex_search(std::string(error.what()),
+                                  std::regex("ik options: limit_margin: 1.6 rad on both sides closes the range of arm "
+                                             "joint shoulder \\(-0.9 to 1.9 rad\\)")))
         << error.what();
   }
 }
