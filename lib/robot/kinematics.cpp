@@ -144,10 +144,11 @@ void IkOptions::check() const { check_declared(*this, "ik options"); }
 void check_limit_margin(const RobotModel& robot, double margin, const std::string& source) {
   for (const int dof : robot.arm_dofs()) {
     const RobotJoint& joint = robot.dof_joint(dof);
+    if (joint.lower + margin <= joint.upper - margin) continue;  // every IK call checks: no message unless needed
     std::ostringstream what;
     what << margin << " rad on both sides closes the range of arm joint " << joint.name << " (" << joint.lower
          << " to " << joint.upper << " rad)";
-    require_input(joint.lower + margin <= joint.upper - margin, source, what.str());
+    throw InputError(source + ": " + what.str());
   }
 }
 

@@ -57,9 +57,9 @@ touchgrasp_golden_test(NAME execute-grasp.receiver-explored-index-on-top-slips
 # reaches its limits (pitch -2.0, yaw 1.5 rad), and with the path checked as
 # the arm follows it (--path-continuous, docs/execution.md §25) those
 # candidates are passed over as unreachable before anything moves; the
-# preview's second feasible candidate (rank 14) lifts the sphere. Checked as the IK with random restarts
-# checks it, the path of rank 5 passes, and the arm stalls on it
-# (approach_blocked; --preview 0, that candidate itself).
+# preview's second feasible candidate (rank 14) lifts the sphere. Checked as
+# the IK with random restarts checks it, the path of rank 5 passes, and the
+# arm stalls on it (approach_blocked; --preview 0, that candidate itself).
 touchgrasp_golden_test(NAME execute-grasp.sphere-wrist-limit-passed-over-lifts
   COMMAND execute-grasp ${execute_data}/sphere-d2.json ${execute_data}/sphere-d2-explored.ply
           ${execute_data}/sphere-d2-explored.grasps.json -o result.json --seed 1 --no-timings
