@@ -54,6 +54,7 @@ AttemptController::AttemptController(const Scene& scene, const RobotModel& robot
                        : Simulation(scene, robot, simulation_options(options, false))),
       steps_per_control_step_(scene.physics.steps_per_control_step),
       towards_fingers_((fingers_centre(grasp) - grasp.thumb).normalized()),
+      pinch_axis_(towards_fingers_),
       field_options_(field_options(options)),
       repulsive_(field_options_),
       wrist_noise_(scene.seed) {

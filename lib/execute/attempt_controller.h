@@ -110,6 +110,10 @@ class AttemptController {
   // Unit direction from the thumb target to the fingers' centre: the pinch
   // direction, and the finger face's outward normal.
   Eigen::Vector3d towards_fingers_;
+  // Unit direction the squeeze presses along: towards_fingers_, or with
+  // reaim_pinch, once a finger is opened off its face, from the thumb's
+  // target to the centre of the targets of the opposing fingers left.
+  Eigen::Vector3d pinch_axis_;
   PotentialFieldOptions field_options_;
   PotentialField repulsive_;
   std::vector<AttractiveSource> attractive_;

@@ -57,6 +57,9 @@ void AttemptController::note_touch(std::size_t t, const Eigen::Vector3d& tcp_tar
   if (targets_[t].first != Sensor::thumb && touch_is_off_face(targets_[t].first)) {
     off_face_[t] = true;
     attempt_.fingers_off_face.push_back(targets_[t].first);
+    if (options_.reaim_pinch) {
+      if (const std::optional<Eigen::Vector3d> axis = pinch_axis_of(targets_, off_face_)) pinch_axis_ = *axis;
+    }
     return;
   }
   touched_[t] = true;
@@ -83,7 +86,7 @@ bool AttemptController::touch_is_off_face(Sensor finger) const {
 }
 
 // The velocity of targets_[t]'s RCP while squeezing: towards a point
-// squeeze_overshoot along the pinch direction (the thumb towards the
+// squeeze_overshoot along the pinch axis (pinch_axis_; the thumb towards the
 // fingers' face, an opposing finger towards the thumb's face) past where
 // the RCP touched (squeeze_from_touch; before its touch, and without it,
 // past its target), moved with the TCP's target, plus the velocity
@@ -106,14 +109,14 @@ double AttemptController::pinch_sign(std::size_t t) const {
 Eigen::Vector3d AttemptController::to_squeeze_aim(std::size_t t, const Eigen::Vector3d& tcp_target) const {
   const Eigen::Vector3d& base = options_.squeeze_from_touch && touched_[t] ? touch_anchor_[t] : targets_[t].second;
   const Eigen::Vector3d aim =
-      base + pinch_sign(t) * options_.squeeze_overshoot * towards_fingers_ + (tcp_target - tcp_hold_);
+      base + pinch_sign(t) * options_.squeeze_overshoot * pinch_axis_ + (tcp_target - tcp_hold_);
   return aim - sim_.rcp_position_W(fingertip_rcp(targets_[t].first));
 }
 
 // The direction targets_[t]'s squeeze presses along (axial_squeeze): to its
 // aim, or along the pinch direction once the RCP is at its aim.
 Eigen::Vector3d AttemptController::squeeze_direction(std::size_t t, const Eigen::Vector3d& to_aim) const {
-  return to_aim.norm() < 1e-9 ? Eigen::Vector3d(pinch_sign(t) * towards_fingers_) : Eigen::Vector3d(to_aim.normalized());
+  return to_aim.norm() < 1e-9 ? Eigen::Vector3d(pinch_sign(t) * pinch_axis_) : Eigen::Vector3d(to_aim.normalized());
 }
 
 // The command of targets_[t] while closing and holding: the thumb is

@@ -112,6 +112,9 @@ void declare_options(OptionList& list, ExecutionOptions& o) {
   list.add("--axial-squeeze", o.axial_squeeze,
            "a squeezed fingertip presses with its force bound along the direction to its aim only (false: on "
            "each world axis alone, as before 18 Dec 2026)");
+  list.add("--reaim-pinch", o.reaim_pinch,
+           "once an opposing finger is opened off its face, squeeze along the line from the thumb's target to the "
+           "remaining fingers' targets (false: towards all the opposing fingers' targets)");
   list.add("--squeeze-cross-force", o.squeeze_cross_force,
            "N, with --axial-squeeze: force bound across the squeeze direction (0: the squeeze's own bound)")
       .non_negative();
@@ -184,6 +187,7 @@ Json paper_preset() {
       {"balance_squeeze", false},
       {"squeeze_from_touch", false},
       {"axial_squeeze", false},
+      {"reaim_pinch", false},
       {"skip_infeasible", false},
       {"preview", 0},
       {"unload_before_release", false},

@@ -97,6 +97,9 @@ struct Attempt {
   // The hand's mean force on the object in the last control step before the
   // release (world, N; what the fixture took).
   Eigen::Vector3d hand_force_at_release_W = Eigen::Vector3d::Zero();
+  // The unit direction the squeeze pressed along at the release (world; the
+  // thumb towards the fingers; re-aimed with reaim_pinch).
+  Eigen::Vector3d squeeze_axis_W = Eigen::Vector3d::Zero();
   // Every goal variant tried, in order, with how it ended (none for the
   // one that was executed).
   struct GoalTrial {

@@ -225,6 +225,16 @@ struct ExecutionOptions {
   // on 16 measured clouds one run fewer lifts (docs/execution.md §7), so it
   // is off by default.
   bool squeeze_from_touch = false;
+  // true: once an opposing finger is opened off its face, the squeeze is
+  // aimed along the line from the thumb's target to the centre of the
+  // targets of the opposing fingers left in the grasp, so that the thumb
+  // and the finger left push along one line. false: the thumb keeps
+  // pushing towards the centre of all the opposing fingers' targets, half
+  // the finger spacing beside the one finger left, and the two forces make
+  // a couple (14 N x 1.1 cm) that the fixture takes until the release. On
+  // the development split the best candidate lifts 69 of 108 runs instead
+  // of 66 (+4 / -1, within the intervals; docs/execution.md §26).
+  bool reaim_pinch = true;
   // An opposing finger whose sensor first touches where the object's normal
   // (from the sensor's orientation) is more than this from its face's
   // outward normal is opened and left out of the squeeze (rad; pi: never).

@@ -174,6 +174,26 @@ std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets_of(const Grasp& g
   return targets;
 }
 
+std::optional<Eigen::Vector3d> pinch_axis_of(const std::vector<std::pair<Sensor, Eigen::Vector3d>>& targets,
+                                             const std::vector<bool>& left_out) {
+  TG_DEMAND(left_out.size() == targets.size());
+  std::optional<Eigen::Vector3d> thumb;
+  Eigen::Vector3d fingers = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (targets[i].first == Sensor::thumb) {
+      thumb = targets[i].second;
+    } else if (!left_out[i]) {
+      fingers += targets[i].second;
+      ++count;
+    }
+  }
+  if (!thumb || count == 0) return std::nullopt;
+  const Eigen::Vector3d axis = fingers / count - *thumb;
+  if (axis.norm() < 1e-9) return std::nullopt;
+  return axis.normalized();
+}
+
 double finger_closure(const RobotModel& robot, const Eigen::VectorXd& q, Sensor finger) {
   const RobotFinger& f = robot.finger(finger);
   double sum = 0.0;

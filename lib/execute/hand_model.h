@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -113,6 +114,14 @@ double closure_for_width(const RobotModel& robot, const Eigen::VectorXd& q, doub
 // The fingertip targets of the grasp, thumb first; ring and pinkie only when
 // the grasp uses them.
 std::vector<std::pair<Sensor, Eigen::Vector3d>> finger_targets_of(const Grasp& grasp);
+
+// The unit direction from the thumb's target to the centre of the targets
+// of the opposing fingers still in the grasp (`left_out[i]` true: targets[i]
+// is not; the thumb's entry is ignored): the line along which thumb and
+// fingers push without a couple. std::nullopt when no opposing finger is
+// left or the centre is at the thumb's target.
+std::optional<Eigen::Vector3d> pinch_axis_of(const std::vector<std::pair<Sensor, Eigen::Vector3d>>& targets,
+                                             const std::vector<bool>& left_out);
 
 // How far a finger is closed in q: the mean over its joints of
 // (q - open) / (closed - open), in [0, 1].

@@ -91,6 +91,7 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   json["wrist_load_before_release"] = to_json(a.wrist_load_before_release_W);
   json["wrist_load_lifted"] = to_json(a.wrist_load_lifted_W);
   json["hand_force_at_release"] = to_json(a.hand_force_at_release_W);
+  json["squeeze_axis"] = to_json(a.squeeze_axis_W);
   add_goal(json, a);
   json["plan"] = plan_json(a, with_timings);
   json["fingers_used"] = sensors_json(a.fingers_used);

@@ -74,6 +74,27 @@ touchgrasp_golden_test(NAME execute-grasp.sphere-wrist-limit-restarts-stall
   EXPECT "result.json /success == false" "result.json /attempts/0/affordance/rank == 5"
   "result.json /attempts/0/reason == approach_blocked")
 
+# An explored prism (development shape data/objects/dev/prism-1.ply, seed 1,
+# placement d1: make-scene --translate -0.015 0.005 0 --yaw-deg 20 --seed 1;
+# simulate-explore, the paper's 2000 control steps; extract-faces,
+# filter-grasps defaults). The executed candidate (rank 2, the only feasible
+# one the preview tries) pinches the prism vertically; the index first
+# touches off its face and is opened, leaving thumb and middle. With the
+# squeeze re-aimed onto the middle's target (--reaim-pinch, the default since
+# docs/execution.md §26) the two push along one line and the prism is
+# lifted; aimed at the centre of both fingers' targets, 1.1 cm beside the
+# middle, it slips out at the release.
+touchgrasp_golden_test(NAME execute-grasp.prism-index-off-face-reaimed-lifts
+  COMMAND execute-grasp ${execute_data}/prism1-d1.json ${execute_data}/prism1-d1-explored.ply
+          ${execute_data}/prism1-d1-explored.grasps.json -o result.json --seed 1 --no-timings
+  OUTPUT result.json GOLDEN golden/prism-index-off-face-reaimed-lifts.result.json COMPARE_ARGS ${execute_compare}
+  ${lifts} "result.json /attempts/0/fingers_off_face/0 == index" "result.json /attempts/0/affordance/rank == 2")
+touchgrasp_golden_test(NAME execute-grasp.prism-index-off-face-not-reaimed-slips
+  COMMAND execute-grasp ${execute_data}/prism1-d1.json ${execute_data}/prism1-d1-explored.ply
+          ${execute_data}/prism1-d1-explored.grasps.json -o result.json --seed 1 --no-timings --reaim-pinch false
+  OUTPUT result.json GOLDEN golden/prism-index-off-face-not-reaimed-slips.result.json COMPARE_ARGS ${execute_compare}
+  ${slips} "result.json /attempts/0/fingers_off_face/0 == index" "result.json /attempts/0/affordance/rank == 2")
+
 # An explored bunny (development seed 1, turned 12 degrees: make-scene --base
 # data/scenes/bunny.json --yaw-deg 12 --seed 1; simulate-explore, the paper's
 # 2000 control steps; extract-faces, filter-grasps defaults). With the
@@ -128,7 +149,7 @@ touchgrasp_golden_test(NAME execute-grasp.box-paper-preset-slips
 # golden file from its recorded trajectory, independently of its verdicts.
 foreach(case box-lifts box-friction-0-slips receiver-explored-lifts receiver-explored-index-on-top-slips
              bunny-explored-lifts bunny-explored-shallow-slips bunny-explored-shallow-preview-lifts
-             box-paper-preset-slips)
+             box-paper-preset-slips prism-index-off-face-reaimed-lifts prism-index-off-face-not-reaimed-slips)
   string(REGEX MATCH "(lifts|slips)$" outcome ${case})
   add_test(NAME execute-grasp.${case}.outcome
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_outcome.py ${CMAKE_CURRENT_SOURCE_DIR}/golden/${case}.result.json

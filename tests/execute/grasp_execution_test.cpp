@@ -310,6 +310,7 @@ TEST(ApplyPreset, PaperIsSectionIVB3) {
   EXPECT_FALSE(options.squeeze_fingers);
   EXPECT_FALSE(options.unload_before_release);
   EXPECT_FALSE(options.axial_squeeze);
+  EXPECT_FALSE(options.reaim_pinch);
   EXPECT_FALSE(options.abort_on_approach_collision);
   EXPECT_GT(options.approach_stall_time, 0.0);
   EXPECT_NO_THROW(options.check());

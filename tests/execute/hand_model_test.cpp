@@ -12,6 +12,36 @@ namespace {
 
 RobotModel bundled_robot() { return RobotModel::load(data_directory() + "/hands/frh4.json"); }
 
+// Thumb at the origin, index and middle 4 cm across, 2.2 cm apart.
+std::vector<std::pair<Sensor, Eigen::Vector3d>> pinch_targets() {
+  return {{Sensor::thumb, Eigen::Vector3d::Zero()},
+          {Sensor::index, Eigen::Vector3d(0.04, 0.011, 0.0)},
+          {Sensor::middle, Eigen::Vector3d(0.04, -0.011, 0.0)}};
+}
+
+TEST(PinchAxisOf, RunsFromTheThumbToTheCentreOfTheFingers) {
+  const std::optional<Eigen::Vector3d> axis = pinch_axis_of(pinch_targets(), {false, false, false});
+  ASSERT_TRUE(axis);
+  EXPECT_NEAR((*axis - Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-12);
+}
+
+TEST(PinchAxisOf, RunsToTheFingerLeftWhenTheOtherIsLeftOut) {
+  // The index opened: the axis turns onto the middle's target, atan(1.1 / 4)
+  // = 15.4 degrees off the line to both fingers' centre.
+  const std::optional<Eigen::Vector3d> axis = pinch_axis_of(pinch_targets(), {false, true, false});
+  ASSERT_TRUE(axis);
+  EXPECT_NEAR((*axis - Eigen::Vector3d(0.04, -0.011, 0.0).normalized()).norm(), 0.0, 1e-12);
+  // The thumb's own flag does not count.
+  EXPECT_EQ(pinch_axis_of(pinch_targets(), {true, true, false}), axis);
+}
+
+TEST(PinchAxisOf, IsUnsetWithNoOpposingFingerLeft) {
+  EXPECT_FALSE(pinch_axis_of(pinch_targets(), {false, true, true}));
+  auto on_the_thumb = pinch_targets();
+  on_the_thumb[2].second = Eigen::Vector3d::Zero();
+  EXPECT_FALSE(pinch_axis_of(on_the_thumb, {false, true, false}));
+}
+
 TEST(HandCollisionModel, HoldsTheHandLinksInTheTcpFrame) {
   const RobotModel robot = bundled_robot();
   const Eigen::VectorXd q = robot.with_fingers(robot.initial_configuration(), 0.0);
