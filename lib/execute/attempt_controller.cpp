@@ -134,6 +134,27 @@ Eigen::Vector3d AttemptController::hand_force_W() const {
   return sum / static_cast<double>(steps_per_control_step_);
 }
 
+// hand_force_W per link that touched the object, with the mean of its
+// contact points, in link order.
+std::vector<LinkContactForce> AttemptController::link_contact_forces() const {
+  std::vector<Eigen::Vector3d> force(robot_.links().size(), Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> point_sum(robot_.links().size(), Eigen::Vector3d::Zero());
+  std::vector<int> points(robot_.links().size(), 0);
+  for (const RobotObjectContact& c : sim_.robot_object_contacts()) {
+    if (c.link < 0 || static_cast<std::size_t>(c.link) >= force.size()) continue;
+    force[c.link] += c.force_on_object_W;
+    point_sum[c.link] += c.p_W;
+    ++points[c.link];
+  }
+  std::vector<LinkContactForce> forces;
+  for (std::size_t l = 0; l < force.size(); ++l) {
+    if (points[l] == 0) continue;
+    forces.push_back({robot_.links()[l].name, force[l] / static_cast<double>(steps_per_control_step_),
+                      point_sum[l] / static_cast<double>(points[l])});
+  }
+  return forces;
+}
+
 // The modelled wrist force sensor's reading of the last control step: the
 // mean force the hand's links exerted on the object (what the hand
 // carries; links of the arm are not behind the wrist), plus the sensor's

@@ -66,6 +66,7 @@ class AttemptController {
   void open_unused(ControlCommand& command, bool all) const;
   void step(const ControlCommand& command);
   Eigen::Vector3d hand_force_W() const;
+  std::vector<LinkContactForce> link_contact_forces() const;
   Eigen::Vector3d wrist_load_W();
   Eigen::Vector3d mean_wrist_load_W(double seconds) const;
   void begin_phase(const std::string& name);

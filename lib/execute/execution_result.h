@@ -46,6 +46,13 @@ struct PhaseSpan {
   long last_step = 0;
 };
 
+// One robot link's push on the object, mean over a control step.
+struct LinkContactForce {
+  std::string link;                                  // the URDF link's name
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  // N, on the object
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();  // mean of its contact points (m)
+};
+
 struct Attempt {
   int rank = -1;                              // affordance rank in the grasps file
   int face_1 = 0, face_2 = 0;
@@ -100,6 +107,11 @@ struct Attempt {
   // The unit direction the squeeze pressed along at the release (world; the
   // thumb towards the fingers; re-aimed with reaim_pinch).
   Eigen::Vector3d squeeze_axis_W = Eigen::Vector3d::Zero();
+  // The same push per link that touched the object (link order): which
+  // finger, or the palm, the fixture's load came through. Ground truth for
+  // judging and debugging grasps, not a sensor reading (the tactile sensors
+  // report no force).
+  std::vector<LinkContactForce> contact_forces_at_release;
   // Every goal variant tried, in order, with how it ended (none for the
   // one that was executed).
   struct GoalTrial {

@@ -40,6 +40,7 @@ void AttemptController::hold_before_release() {
   }
   attempt_.hand_force_at_release_W = hand_force_W();
   attempt_.squeeze_axis_W = pinch_axis_;
+  attempt_.contact_forces_at_release = link_contact_forces();
   attempt_.wrist_load_before_release_W = mean_wrist_load_W(options_.sensed_load_window);
   end_phase();
   const Eigen::VectorXd q = sim_.joint_angles();

@@ -92,6 +92,10 @@ Json attempt_json(const Attempt& a, bool with_timings) {
   json["wrist_load_lifted"] = to_json(a.wrist_load_lifted_W);
   json["hand_force_at_release"] = to_json(a.hand_force_at_release_W);
   json["squeeze_axis"] = to_json(a.squeeze_axis_W);
+  Json link_forces = Json::array();
+  for (const LinkContactForce& f : a.contact_forces_at_release)
+    link_forces.push_back({{"link", f.link}, {"force", to_json(f.force_W)}, {"point", to_json(f.point_W)}});
+  json["contact_forces_at_release"] = link_forces;
   add_goal(json, a);
   json["plan"] = plan_json(a, with_timings);
   json["fingers_used"] = sensors_json(a.fingers_used);

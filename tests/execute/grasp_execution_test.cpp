@@ -59,6 +59,16 @@ TEST(ExecuteGrasp, ScriptedGraspOnABoxLiftsIt) {
   EXPECT_NEAR(mean_force.z(), weight, 0.05 * weight) << mean_force.transpose();
   EXPECT_LT(mean_force.head<2>().norm(), 0.3) << mean_force.transpose();
   EXPECT_GT(a.trajectory.back().contacts, 0);
+  // The push at the release per link adds up to the hand's push, and the
+  // thumb is among the links it came through.
+  Eigen::Vector3d per_link_sum = Eigen::Vector3d::Zero();
+  bool thumb_pushed = false;
+  for (const LinkContactForce& f : a.contact_forces_at_release) {
+    per_link_sum += f.force_W;
+    thumb_pushed = thumb_pushed || f.link == "thumb_distal";
+  }
+  EXPECT_NEAR((per_link_sum - a.hand_force_at_release_W).norm(), 0.0, 1e-9);
+  EXPECT_TRUE(thumb_pushed);
 }
 
 // The sphere (r 4 cm) held by a three-finger pinch: it needs the hand's own
