@@ -74,14 +74,6 @@ Polygon2 intersect_convex(const Polygon2& subject, const Polygon2& clip) {
   return output;
 }
 
-bool PolygonBound::beyond(double distance, const Eigen::Vector2d& direction, double extra) const {
-  const double along = direction.dot(axis);
-  const double across = direction.x() * -axis.y() + direction.y() * axis.x();
-  // distance > sqrt(ellipse) + linear, without the square root.
-  const double excess = distance - slab * std::abs(across) - extra;
-  return excess > 0.0 && excess * excess > major * major * along * along + minor * minor * across * across;
-}
-
 void intersect_convex(const Polygon2& subject, const Polygon2& clip, Polygon2& output, ClipBuffers& buffers,
                       const PolygonBound* subject_bound) {
   output.clear();

@@ -5,6 +5,7 @@
 // closing repetition of the first vertex.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 namespace tg {
@@ -58,7 +59,14 @@ struct PolygonBound {
   double major = 0.0, minor = 0.0, slab = 0.0;
   // Whether `distance` is beyond the region's extent along `direction` from
   // the centre, times |direction|, plus `extra` (no square root taken).
-  bool beyond(double distance, const Eigen::Vector2d& direction, double extra) const;
+  // Inline: intersect_convex asks it for every clip edge.
+  bool beyond(double distance, const Eigen::Vector2d& direction, double extra) const {
+    const double along = direction.dot(axis);
+    const double across = direction.x() * -axis.y() + direction.y() * axis.x();
+    // distance > sqrt(ellipse) + linear, without the square root.
+    const double excess = distance - slab * std::abs(across) - extra;
+    return excess > 0.0 && excess * excess > major * major * along * along + minor * minor * across * across;
+  }
 };
 // The same intersection, bit for bit, written into `output` with `buffers` as
 // working space: no allocation once they have grown, for callers that clip

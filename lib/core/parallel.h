@@ -3,9 +3,8 @@
 // there are: each thread writes only its own slots (filter-grasps' pairs,
 // extract-faces' neighbour searches and normal fits).
 
-#include <algorithm>
+#include <atomic>
 #include <cstddef>
-#include <iterator>
 #include <thread>
 #include <vector>
 
@@ -23,34 +22,17 @@ void on_threads(std::size_t count, const Work& work) {
   for (std::thread& worker : workers) worker.join();
 }
 
-// Sorts `items` by `less` on `count` threads: each sorts a contiguous block,
-// then the sorted blocks are merged pairwise. `less` must be a strict total
-// order (no two items equivalent), so that the sorted sequence is unique:
-// the same for every thread count and the same as std::sort's.
-template <typename T, typename Less>
-void sort_on_threads(std::vector<T>& items, const Less& less, std::size_t count) {
-  const std::size_t n = items.size();
-  count = std::max<std::size_t>(1, std::min(count, n / 2 + 1));
-  std::vector<std::size_t> bounds(count + 1);
-  for (std::size_t t = 0; t <= count; ++t) bounds[t] = t * n / count;
+// Runs work(t, item) for item = 0 .. item_count - 1 on `count` threads
+// (t = the thread's index, for working space of its own). A thread that is
+// done takes the next item not yet taken, so items of very different cost
+// still keep every thread busy; the caller makes the result independent of
+// which thread ran which item (each item writes only its own slots).
+template <typename Work>
+void on_threads_taking_items(std::size_t count, std::size_t item_count, const Work& work) {
+  std::atomic<std::size_t> next_item{0};
   on_threads(count, [&](std::size_t t) {
-    std::sort(items.begin() + bounds[t], items.begin() + bounds[t + 1], less);
+    for (std::size_t item = next_item++; item < item_count; item = next_item++) work(t, item);
   });
-  std::vector<T> merged;
-  while (bounds.size() > 2) {
-    merged.resize(n);
-    std::vector<std::size_t> next{0};
-    for (std::size_t b = 0; b + 1 < bounds.size(); b += 2) {
-      const std::size_t first = bounds[b], middle = bounds[b + 1];
-      const std::size_t last = b + 2 < bounds.size() ? bounds[b + 2] : middle;
-      std::merge(std::make_move_iterator(items.begin() + first), std::make_move_iterator(items.begin() + middle),
-                 std::make_move_iterator(items.begin() + middle), std::make_move_iterator(items.begin() + last),
-                 merged.begin() + first, less);
-      next.push_back(last);
-    }
-    items.swap(merged);
-    bounds = std::move(next);
-  }
 }
 
 }  // namespace tg

@@ -4,11 +4,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "core/constants.h"
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/radix_sort.h"
 #include "cloud_geometry/polygon.h"
 
 namespace tg {
@@ -116,37 +118,79 @@ Eigen::Vector3d plane_normal_of_units(const Eigen::Vector3d& u1, const Eigen::Ve
   return sum.normalized();
 }
 
-double visibility_area(const PreparedFace& a, const PreparedFace& b, VisibilityBuffers& buffers) {
-  const Face& face_1 = *a.face;
-  const Face& face_2 = *b.face;
-  const Eigen::Vector3d midpoint = 0.5 * (face_1.centroid + face_2.centroid);
-  const PlaneFrame frame = make_plane_frame(midpoint, plane_normal_of_units(a.unit_normal, b.unit_normal));
+// The plane the two faces are projected into: through the centroids'
+// midpoint, normal to the grasping plane's normal.
+PlaneFrame visibility_frame(const PreparedFace& a, const PreparedFace& b) {
+  const Eigen::Vector3d midpoint = 0.5 * (a.face->centroid + b.face->centroid);
+  return make_plane_frame(midpoint, plane_normal_of_units(a.unit_normal, b.unit_normal));
+}
+
+// What the filters of a pair compute first, each a chain of square roots,
+// divisions or an arc cosine: the pairs of a row get theirs in a loop of
+// their own, where the chains of neighbouring pairs run side by side in the
+// processor instead of one after another.
+struct PairGeometry {
+  PlaneFrame frame;          // visibility_frame
+  PolygonBound first_bound;  // where the first face's projection lies in it
+  double phi = 0.0;          // the opposition angle
+  double distance = 0.0;     // between the centroids
+};
+
+PairGeometry pair_geometry(const PreparedFace& a, const PreparedFace& b) {
+  PairGeometry g;
+  g.frame = visibility_frame(a, b);
+  g.first_bound = projection_bound(a, g.frame);
+  g.phi = opposition_angle_of_units(a.unit_normal, b.unit_normal);
+  g.distance = (a.face->centroid - b.face->centroid).norm();
+  return g;
+}
+
+// One thread's buffers, on cache lines of their own: the polygons' sizes
+// change with every pair, and two threads writing one line would take it
+// from each other at every write.
+struct alignas(64) ThreadBuffers {
+  VisibilityBuffers visibility;
+  std::vector<PairGeometry> row;  // of one row's pairs
+};
+
+double visibility_area_in(const PreparedFace& a, const PreparedFace& b, const PairGeometry& geometry,
+                          VisibilityBuffers& buffers) {
+  const PlaneFrame& frame = geometry.frame;
   // Exact shortcut: projections whose bounding discs are apart do not meet.
   const double reach = a.radius + b.radius;
-  if ((frame.to_plane(face_1.centroid) - frame.to_plane(face_2.centroid)).squaredNorm() > reach * reach) return 0.0;
+  if ((frame.to_plane(a.face->centroid) - frame.to_plane(b.face->centroid)).squaredNorm() > reach * reach) return 0.0;
   project_prepared(a, frame, buffers.first);
   project_prepared(b, frame, buffers.second);
-  const PolygonBound bound = projection_bound(a, frame);
-  intersect_convex(buffers.first, buffers.second, buffers.intersection, buffers.clip, &bound);
+  intersect_convex(buffers.first, buffers.second, buffers.intersection, buffers.clip, &geometry.first_bound);
   return polygon_area(buffers.intersection);
 }
 
-FilterOutputs evaluate_prepared(const PreparedFace& a, const PreparedFace& b, const GraspFilterParameters& p,
-                                VisibilityBuffers& buffers) {
+double visibility_area(const PreparedFace& a, const PreparedFace& b, VisibilityBuffers& buffers) {
+  return visibility_area_in(a, b, pair_geometry(a, b), buffers);
+}
+
+// The filters of one pair, given its pair_geometry.
+FilterOutputs evaluate_prepared_in(const PreparedFace& a, const PreparedFace& b, const PairGeometry& geometry,
+                                   const GraspFilterParameters& p, VisibilityBuffers& buffers) {
   const Face& face_1 = *a.face;
   const Face& face_2 = *b.face;
   FilterOutputs o;
-  o.phi = opposition_angle_of_units(a.unit_normal, b.unit_normal);
+  o.phi = geometry.phi;
   o.parallelism = parallelism_filter(o.phi, p);
   o.smaller_area = std::min(face_1.area, face_2.area);
   o.face_size = face_size_filter(face_1.area, face_2.area, p);
-  o.intersection_area = visibility_area(a, b, buffers);
+  o.intersection_area = visibility_area_in(a, b, geometry, buffers);
   o.mutual_visibility = mutual_visibility_filter(o.intersection_area, p);
-  o.distance = (face_1.centroid - face_2.centroid).norm();
+  o.distance = geometry.distance;
   o.face_distance = face_distance_filter(o.distance, p);
   o.score = o.parallelism + o.face_size + o.mutual_visibility + o.face_distance;
   o.valid = o.score >= 4.0;
   return o;
+}
+
+FilterOutputs evaluate_prepared(const PreparedFace& a, const PreparedFace& b, const GraspFilterParameters& p,
+                                VisibilityBuffers& buffers) {
+  return evaluate_prepared_in(a, b, pair_geometry(a, b), p, buffers);
 }
 
 }  // namespace
@@ -266,15 +310,16 @@ GraspSet plan_grasps(const FaceSet& faces, const GraspFilterParameters& filters,
   set.principal_component = faces.principal_component;
   set.face_count = faces.faces.size();
   const std::size_t n = faces.faces.size();
+  TG_DEMAND(n <= UINT32_MAX);  // a pair's faces are ranked by 32-bit indices
   // Filters for all pairs first; grasps only for the valid ones, once sorted.
   std::vector<PreparedFace> prepared;
   prepared.reserve(n);
   for (const Face& face : faces.faces) prepared.emplace_back(face);
-  // The ranking sorts small keys, not the filter outputs.
+  // The ranking sorts small keys, not the filter outputs: the score's key
+  // (descending_key_of_non_negative) and the pair's faces (i < j).
   struct Ranked {
-    double score;
-    int face_1, face_2;
-    std::size_t pair, i, j;
+    std::uint64_t score_key;
+    std::uint32_t i, j;
   };
   // Every pair has its own slot (row i's pairs start at first_of_row(i)), so
   // the result does not depend on which thread evaluated which row.
@@ -282,40 +327,52 @@ GraspSet plan_grasps(const FaceSet& faces, const GraspFilterParameters& filters,
   std::vector<FilterOutputs> outputs(pair_count);
   std::vector<Ranked> ranked(pair_count);
   const auto first_of_row = [n](std::size_t i) { return i * n - i * (i + 1) / 2; };
-  const auto evaluate_rows = [&](std::size_t first_row, std::size_t row_step) {
-    VisibilityBuffers buffers;
-    for (std::size_t i = first_row; i < n; i += row_step) {
-      std::size_t pair = first_of_row(i);
-      for (std::size_t j = i + 1; j < n; ++j, ++pair) {
-        outputs[pair] = evaluate_prepared(prepared[i], prepared[j], filters, buffers);
-        ranked[pair] = Ranked{outputs[pair].score, faces.faces[i].id, faces.faces[j].id, pair, i, j};
-      }
-    }
-  };
-  // Rows interleaved between the threads: row i has n - 1 - i pairs, so
-  // interleaving balances the work.
   const std::size_t thread_count = std::min<std::size_t>(static_cast<std::size_t>(threads), n > 1 ? n - 1 : 1);
-  on_threads(thread_count, [&](std::size_t t) { evaluate_rows(t, thread_count); });
+  // Rows are taken by whichever thread is free: a row's cost varies with its
+  // first face (a large one is cut by nearly every edge of its partners), so
+  // a fixed share of rows leaves one thread waiting for the other.
+  std::vector<ThreadBuffers> buffers(thread_count);
+  on_threads_taking_items(thread_count, n, [&](std::size_t t, std::size_t i) {
+    std::vector<PairGeometry>& row = buffers[t].row;
+    row.resize(n - 1 - i);
+    for (std::size_t j = i + 1; j < n; ++j) row[j - i - 1] = pair_geometry(prepared[i], prepared[j]);
+    std::size_t pair = first_of_row(i);
+    for (std::size_t j = i + 1; j < n; ++j, ++pair) {
+      outputs[pair] = evaluate_prepared_in(prepared[i], prepared[j], row[j - i - 1], filters, buffers[t].visibility);
+      // A NaN score (from non-finite input only) ranks last.
+      const double score = outputs[pair].score;
+      ranked[pair] = Ranked{score >= 0.0 ? descending_key_of_non_negative(score) : ~std::uint64_t{0},
+                            static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
+    }
+  });
 
-  // A strict total order (the pair slot breaks ties of repeated face ids),
-  // so the sorted order is the same on every thread count.
-  sort_on_threads(
-      ranked,
-      [](const Ranked& x, const Ranked& y) {
-        if (x.score != y.score) return x.score > y.score;
-        if (x.face_1 != y.face_1) return x.face_1 < y.face_1;
-        if (x.face_2 != y.face_2) return x.face_2 < y.face_2;
-        return x.pair < y.pair;
-      },
-      thread_count);
+  // By decreasing score, then by (face_1, face_2) ids, then by pair slot
+  // (where ids repeat), which is (i, j) order: a strict total order, so the
+  // ranking is unique. The sort by score keeps the pair order, and only runs
+  // of equal score are sorted by the rest.
+  stable_sort_by_key(ranked, [](const Ranked& r) { return r.score_key; });
+  const auto id_of = [&](std::uint32_t index) { return faces.faces[index].id; };
+  const auto before_among_equal_scores = [&](const Ranked& x, const Ranked& y) {
+    if (id_of(x.i) != id_of(y.i)) return id_of(x.i) < id_of(y.i);
+    if (id_of(x.j) != id_of(y.j)) return id_of(x.j) < id_of(y.j);
+    return x.i != y.i ? x.i < y.i : x.j < y.j;
+  };
+  for (auto run = ranked.begin(); run != ranked.end();) {
+    const auto end = std::find_if(run, ranked.end(), [&](const Ranked& r) { return r.score_key != run->score_key; });
+    if (end - run > 1) std::sort(run, end, before_among_equal_scores);
+    run = end;
+  }
   set.affordances.resize(ranked.size());
-  on_threads(thread_count, [&](std::size_t t) {
-    for (std::size_t k = t; k < ranked.size(); k += thread_count) {
+  // The ranking in chunks taken in turn, not in one block per thread: the
+  // valid pairs, which get their grasps, are all at its top.
+  constexpr std::size_t kChunk = 512;
+  on_threads_taking_items(thread_count, (ranked.size() + kChunk - 1) / kChunk, [&](std::size_t, std::size_t chunk) {
+    for (std::size_t k = chunk * kChunk; k < std::min(ranked.size(), (chunk + 1) * kChunk); ++k) {
       Affordance& affordance = set.affordances[k];
       const Ranked& r = ranked[k];
-      affordance.face_1 = r.face_1;
-      affordance.face_2 = r.face_2;
-      affordance.filters = outputs[r.pair];
+      affordance.face_1 = id_of(r.i);
+      affordance.face_2 = id_of(r.j);
+      affordance.filters = outputs[first_of_row(r.i) + (r.j - r.i - 1)];
       if (affordance.filters.valid) {
         affordance.grasp = grasp_for_pair(faces.faces[r.i], faces.faces[r.j], faces.principal_component, geometry);
       }

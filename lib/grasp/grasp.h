@@ -43,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "core/boxed.h"
 #include "core/json_io.h"
 #include "faces/faces.h"
 #include "grasp/quality.h"
@@ -118,7 +119,7 @@ struct Affordance {
   int point_1 = -1;  // antipodal: cloud indices of the two patch seeds; -1 for planar faces
   int point_2 = -1;
   FilterOutputs filters;       // with quality on, score and valid include the fifth filter
-  std::optional<Grasp> grasp;  // for valid affordances only
+  Boxed<Grasp> grasp;  // for valid affordances only (on the heap: most pairs are not)
   // The fifth filter (grasp/planner.h): quality of the contacts at the
   // planned finger targets, for the affordances it was computed for.
   std::optional<GraspQuality> quality;

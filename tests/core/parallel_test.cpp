@@ -1,13 +1,10 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <atomic>
 #include <cstddef>
-#include <utility>
 #include <vector>
 
 #include "core/parallel.h"
-#include "core/random.h"
 
 namespace tg {
 namespace {
@@ -20,25 +17,17 @@ TEST(OnThreads, RunsEveryIndexOnce) {
   }
 }
 
-// Keys with many repeated first members, told apart by the second: a
-// strict total order whose sorted sequence is unique.
-std::vector<std::pair<int, int>> shuffled_keys(std::size_t size) {
-  Random random(11);
-  std::vector<std::pair<int, int>> keys;
-  for (std::size_t i = 0; i < size; ++i) keys.emplace_back(static_cast<int>(random.index(7)), static_cast<int>(i));
-  for (std::size_t i = size; i > 1; --i) std::swap(keys[i - 1], keys[random.index(i)]);
-  return keys;
-}
-
-TEST(SortOnThreads, GivesStdSortsOrderOnEveryThreadCount) {
-  const auto less = [](const std::pair<int, int>& x, const std::pair<int, int>& y) { return x < y; };
-  for (std::size_t size : {0u, 1u, 2u, 3u, 17u, 1000u}) {
-    std::vector<std::pair<int, int>> expected = shuffled_keys(size);
-    std::sort(expected.begin(), expected.end(), less);
-    for (std::size_t threads : {1u, 2u, 3u, 4u, 7u}) {
-      std::vector<std::pair<int, int>> keys = shuffled_keys(size);
-      sort_on_threads(keys, less, threads);
-      EXPECT_EQ(keys, expected) << size << " items on " << threads << " threads";
+TEST(OnThreadsTakingItems, RunsEveryItemOnceWithAThreadIndexInRange) {
+  for (std::size_t count : {1u, 2u, 5u}) {
+    for (std::size_t items : {0u, 1u, 3u, 100u}) {
+      std::vector<std::atomic<int>> runs(items);
+      std::atomic<bool> index_in_range{true};
+      on_threads_taking_items(count, items, [&](std::size_t t, std::size_t item) {
+        if (t >= count) index_in_range = false;
+        ++runs[item];
+      });
+      EXPECT_TRUE(index_in_range) << count << " threads";
+      for (std::size_t i = 0; i < items; ++i) EXPECT_EQ(runs[i].load(), 1) << count << " threads, item " << i;
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "core/random.h"
@@ -256,6 +257,27 @@ TEST(PlanGrasps, TheThreadCountDoesNotChangeTheResult) {
     EXPECT_EQ(format_json(grasps_to_json(plan_grasps(faces, frh4(), GraspGeometryParameters{}, threads))), expected)
         << threads << " threads";
   }
+}
+
+// Face ids out of the faces' order (extract-faces orders faces by area), and
+// copies of faces under other ids, so that many pairs have equal scores:
+// the ranking is by decreasing score, equal scores by (face_1, face_2) ids.
+TEST(PlanGrasps, RanksByScoreThenByFaceIds) {
+  FaceSet faces = sphere_faces(30, 6);
+  for (int k = 0; k < 10; ++k) faces.faces.push_back(faces.faces[3 * k]);
+  for (std::size_t i = 0; i < faces.faces.size(); ++i) faces.faces[i].id = static_cast<int>((i * 17) % 41) + 5;
+  const GraspSet grasps = plan_grasps(faces, frh4(), GraspGeometryParameters{}, 2);
+  ASSERT_EQ(grasps.affordances.size(), 40u * 39u / 2u);
+  std::size_t equal_scores = 0;
+  for (std::size_t k = 0; k + 1 < grasps.affordances.size(); ++k) {
+    const Affordance& a = grasps.affordances[k];
+    const Affordance& b = grasps.affordances[k + 1];
+    ASSERT_GE(a.filters.score, b.filters.score) << "rank " << k;
+    if (a.filters.score != b.filters.score) continue;
+    ++equal_scores;
+    EXPECT_LT(std::make_pair(a.face_1, a.face_2), std::make_pair(b.face_1, b.face_2)) << "rank " << k;
+  }
+  EXPECT_GT(equal_scores, 20u);
 }
 
 TEST(PlanGrasps, EveryPairHasTheFiltersOfEvaluatePairBitForBit) {
