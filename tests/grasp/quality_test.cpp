@@ -2,6 +2,8 @@
 // values worked out by hand.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 #include "core/error.h"
