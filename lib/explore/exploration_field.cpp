@@ -19,30 +19,72 @@ ExplorationField::ExplorationField(const PotentialFieldOptions& field_options,
                                    const SourcePlacementOptions& placement,
                                    const TriangulationOptions& triangulation)
     : placement_(placement), triangulation_(triangulation), field_(field_options),
-      estimate_reach_(placement.reach_radius) {
+      estimate_reach_(placement.reach_radius), contacts_(field_options.attractive_cell_size),
+      free_passed_(field_options.attractive_cell_size) {
   placement_.check();
   triangulation_.check();
 }
 
-void ExplorationField::seed_estimate(const ObjectEstimate& estimate) {
+ExplorationField::Grid ExplorationField::estimate_grid(const ObjectEstimate& estimate) const {
   TG_DEMAND(estimate.center_W.allFinite() && estimate.size > 0.0);
-  field_.remove_all_attractive();
-  const int n = placement_.estimate_grid;
   const double span = estimate.size * placement_.estimate_grid_scale;
-  const Eigen::Vector3d low = estimate.center_W - Eigen::Vector3d::Constant(0.5 * span);
-  const double spacing = span / (n - 1);
-  estimate_reach_ = std::max(placement_.reach_radius, placement_.estimate_reach_fraction * spacing);
+  return {estimate.center_W - Eigen::Vector3d::Constant(0.5 * span), span / (placement_.estimate_grid - 1)};
+}
+
+void ExplorationField::seed_estimate(const ObjectEstimate& estimate) {
+  field_.remove_all_attractive();
+  const Grid grid = estimate_grid(estimate);
+  estimate_reach_ = std::max(placement_.reach_radius, placement_.estimate_reach_fraction * grid.spacing);
+  const int n = placement_.estimate_grid;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       for (int k = 0; k < n; ++k) {
-        field_.add(SourceOrigin::estimate, low + spacing * Eigen::Vector3d(i, j, k));
+        field_.add(SourceOrigin::estimate, grid.low + grid.spacing * Eigen::Vector3d(i, j, k));
       }
     }
   }
 }
 
+RefillUpdate ExplorationField::refill(const ObjectEstimate& estimate, int round, std::uint32_t step) {
+  TG_DEMAND(round >= 1);
+  RefillUpdate update;
+  update.step = step;
+  update.round = round;
+  const Grid grid = estimate_grid(estimate);
+  // The cell centres lie half a spacing from every node, where no source has
+  // been yet; the nodes again hold goals the robot has neither touched nor
+  // passed near (trap deletions remove goals it could not reach from where
+  // it stalled, not goals it explored). Odd rounds start with the centres,
+  // even rounds with the nodes; a kind with no place left gives way to the
+  // other.
+  auto place = [&](bool centres) {
+    const int n = centres ? placement_.estimate_grid - 1 : placement_.estimate_grid;
+    const Eigen::Vector3d first = grid.low + Eigen::Vector3d::Constant(centres ? 0.5 * grid.spacing : 0.0);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        for (int k = 0; k < n; ++k) {
+          const Eigen::Vector3d p_W = first + grid.spacing * Eigen::Vector3d(i, j, k);
+          if (contacts_.any_within(p_W, estimate_reach_) || free_passed_.any_within(p_W, estimate_reach_)) {
+            ++update.places_left_out;
+            continue;
+          }
+          field_.add(SourceOrigin::estimate, p_W);
+          ++update.sources_added;
+        }
+      }
+    }
+    update.grid = centres ? "centres" : "nodes";
+  };
+  const bool centres_first = round % 2 == 1;
+  place(centres_first);
+  if (update.sources_added == 0) place(!centres_first);
+  if (update.sources_added == 0) update.grid = "none";
+  return update;
+}
+
 void ExplorationField::on_contact(const Eigen::Vector3d& p_W, std::size_t others_nearby) {
   field_.add(SourceOrigin::contact, p_W);
+  if (placement_.refill_sources) contacts_.insert(static_cast<int>(contacts_.size()), p_W);
   if (placement_.delete_on_contact) remove_reached(p_W);
   if (placement_.isolated_charges_until_neighbour && others_nearby > 0) {
     const double r = placement_.isolation_radius;
@@ -66,6 +108,9 @@ void ExplorationField::on_contact(const Eigen::Vector3d& p_W, std::size_t others
 
 std::size_t ExplorationField::on_rcp(const Eigen::Vector3d& p_W, bool in_contact) {
   if (in_contact) return 0;
+  if (placement_.refill_sources && !free_passed_.any_within(p_W, 0.5 * placement_.reach_radius)) {
+    free_passed_.insert(static_cast<int>(free_passed_.size()), p_W);
+  }
   return remove_reached(p_W);
 }
 

@@ -22,12 +22,14 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/cloud.h"
 #include "core/json_io.h"
 #include "explore/estimate.h"
 #include "explore/potential_field.h"
+#include "explore/spatial_hash_grid.h"
 #include "cloud_geometry/triangulation.h"
 
 namespace tg {
@@ -86,6 +88,16 @@ struct SourcePlacementOptions {
   double gap_max_normal_angle = 1.0;
   // Fewer contacts than this are not triangulated yet.
   int gap_min_contacts = 10;
+  // When the field holds no attractive source any more (every goal reached,
+  // explored or deleted as a trap) the robot has nothing to go to and stands
+  // still for the rest of its budget. refill_sources: a new round of goals
+  // is then placed on the estimate's box, on the grid's cell centres and its
+  // nodes in turn, leaving out every place within the grid sources' reach of
+  // a contact (explored) or of a point an RCP passed without contact (free).
+  // Refilling ends after a round that found no place left.
+  bool refill_sources = true;
+  // At most this many rounds per run.
+  int refill_rounds = 8;
 
   // Throws InputError naming the bad field.
   void check() const;
@@ -95,6 +107,15 @@ struct SourcePlacementOptions {
 class OptionList;
 // The one declaration of the options above (explorer_options.cpp).
 void declare_options(OptionList& list, SourcePlacementOptions& options);
+
+// What one refill of the field did (for the log).
+struct RefillUpdate {
+  std::uint32_t step = 0;
+  int round = 0;                      // 1, 2, ...
+  std::string grid;                   // where the goals went: "centres", "nodes", or "none" (no place left)
+  std::size_t sources_added = 0;
+  std::size_t places_left_out = 0;    // grid places within reach of a contact or of free space passed
+};
 
 // What one gap update did (for the log).
 struct GapUpdate {
@@ -127,8 +148,18 @@ class ExplorationField {
   // removes the charges of the isolated contacts it is a neighbour of.
   void on_contact(const Eigen::Vector3d& p_W, std::size_t others_nearby);
   // An RCP at p_W; in_contact: its sensor touches. Deletes the attractive
-  // sources it reached without contact; returns how many.
+  // sources it reached without contact and remembers the place as free
+  // space (for refill); returns how many it deleted.
   std::size_t on_rcp(const Eigen::Vector3d& p_W, bool in_contact);
+  // The live attractive sources of every origin.
+  std::size_t live_attractive() const { return field_.live_count(SourceKind::attractive); }
+  // Round `round` (1, 2, ...) of goals on the estimate's grid (see
+  // refill_sources): odd rounds at the cell centres, even rounds at the
+  // nodes, the other kind when that one has no place left; a place is left
+  // out when a contact or a free RCP position lies within the grid sources'
+  // reach of it. Sources of origin estimate. Adds none when neither kind has
+  // a place left; since contacts and free space only grow, none ever will.
+  RefillUpdate refill(const ObjectEstimate& estimate, int round, std::uint32_t step);
   // Every gap_interval steps (the caller checks the step): triangulates the
   // cloud and places the gap sources.
   GapUpdate update_gaps(const OrientedCloud& cloud, std::uint32_t step);
@@ -139,12 +170,22 @@ class ExplorationField {
  private:
   // Deletes the attractive sources within their reach of p_W; returns how many.
   std::size_t remove_reached(const Eigen::Vector3d& p_W);
+  // The estimate grid's box: its lowest corner and its spacing.
+  struct Grid {
+    Eigen::Vector3d low;
+    double spacing;
+  };
+  Grid estimate_grid(const ObjectEstimate& estimate) const;
 
   SourcePlacementOptions placement_;
   TriangulationOptions triangulation_;
   PotentialField field_;
   double estimate_reach_ = 0.0;  // reach of the estimate grid's sources (m)
   std::vector<int> gap_ids_;     // the last gap update's sources (gap_replace)
+  // What the refill leaves out: the contacts, and free RCP positions kept at
+  // least half a reach_radius apart.
+  SpatialHashGrid contacts_;
+  SpatialHashGrid free_passed_;
   struct ChargedContact {
     Eigen::Vector3d p_W;
     std::array<int, 8> charge_ids;

@@ -191,6 +191,13 @@ class Explorer {
     if (options_.placement.gap_sources && step % static_cast<std::uint32_t>(options_.placement.gap_interval) == 0) {
       result.gap_updates.push_back(field_.update_gaps(recorder_.cloud(), step));
     }
+    // No goal left: a new round of them where the robot has not been.
+    const int rounds_done = static_cast<int>(result.refills.size());
+    const bool refill_exhausted = !result.refills.empty() && result.refills.back().sources_added == 0;
+    if (options_.placement.refill_sources && !refill_exhausted && rounds_done < options_.placement.refill_rounds &&
+        field_.live_attractive() == 0) {
+      result.refills.push_back(field_.refill(estimate_, rounds_done + 1, step));
+    }
   }
 
   // The observer on the speeds measured over the last speed_window control
@@ -431,6 +438,17 @@ Json explore_log_to_json(const ExplorationResult& result, const ExplorerOptions&
                            {"max_live_attractive_sources", result.max_live_attractive},
                            {"max_live_repulsive_sources", result.max_live_repulsive},
                            {"physics_recoveries", result.physics_recoveries}};
+  if (!result.refills.empty()) {
+    Json refills = Json::array();
+    for (const RefillUpdate& r : result.refills) {
+      refills.push_back(Json{{"step", r.step},
+                             {"round", r.round},
+                             {"grid", r.grid},
+                             {"sources_added", r.sources_added},
+                             {"places_left_out", r.places_left_out}});
+    }
+    log["refills"] = refills;
+  }
   if (!result.budget_checks.empty()) {
     Json checks = Json::array();
     for (const BudgetCheck& c : result.budget_checks)

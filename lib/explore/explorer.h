@@ -204,6 +204,7 @@ struct ExplorationResult {
   std::vector<ExplorationCounts> intervals;            // every log_interval steps, and the last step
   std::vector<ReconfigurationEvent> reconfigurations;
   std::vector<GapUpdate> gap_updates;
+  std::vector<RefillUpdate> refills;                   // in step order; empty when the field never ran dry
   std::uint32_t steps_done = 0;
   double simulated_time = 0.0;                         // s
   double wall_time = 0.0;                              // s (not deterministic)

@@ -68,6 +68,10 @@ void declare_options(OptionList& list, SourcePlacementOptions& o) {
       .range(0.0, kPi, true);
   list.add("--gap-min-contacts", o.gap_min_contacts, "contacts needed before the first triangulation")
       .require([](double count) { return count >= 4.0; }, ">= 4 (a triangulation needs 4 points)");
+  list.add("--refill-sources", o.refill_sources,
+           "when no attractive source is left, place a new round of goals on the estimate's grid away from "
+           "contacts and from free space passed (true/false)");
+  list.add("--refill-rounds", o.refill_rounds, "at most this many refills per run").non_negative();
 }
 
 void declare_options(OptionList& list, ContactRecorderOptions& o) {

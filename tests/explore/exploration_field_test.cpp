@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/error.h"
 #include "core/random.h"
@@ -277,6 +278,97 @@ TEST(ExplorationField, TrianglesBridgingTheObjectGetNoGapSource) {
   }
 }
 
+// A field over `estimate` whose grid goals are all gone, as when the robot
+// has reached, explored or given up on every one: what refill starts from.
+ExplorationField emptied_field(int estimate_grid, const ObjectEstimate& estimate, bool refill_sources = true) {
+  SourcePlacementOptions placement;
+  placement.estimate_grid = estimate_grid;
+  placement.isolated_charges = false;
+  placement.refill_sources = refill_sources;
+  ExplorationField field = make_field(placement);
+  field.seed_estimate(estimate);
+  field.remove_nearest_attractive(estimate.center_W, estimate_grid * estimate_grid * estimate_grid);
+  return field;
+}
+
+TEST(ExplorationField, RefillPutsGoalsAtTheCellCentresThenAtTheNodes) {
+  const ObjectEstimate estimate{Eigen::Vector3d(0.4, 0.0, 0.2), 0.2};  // spacing 0.1, reach 0.05
+  ExplorationField field = emptied_field(3, estimate);
+  const PotentialField& f = field.field();
+  ASSERT_EQ(field.live_attractive(), 0u);
+
+  // Round 1: the 2 x 2 x 2 cell centres, 5 cm from the box's centre along each axis.
+  const RefillUpdate first = field.refill(estimate, 1, 700);
+  EXPECT_EQ(first.step, 700u);
+  EXPECT_EQ(first.round, 1);
+  EXPECT_EQ(first.grid, "centres");
+  EXPECT_EQ(first.sources_added, 8u);
+  EXPECT_EQ(first.places_left_out, 0u);
+  ASSERT_EQ(f.live_count(SourceOrigin::estimate), 8u);
+  for (const int id : f.attractive_ids()) {
+    const Eigen::Vector3d d = f.source(id).p_W - estimate.center_W;
+    EXPECT_NEAR(d.cwiseAbs().minCoeff(), 0.05, 1e-12);
+    EXPECT_NEAR(d.cwiseAbs().maxCoeff(), 0.05, 1e-12);
+  }
+  // The refilled goals are the estimate's: reached within the grid's reach.
+  EXPECT_EQ(field.on_rcp(estimate.center_W + Eigen::Vector3d(0.05, 0.05, 0.05 + 0.049), false), 1u);
+
+  // Round 2: the 27 nodes again.
+  field.remove_nearest_attractive(estimate.center_W, 100);
+  const RefillUpdate second = field.refill(estimate, 2, 900);
+  EXPECT_EQ(second.grid, "nodes");
+  EXPECT_EQ(second.sources_added, 27u);
+  EXPECT_EQ(f.added_count(SourceOrigin::estimate), 27u + 8u + 27u);
+}
+
+TEST(ExplorationField, RefillTakesTheOtherKindWhenOneHasNoPlaceLeft) {
+  const ObjectEstimate estimate{Eigen::Vector3d(0.4, 0.0, 0.2), 0.1};  // spacing 0.1, reach 0.05
+  ExplorationField field = emptied_field(2, estimate);
+  // A contact at the one cell centre, the box's centre: round 1 puts its goals at the 8 nodes.
+  field.on_contact(estimate.center_W, 0);
+  const RefillUpdate first = field.refill(estimate, 1, 100);
+  EXPECT_EQ(first.grid, "nodes");
+  EXPECT_EQ(first.sources_added, 8u);
+  EXPECT_EQ(first.places_left_out, 1u);
+  // Every node passed without contact: no place of either kind is left.
+  for (const int id : std::vector<int>(field.field().attractive_ids())) {
+    field.on_rcp(field.field().source(id).p_W, false);
+  }
+  ASSERT_EQ(field.live_attractive(), 0u);
+  const RefillUpdate second = field.refill(estimate, 2, 200);
+  EXPECT_EQ(second.grid, "none");
+  EXPECT_EQ(second.sources_added, 0u);
+  EXPECT_EQ(second.places_left_out, 9u);
+}
+
+TEST(ExplorationField, RefillLeavesOutPlacesTouchedOrPassedThrough) {
+  const ObjectEstimate estimate{Eigen::Vector3d(0.4, 0.0, 0.2), 0.2};  // reach 0.05
+  ExplorationField field = emptied_field(3, estimate);
+  const Eigen::Vector3d centre_high = estimate.center_W + Eigen::Vector3d(0.05, 0.05, 0.05);
+  const Eigen::Vector3d centre_low = estimate.center_W - Eigen::Vector3d(0.05, 0.05, 0.05);
+  // A contact 4 cm from one cell centre, and an RCP passing 4.5 cm from another without contact.
+  field.on_contact(centre_high + Eigen::Vector3d(0.0, 0.0, 0.04), 0);
+  field.on_rcp(centre_low - Eigen::Vector3d(0.045, 0.0, 0.0), false);
+  // An RCP in contact passes nothing: its place is not free space.
+  field.on_rcp(estimate.center_W + Eigen::Vector3d(-0.05, 0.05, 0.05), true);
+  const RefillUpdate update = field.refill(estimate, 1, 100);
+  EXPECT_EQ(update.sources_added, 6u);
+  EXPECT_EQ(update.places_left_out, 2u);
+  const PotentialField& f = field.field();
+  for (const int id : f.attractive_ids()) {
+    EXPECT_GT((f.source(id).p_W - centre_high).norm(), 0.01);
+    EXPECT_GT((f.source(id).p_W - centre_low).norm(), 0.01);
+  }
+}
+
+TEST(ExplorationField, RefillSwitchedOffRemembersNothing) {
+  const ObjectEstimate estimate{Eigen::Vector3d(0.4, 0.0, 0.2), 0.2};
+  ExplorationField field = emptied_field(3, estimate, false);
+  field.on_contact(estimate.center_W + Eigen::Vector3d(0.05, 0.05, 0.09), 0);
+  // Called anyway, it leaves nothing out: the field kept no contacts and no free space.
+  EXPECT_EQ(field.refill(estimate, 1, 100).places_left_out, 0u);
+}
+
 TEST(ExplorationField, TooFewContactsAreNotTriangulated) {
   ExplorationField field = make_field(SourcePlacementOptions{});
   OrientedCloud cloud;
@@ -289,6 +381,7 @@ TEST(ExplorationField, OptionsAreChecked) {
   EXPECT_TRUE(check_refuses<SourcePlacementOptions>([](auto& o) { o.gap_interval = 0; }, "gap-interval"));
   EXPECT_TRUE(check_refuses<SourcePlacementOptions>([](auto& o) { o.estimate_reach_fraction = 1.5; },
                                                     "estimate-reach-fraction"));
+  EXPECT_TRUE(check_refuses<SourcePlacementOptions>([](auto& o) { o.refill_rounds = -1; }, "refill-rounds"));
 }
 
 TEST(RoughEstimate, IsTheTrueBoxDisturbedByTheSeededError) {

@@ -181,6 +181,53 @@ TactileContact contact_at(Sensor sensor, double x, long physics_step) {
   return TactileContact{sensor, Eigen::Vector3d(x, 0.0, 0.2), Eigen::Vector3d::UnitZ(), physics_step};
 }
 
+// A field that runs dry: eight goals on a box half again as large as the
+// sphere's estimate, no gap sources, no isolated charges. Without refill the
+// robot has nothing left to go to and records little more; with it, new goals
+// go where it has not been, the run is the same until the first refill, and
+// it records more.
+TEST(Explorer, AFieldThatRunsDryIsRefilledWhereTheRobotHasNotBeen) {
+  const SphereScene s = sphere_setup();
+  ExplorerOptions o = short_run(500);
+  o.placement.estimate_grid = 2;
+  o.placement.estimate_grid_scale = 1.5;
+  o.placement.gap_sources = false;
+  o.placement.isolated_charges = false;
+  o.placement.refill_sources = false;
+  const ExplorationResult dry = run(s, o);
+  o.placement.refill_sources = true;
+  const ExplorationResult refilled = run(s, o);
+
+  EXPECT_TRUE(dry.refills.empty());
+  ASSERT_FALSE(refilled.refills.empty());
+  const RefillUpdate& first = refilled.refills.front();
+  EXPECT_EQ(first.round, 1);
+  EXPECT_GT(first.sources_added, 0u);
+  EXPECT_NE(first.grid, "none");
+  // The dry run's field is empty from then on.
+  ASSERT_FALSE(dry.intervals.empty());
+  for (const ExplorationCounts& c : dry.intervals) {
+    if (c.step < first.step) continue;
+    EXPECT_EQ(c.live[static_cast<int>(SourceOrigin::estimate)], 0u) << "step " << c.step;
+  }
+  // The same run until the first refill: the same points recorded up to its step.
+  std::size_t before = 0;
+  while (before < dry.cloud.size() && dry.cloud.steps[before] <= first.step) ++before;
+  ASSERT_GT(before, 0u);
+  ASSERT_GE(refilled.cloud.size(), before);
+  for (std::size_t i = 0; i < before; ++i) {
+    EXPECT_EQ(refilled.cloud.positions[i], dry.cloud.positions[i]) << "point " << i;
+    EXPECT_EQ(refilled.cloud.steps[i], dry.cloud.steps[i]);
+  }
+  // What the refill gains: more contacts over the same budget.
+  EXPECT_GT(refilled.cloud.size(), dry.cloud.size() + 10);
+  // Rounds are numbered in order; refilling ends after a round that found no place.
+  for (std::size_t i = 0; i < refilled.refills.size(); ++i) {
+    EXPECT_EQ(refilled.refills[i].round, static_cast<int>(i) + 1);
+    if (i + 1 < refilled.refills.size()) EXPECT_GT(refilled.refills[i].sources_added, 0u);
+  }
+}
+
 TEST(Explorer, RepresentativeContactIsTheMedoidOfTheSensorsLastPhysicsStep) {
   // Index: an older step far away, then a line contact of four points of
   // which three agree (x = 0.400, 0.401, 0.402) and one lies 8 mm off, as

@@ -34,6 +34,20 @@ touchgrasp_golden_test(NAME simulate-explore.adaptive-budget-stops-when-enough
   COMPARE_ARGS --tolerance-position 1e-6
   EXPECT "explore-log.json /statistics/control_steps == 300" "explore-log.json /budget_checks/0/step == 200"
          "explore-log.json /budget_checks/0/enough == false" "explore-log.json /budget_checks/1/enough == true")
+# A field that runs dry (eight goals on a box half again as large as the
+# estimate, no gap sources, no isolated charges): at step 397 the last goal
+# is gone and a round of new ones goes to the grid's nodes the robot has not
+# touched or passed; the log's "refills" says when, where and how many.
+# explorer_test's AFieldThatRunsDryIsRefilledWhereTheRobotHasNotBeen compares
+# the same run with --refill-sources false.
+touchgrasp_golden_test(NAME simulate-explore.field-run-dry-is-refilled
+  COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --log explore-log.json --steps 500 --seed 1
+          --log-interval 50 --estimate-grid 2 --estimate-grid-scale 1.5 --no-gap-sources --no-isolated-charges
+  OUTPUT contacts.ply explore-log.json
+  GOLDEN golden/field-run-dry.contacts.ply golden/field-run-dry.explore-log.json
+  COMPARE_ARGS --tolerance-position 1e-6 ${log_ignores}
+  EXPECT "explore-log.json /refills/0/round == 1" "explore-log.json /refills/0/sources_added > 0"
+         "explore-log.json /intervals/7/live_sources/estimate > 0")
 touchgrasp_exit_test(NAME simulate-explore.max-steps-below-steps EXIT_CODE 2 NO_FILES_CREATED
   COMMAND simulate-explore ${scenes}/sphere.json -o contacts.ply --steps 300 --max-steps 200
   STDERR_MATCHES "max-steps")
