@@ -25,7 +25,7 @@ ExplorationField::ExplorationField(const PotentialFieldOptions& field_options,
   triangulation_.check();
 }
 
-ExplorationField::Grid ExplorationField::estimate_grid(const ObjectEstimate& estimate) const {
+ExplorationField::Grid ExplorationField::grid_over(const ObjectEstimate& estimate) const {
   TG_DEMAND(estimate.center_W.allFinite() && estimate.size > 0.0);
   const double span = estimate.size * placement_.estimate_grid_scale;
   return {estimate.center_W - Eigen::Vector3d::Constant(0.5 * span), span / (placement_.estimate_grid - 1)};
@@ -33,7 +33,7 @@ ExplorationField::Grid ExplorationField::estimate_grid(const ObjectEstimate& est
 
 void ExplorationField::seed_estimate(const ObjectEstimate& estimate) {
   field_.remove_all_attractive();
-  const Grid grid = estimate_grid(estimate);
+  const Grid grid = grid_over(estimate);
   estimate_reach_ = std::max(placement_.reach_radius, placement_.estimate_reach_fraction * grid.spacing);
   const int n = placement_.estimate_grid;
   for (int i = 0; i < n; ++i) {
@@ -50,7 +50,7 @@ RefillUpdate ExplorationField::refill(const ObjectEstimate& estimate, int round,
   RefillUpdate update;
   update.step = step;
   update.round = round;
-  const Grid grid = estimate_grid(estimate);
+  const Grid grid = grid_over(estimate);
   // The cell centres lie half a spacing from every node, where no source has
   // been yet; the nodes again hold goals the robot has neither touched nor
   // passed near (trap deletions remove goals it could not reach from where

@@ -175,7 +175,7 @@ class ExplorationField {
     Eigen::Vector3d low;
     double spacing;
   };
-  Grid estimate_grid(const ObjectEstimate& estimate) const;
+  Grid grid_over(const ObjectEstimate& estimate) const;
 
   SourcePlacementOptions placement_;
   TriangulationOptions triangulation_;
