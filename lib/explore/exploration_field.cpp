@@ -28,21 +28,28 @@ ExplorationField::ExplorationField(const PotentialFieldOptions& field_options,
 ExplorationField::Grid ExplorationField::grid_over(const ObjectEstimate& estimate) const {
   TG_DEMAND(estimate.center_W.allFinite() && estimate.size > 0.0);
   const double span = estimate.size * placement_.estimate_grid_scale;
-  return {estimate.center_W - Eigen::Vector3d::Constant(0.5 * span), span / (placement_.estimate_grid - 1)};
+  const int n = placement_.estimate_grid;
+  return {estimate.center_W - Eigen::Vector3d::Constant(0.5 * span), span / (n - 1), n};
+}
+
+std::vector<Eigen::Vector3d> ExplorationField::Grid::places(bool centres) const {
+  const int n = centres ? nodes_per_axis - 1 : nodes_per_axis;
+  const Eigen::Vector3d first = low + Eigen::Vector3d::Constant(centres ? 0.5 * spacing : 0.0);
+  std::vector<Eigen::Vector3d> result;
+  result.reserve(static_cast<std::size_t>(n * n * n));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) result.push_back(first + spacing * Eigen::Vector3d(i, j, k));
+    }
+  }
+  return result;
 }
 
 void ExplorationField::seed_estimate(const ObjectEstimate& estimate) {
   field_.remove_all_attractive();
   const Grid grid = grid_over(estimate);
   estimate_reach_ = std::max(placement_.reach_radius, placement_.estimate_reach_fraction * grid.spacing);
-  const int n = placement_.estimate_grid;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      for (int k = 0; k < n; ++k) {
-        field_.add(SourceOrigin::estimate, grid.low + grid.spacing * Eigen::Vector3d(i, j, k));
-      }
-    }
-  }
+  for (const Eigen::Vector3d& p_W : grid.places(false)) field_.add(SourceOrigin::estimate, p_W);
 }
 
 RefillUpdate ExplorationField::refill(const ObjectEstimate& estimate, int round, std::uint32_t step) {
@@ -58,20 +65,13 @@ RefillUpdate ExplorationField::refill(const ObjectEstimate& estimate, int round,
   // even rounds with the nodes; a kind with no place left gives way to the
   // other.
   auto place = [&](bool centres) {
-    const int n = centres ? placement_.estimate_grid - 1 : placement_.estimate_grid;
-    const Eigen::Vector3d first = grid.low + Eigen::Vector3d::Constant(centres ? 0.5 * grid.spacing : 0.0);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        for (int k = 0; k < n; ++k) {
-          const Eigen::Vector3d p_W = first + grid.spacing * Eigen::Vector3d(i, j, k);
-          if (contacts_.any_within(p_W, estimate_reach_) || free_passed_.any_within(p_W, estimate_reach_)) {
-            ++update.places_left_out;
-            continue;
-          }
-          field_.add(SourceOrigin::estimate, p_W);
-          ++update.sources_added;
-        }
+    for (const Eigen::Vector3d& p_W : grid.places(centres)) {
+      if (contacts_.any_within(p_W, estimate_reach_) || free_passed_.any_within(p_W, estimate_reach_)) {
+        ++update.places_left_out;
+        continue;
       }
+      field_.add(SourceOrigin::estimate, p_W);
+      ++update.sources_added;
     }
     update.grid = centres ? "centres" : "nodes";
   };

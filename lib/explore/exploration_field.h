@@ -170,10 +170,14 @@ class ExplorationField {
  private:
   // Deletes the attractive sources within their reach of p_W; returns how many.
   std::size_t remove_reached(const Eigen::Vector3d& p_W);
-  // The estimate grid's box: its lowest corner and its spacing.
+  // The estimate grid over the box: its lowest node, spacing and nodes per axis.
   struct Grid {
     Eigen::Vector3d low;
     double spacing;
+    int nodes_per_axis;
+    // The n^3 nodes, or the (n-1)^3 cell centres half a spacing from them,
+    // in x-y-z loop order (the order of the sources' ids).
+    std::vector<Eigen::Vector3d> places(bool centres) const;
   };
   Grid grid_over(const ObjectEstimate& estimate) const;
 
