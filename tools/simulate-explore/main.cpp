@@ -30,7 +30,10 @@ int main(int argc, char** argv) {
                 "control step per point) and, with --log, the explore-log (JSON).");
   std::string scene_path, output_path, log_path, at_steps_path;
   bool ascii = false;
-  int until_affordances = 3;
+  // 6, not 3, since 18 Dec 2026: on 168 development runs the best candidate
+  // then lifts 118 against 109 (+16 / -7), for about 10 % more steps
+  // (docs/exploration.md, "A field that runs dry").
+  int until_affordances = 6;
   tg::ExplorerOptions o;
   tg::SceneOverrides overrides;
   tg::PoseRecordingOptions poses;
