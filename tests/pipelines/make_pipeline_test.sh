@@ -93,6 +93,7 @@ else
 fi
 for file in fig4.csv fig5a.csv fig5a.png fig5a-success.png fig5b.csv fig5b.png ablation.csv ablation.png success.csv \
             success.png recorded.csv affordances-vs-steps.csv affordances-vs-steps.png benchmark.csv benchmark.png \
+            benchmark-by-seed.csv benchmark-by-seed.md \
             benchmark-ablation.csv benchmark-ablation.png; do
   [ -f "$work/results/quick/$file" ] || { echo "FAIL: quick did not write results/quick/$file"; failures=$((failures + 1)); }
 done

@@ -44,6 +44,11 @@ expect benchmark.csv 2 object preset perturbation seed best_success best_reason 
   sensed_success sensed_disagrees
 expect benchmark-summary.csv 1 object preset runs best_success_count best_success_n best_success_rate \
   best_success_ci_low best_success_ci_high success_rate sensed_disagrees_n
+expect benchmark-by-seed.csv 1 object preset seed runs best_success_count best_success_n best_success_rate \
+  best_success_ci_low best_success_ci_high
+# One row per object, preset and seed: the quick benchmark's box, default, test seed 100.
+if grep -q '^box,default,100,' results/quick/benchmark-by-seed.csv; then ok "benchmark-by-seed.csv has a row per seed"
+else fail "benchmark-by-seed.csv has no row box,default,100"; cat results/quick/benchmark-by-seed.csv; fi
 expect benchmark-ablation.csv 2 object ablation perturbation seed best_success
 expect benchmark-ablation-summary.csv 2 object ablation best_success_rate best_success_ci_low
 # Every run of the benchmark got to a verdict (no run_failed row).
