@@ -23,7 +23,7 @@ SPLIT_SEEDS = $(if $(filter dev,$(SPLIT)),$(DEV_SEEDS),$(TEST_SEEDS))
 # (its centre, the four axis ends and the four corners of the translation
 # square with alternating turns); the development set lies in the same box,
 # at other values, so no test placement is ever tuned on: d0-d9 inside it,
-# d10-d13 near its edges (2 cm in one axis, 1.2 cm in the other, 27-28
+# d10-d13 near its edges (1.9 cm in one axis, 1.2 cm in the other, 27-28
 # degrees), where the test set also reaches (docs/evaluation.md, "Seeds,
 # placements and one object's number").
 TEST_PERTURBATIONS ?= t0|0|0|0|0 t1|0.02|0|0|30 t2|-0.02|0|0|-30 t3|0|0.02|0|-30 t4|0|-0.02|0|30 \
